@@ -1,0 +1,61 @@
+/*
+ * libchute_config - the chute tool's YAML configuration as a library (optional component,
+ * needs libyaml; pkg-config chute-config; docs/api.md, "Configuration files").
+ *
+ * One implementation of the config format serves the `chute` program, the Python package
+ * and any embedder: a file loaded here builds exactly the simulation and Monte Carlo run
+ * that `chute mc FILE` runs, so landings agree to the bit. Errors never print: they go to
+ * errbuf (constructors) or chute_config_last_error (setters), naming the key and, for
+ * files, file:line:column ("case.yaml:12:5: wind.psi_m_s: must be >= 0, got -1").
+ *
+ * Conventions are libchute's (chute/common.h): status codes, constructors with errbuf,
+ * one thread per handle.
+ */
+#ifndef CHUTE_CONFIG_H
+#define CHUTE_CONFIG_H
+
+#include <chute/chute.h>
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+typedef struct chute_config chute_config;
+
+/**
+ * Loads a config file over the built-in default (reference case P); path NULL gives the
+ * default itself. Relative paths inside the file (CSV tables, soundings, GRIB files) are
+ * resolved against the file's directory.
+ */
+CHUTE_API int chute_config_load(const char *path, chute_config **out, char *errbuf, size_t errbuf_size);
+CHUTE_API void chute_config_destroy(chute_config *cfg);
+/** The message of the last failed call on cfg ("" when none). Valid until the next call. */
+CHUTE_API const char *chute_config_last_error(const chute_config *cfg);
+
+/**
+ * Overrides one key after loading, as `chute ... --set key=value` does: key is a dotted path
+ * ("wind.psi_m_s", "uncertain.payload_mass.sd"), value is YAML flow text ("4", "[1, 2, 0]",
+ * "3d"). The value is checked exactly as if it were in the file; the message names the
+ * override ("--set wind.psi_m_s=-1: must be >= 0"). Invalidates handles got from
+ * chute_config_get_* before the call.
+ */
+CHUTE_API int chute_config_set(chute_config *cfg, const char *key, const char *value);
+
+/**
+ * Builds (on first use, or again after chute_config_set) and lends the handles of the
+ * config: the base simulation (mean wind, release state set), the wind sampler (mean wind +
+ * gusts) and the Monte Carlo run (samples, seed, threads, uncertain inputs, weather hooks
+ * set). They belong to cfg: valid until chute_config_set or chute_config_destroy; the caller
+ * may change their settings (threads, progress, bound columns) but must not destroy them.
+ */
+CHUTE_API int chute_config_get_sim(chute_config *cfg, chute_sim **sim);
+CHUTE_API int chute_config_get_wind(chute_config *cfg, chute_wind **wind);
+CHUTE_API int chute_config_get_mc(chute_config *cfg, chute_mc **mc);
+
+/** The resolved output directory (outputs.dir, default "chute-out"); borrowed, valid as above. */
+CHUTE_API int chute_config_get_output_dir(const chute_config *cfg, const char **dir);
+
+#ifdef __cplusplus
+}
+#endif
+#endif
