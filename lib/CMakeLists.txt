@@ -24,6 +24,8 @@ set(CHUTE_SOURCES
   mc.c
   mc_sample.c
   mc_step.c
+  mc_seeds.c
+  sensitivity.c
   stats.c
   units.c
   profile.c

@@ -8,7 +8,8 @@
  * (equal weights: m(i) = floor(u n)). Stream 2 i + 1 is the one of the other uncertain
  * inputs, whose counters are 2 k, 2 k + 1 for input k < 2^31: counter 2^32 is nobody's, so an
  * ensemble changes none of the numbers drawn for the inputs or the gusts, and a run without
- * one is what it was, to the bit.
+ * one is what it was, to the bit. The seed is the wind's (chute_mc_set_wind_seed, 1.2): the
+ * member is part of the sample's wind.
  */
 #include <stdlib.h>
 #include <string.h>
@@ -21,7 +22,7 @@
 
 size_t chute_i_mc_member(const chute_mc *mc, size_t i)
 {
-    double u = chute_i_uniform(mc->seed, 2 * (uint64_t)i + 1, MEMBER_COUNTER);
+    double u = chute_i_uniform(chute_i_mc_wind_seed(mc), 2 * (uint64_t)i + 1, MEMBER_COUNTER);
     const double total = mc->member_cum[mc->nmembers - 1], x = u * total;
     for (size_t m = 0; m + 1 < mc->nmembers; m++)
         if (x < mc->member_cum[m]) return m;

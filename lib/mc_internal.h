@@ -67,7 +67,21 @@ struct chute_mc {
     size_t nmembers;
     chute_i_table *members;
     double *member_cum;
+    /* Per-group seeds (1.2, mc_seeds.c; pick-freeze sensitivity): input k is drawn from
+     * input_seed[k] when input_seed_set[k], the wind (gusts and ensemble member) from
+     * wind_seed when wind_seed_set; otherwise from seed. calloc: none set. */
+    uint64_t input_seed[MC_NINPUTS];
+    unsigned char input_seed_set[MC_NINPUTS];
+    uint64_t wind_seed;
+    int wind_seed_set;
 };
+
+/* The seed input k of a sample is drawn from, and the seed of its wind (mc_seeds.c). */
+static inline uint64_t chute_i_mc_input_seed(const chute_mc *mc, int k)
+{
+    return mc->input_seed_set[k] ? mc->input_seed[k] : mc->seed;
+}
+static inline uint64_t chute_i_mc_wind_seed(const chute_mc *mc) { return mc->wind_seed_set ? mc->wind_seed : mc->seed; }
 
 /* One sample's outputs: the result columns, in chute_mc_column order, and its status. */
 typedef struct mc_result {

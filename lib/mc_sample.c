@@ -21,6 +21,11 @@
  * Adding an uncertain input, or changing the distribution of one, never changes the
  * numbers drawn for the others, nor the winds.
  *
+ * Since 1.2 "seed" above is per group (mc_seeds.c): input k may take its numbers from a seed
+ * of its own, and the wind (stream 2 i, and the ensemble member) from another; unset, both
+ * are the run's seed. Input k of sample i with seed s' is then exactly input k of sample i
+ * of a run with seed s': the pick-freeze matrices AB_k of the Sobol estimator.
+ *
  * One function, chute_i_mc_prepare(), turns a simulation that is a copy of the base
  * (fresh, or reused from the previous sample of a worker) into sample i: it builds the
  * sample's wind, applies the inputs and resets the whole initial state. chute_mc_run,
@@ -54,10 +59,11 @@ void chute_i_mc_draw_inputs(const chute_mc *mc, size_t i, double v[MC_NINPUTS])
         const mc_input *in = &mc->inputs[k];
         switch (in->dist) {
         case CHUTE_DIST_NORMAL:
-            v[k] = in->a + in->b * chute_i_normal(mc->seed, input_stream(i), (uint64_t)k);
+            v[k] = in->a + in->b * chute_i_normal(chute_i_mc_input_seed(mc, k), input_stream(i), (uint64_t)k);
             break;
         case CHUTE_DIST_UNIFORM:
-            v[k] = in->a + (in->b - in->a) * chute_i_uniform(mc->seed, input_stream(i), 2 * (uint64_t)k);
+            v[k] = in->a + (in->b - in->a) * chute_i_uniform(chute_i_mc_input_seed(mc, k), input_stream(i),
+                                                             2 * (uint64_t)k);
             break;
         default:
             v[k] = mc->base_value[k];
@@ -127,7 +133,7 @@ static int prepare_wind(const chute_mc *mc, size_t i, chute_sim *sim, mc_scratch
     const int ensemble = mc->nmembers > 0;
     if (!mc->hook && !scaled && !turned && !ensemble) {
         if (!mc->has_wind) return CHUTE_OK;
-        int rc = chute_sim_draw_wind(sim, mc->seed, wind_stream(i));
+        int rc = chute_sim_draw_wind(sim, chute_i_mc_wind_seed(mc), wind_stream(i));
         if (rc != CHUTE_OK) return not_prepared(why, i, rc, chute_sim_last_error(sim), sample_status);
         return CHUTE_OK;
     }
@@ -147,7 +153,7 @@ static int prepare_wind(const chute_mc *mc, size_t i, chute_sim *sim, mc_scratch
         if ((rc = chute_wind_set_mean_table(w, m->n, m->x, m->y, m->y + m->n, NULL)) != CHUTE_OK)
             return not_prepared(why, i, rc, chute_wind_last_error(w), sample_status);
     }
-    if (mc->has_wind && (rc = chute_wind_draw(w, mc->seed, wind_stream(i))) != CHUTE_OK)
+    if (mc->has_wind && (rc = chute_wind_draw(w, chute_i_mc_wind_seed(mc), wind_stream(i))) != CHUTE_OK)
         return not_prepared(why, i, rc, chute_wind_last_error(w), sample_status);
     if (mc->hook) {
         int h = mc->hook(mc->hook_user, i, w);

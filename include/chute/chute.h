@@ -14,6 +14,7 @@
 #include "sim.h"
 #include "mc.h"
 #include "stats.h"
+#include "sensitivity.h"
 #include "weather.h"
 #ifdef CHUTE_EXPERIMENTAL
 #include "experimental.h"

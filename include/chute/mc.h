@@ -215,6 +215,24 @@ CHUTE_API int chute_mc_get_auto_step(const chute_mc *mc, int *on);
 CHUTE_API int chute_mc_set_retries(chute_mc *mc, int retries);
 CHUTE_API int chute_mc_get_retries(const chute_mc *mc, int *retries);
 
+/**
+ * 1.2, per-group seeds (pick-freeze sensitivity, sensitivity.h). Input k of every sample is
+ * drawn from its own seed instead of the run's (chute_mc_set_seed): sample i then has the
+ * value of input k that sample i of a run with that seed has, and everything else of the
+ * run's seed. The wind group (gust zones, wind perturbation, ensemble member) likewise with
+ * chute_mc_set_wind_seed; the per-sample wind hook is the caller's and follows no seed. Unset
+ * (the default, and after a clear), a group follows the run's seed, so runs are what they were
+ * before 1.2, to the bit. chute_mc_clear_input_seed(mc, -1) clears every input.
+ * chute_mc_get_input_seed: *own (may be NULL) whether it has its own seed, *seed (may be NULL)
+ * the seed it is drawn from (the run's when not own).
+ */
+CHUTE_API int chute_mc_set_input_seed(chute_mc *mc, int input, uint64_t seed);
+CHUTE_API int chute_mc_clear_input_seed(chute_mc *mc, int input);
+CHUTE_API int chute_mc_get_input_seed(const chute_mc *mc, int input, int *own, uint64_t *seed);
+CHUTE_API int chute_mc_set_wind_seed(chute_mc *mc, uint64_t seed);
+CHUTE_API int chute_mc_clear_wind_seed(chute_mc *mc);
+CHUTE_API int chute_mc_get_wind_seed(const chute_mc *mc, int *own, uint64_t *seed);
+
 #ifdef __cplusplus
 }
 #endif
