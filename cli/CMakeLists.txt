@@ -36,6 +36,9 @@ add_library(chute_cli_core STATIC
   run_mc.c
   run_sim.c
   run_study.c
+  run_sensitivity.c
+  sensitivity_out.c
+  until.c
   run_profile.c
   run_keys.c
   drift.c

@@ -55,7 +55,7 @@ static const struct opt_def {
     {"--out", OPT_OUT, 1},         {"--samples", OPT_SAMPLES, 1}, {"--seed", OPT_SEED, 1},
     {"--threads", OPT_THREADS, 1}, {"--quiet", OPT_QUIET, 0},     {"--sample", OPT_SAMPLE, 1},
     {"--step", OPT_STEP, 1},       {"--from", OPT_RANGE, 1},      {"--to", OPT_RANGE, 1},
-    {"--memory-limit", OPT_MEMORY, 1},
+    {"--memory-limit", OPT_MEMORY, 1}, {"--method", OPT_METHOD, 1},   {"--until", OPT_UNTIL, 1},
 };
 
 int args_parse(const char *cmd, int argc, char **argv, unsigned allowed, usage_fn usage, cli_opts *o)
@@ -139,6 +139,10 @@ int args_parse(const char *cmd, int argc, char **argv, unsigned allowed, usage_f
         } else if (strcmp(d->name, "--memory-limit") == 0) {
             if (limit_parse_size(val, &o->memory_limit) != 0)
                 return bad(cmd, d->name, "a size in bytes, or with K, M, G, T (powers of 1024)", val);
+        } else if (strcmp(d->name, "--method") == 0) {
+            o->method = val;
+        } else if (strcmp(d->name, "--until") == 0) {
+            o->until = val;
         } else if (strcmp(d->name, "--from") == 0) {
             if (to_double(val, &o->from) != 0) return bad(cmd, d->name, "an altitude in metres", val);
             o->has_from = 1;

@@ -21,7 +21,9 @@ enum {
     OPT_SAMPLE = 1 << 6,   /* --sample i */
     OPT_STEP = 1 << 7,     /* --step M */
     OPT_RANGE = 1 << 8,    /* --from M --to M */
-    OPT_MEMORY = 1 << 9    /* --memory-limit SIZE */
+    OPT_MEMORY = 1 << 9,   /* --memory-limit SIZE */
+    OPT_METHOD = 1 << 10,  /* --method NAME (sensitivity: sobol or src; checked by the command) */
+    OPT_UNTIL = 1 << 11    /* --until EXPR (mc: a convergence target; parsed by until.c) */
 };
 
 /* Exit codes. */
@@ -35,6 +37,7 @@ typedef struct cli_opts {
     int threads;
     double step, from, to;
     uint64_t memory_limit;  /* bytes; 0 = the default (limits.h) */
+    const char *method, *until;  /* --method, --until as given; NULL without */
 } cli_opts;
 
 typedef void (*usage_fn)(FILE *f);

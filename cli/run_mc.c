@@ -12,6 +12,7 @@
 #include "outfile.h"
 #include "report.h"
 #include "deploy_rules.h"
+#include "until.h"
 
 static void usage(FILE *f)
 {
@@ -24,7 +25,7 @@ static void usage(FILE *f)
     args_key_bounds("threads", threads_range, sizeof threads_range);
     fprintf(f,
             "usage: chute mc [CONFIG] [--out DIR] [--samples N] [--seed S] [--threads T] [--quiet]\n"
-            "                [--memory-limit SIZE]\n"
+            "                [--memory-limit SIZE] [--until \"se(STAT) < VALUE [m]\"]\n"
             "\n"
             "Monte Carlo landing-dispersion study: runs N descents, each with its own random gust\n"
             "profile (and uncertain inputs), and writes the landing points and their statistics.\n"
@@ -39,6 +40,9 @@ static void usage(FILE *f)
             "  --quiet       no progress bar\n"
             "  --memory-limit SIZE  most memory for the result arrays (%.0f bytes a sample), e.g. 8G;\n"
             "                default half the physical memory\n"
+            "  --until \"se(STAT) < VALUE [m]\"  run in blocks until the standard error of STAT is below\n"
+            "                VALUE (--samples is then the cap); STAT: mean, mean_x, mean_y, std, std_x,\n"
+            "                std_y, cep, cep_target. The output is that of --samples N_final, to the bit\n"
             "\n"
             "Writes landings.csv, summary.json, convergence.csv, scatter.svg, convergence.svg and, with a\n"
             "geographic release point, landings.geojson and landings.kml, all renamed into place together\n"
@@ -137,8 +141,16 @@ int cmd_mc(int argc, char **argv)
     interrupt_install(); /* from the start: a signal during setup stops the command before any file exists */
     cli_opts o;
     int rc = args_parse("mc", argc, argv,
-                        OPT_CONFIG | OPT_OUT | OPT_SAMPLES | OPT_SEED | OPT_THREADS | OPT_QUIET | OPT_MEMORY, usage, &o);
+                        OPT_CONFIG | OPT_OUT | OPT_SAMPLES | OPT_SEED | OPT_THREADS | OPT_QUIET | OPT_MEMORY | OPT_UNTIL,
+                        usage, &o);
     if (rc >= 0) return rc;
+    until_target until;
+    char until_err[512];
+    if (o.until && until_parse(o.until, &until, until_err, sizeof until_err) != 0) {
+        fprintf(stderr, "chute mc: --until: %s\n", until_err);
+        return EXIT_USAGE;
+    }
+    until_outcome until_out;
     cli_config cfg;
     if (args_load_config(&o, &cfg) != 0) {
         config_free(&cfg);
@@ -165,7 +177,7 @@ int cmd_mc(int argc, char **argv)
     /* The output directory is made only once the config is known good: a bad config leaves nothing. */
     if (interrupt_before_run("mc") || out_dir_open(&d, dir, mc_set) != 0) goto done_model;
 
-    int run_rc = mcexec_run(m.mc, &r, o.quiet, "mc ");
+    int run_rc = o.until ? until_run(m.mc, &r, &cfg, &until, o.quiet, &until_out) : mcexec_run(m.mc, &r, o.quiet, "mc ");
     if (run_rc != CHUTE_OK && run_rc != CHUTE_E_CANCELLED) goto done_model;
     if (r.cancelled && r.finished == 0) {
         /* Nothing to save: the directory stays as it was (and goes again if this run made it). */
@@ -188,6 +200,7 @@ int cmd_mc(int argc, char **argv)
     mc_outputs out = {&r, &cfg, &info, cfg.release.has_geo ? &geo : NULL, title, ctitle};
     int write_rc = write_outputs(&d, &out);
     report_text(stdout, &r, &cfg, &info, &d);
+    if (o.until) until_report(stdout, &until, &until_out);
     if (write_rc == 0 && run_rc == CHUTE_OK && r.have_stats) exit_code = EXIT_OK;
     else if (!r.have_stats) explain_no_stats(m.mc, &r, &cfg);
 done_model:

@@ -1,0 +1,82 @@
+# chute sensitivity (issue 11 part 4) on a constructed case: a strong mean wind whose scale is
+# uncertain (sd 20 %) against a tiny mass spread (0.05 kg of 1000) and a zero-spread tilt.
+# Landing x is then nearly linear in the scale: its first-order and total indices are near
+# 1, the mass's near 0, the tilt's exactly 0; the first-order indices sum to about 1 (an
+# additive case); the same indices on 1 and 2 threads; SRC gives R^2 near 1; bad usage is
+# refused. Landing y is constant (the wind is east, no gusts): no indices, said so.
+. "$(dirname "$0")/lib.sh"
+
+cat > windy.yaml <<'YAML'
+wind:
+  mean:
+    - [0,   5.0, 0, 0]
+    - [500, 5.0, 0, 0]
+  gust: {mode: none}
+uncertain:
+  wind_scale: {distribution: normal, mean: 1.0, sd: 0.2}
+  payload_mass_kg: {distribution: normal, mean: 1000, sd: 0.05}
+  tilt_x_deg: {distribution: normal, mean: 0, sd: 0}
+release:
+  altitude_m: 150
+samples: 150
+seed: 3
+YAML
+
+# get FILE OUTPUT INPUT FIELD: the number of FIELD for INPUT under outputs.OUTPUT.
+get() {
+    awk -v o="\"$2\": {" -v i="\"input\": \"$3\"," -v k="\"$4\": " '
+        index($0, o) { out = 1 } index($0, "\"indices\": null") { out = 0 }
+        out && index($0, i) { inp = 1 } out && inp && index($0, k) {
+            v = $0; sub(/.*": /, "", v); sub(/,$/, "", v); print v; exit }
+        /^        }/ { inp = 0 }' "$1"
+}
+
+run 0 "$CHUTE" sensitivity windy.yaml --threads 1 --out s1 --quiet
+need_file s1/sensitivity.json s1/sensitivity.svg
+grep -q "^wind_scale " out.txt || fail "no wind_scale row in the table: $(cat out.txt)"
+grep -q "600 descents" out.txt || fail "the cost (k + 2) N = 600 descents is not printed: $(cat out.txt)"
+grep -q '"descents": 600,' s1/sensitivity.json || fail "descents != (2 + 2) * 150"
+s_w=$(get s1/sensitivity.json x_m wind_scale first); se_w=$(get s1/sensitivity.json x_m wind_scale first_se)
+t_w=$(get s1/sensitivity.json x_m wind_scale total)
+s_m=$(get s1/sensitivity.json x_m payload_mass_kg first); se_m=$(get s1/sensitivity.json x_m payload_mass_kg first_se)
+t_m=$(get s1/sensitivity.json x_m payload_mass_kg total)
+s_t=$(get s1/sensitivity.json x_m tilt_x_deg first); t_t=$(get s1/sensitivity.json x_m tilt_x_deg total)
+echo "wind_scale S $s_w +- $se_w ST $t_w; mass S $s_m ST $t_m; tilt $s_t $t_t"
+[ -n "$s_w" ] && [ -n "$t_w" ] && [ -n "$s_m" ] && [ -n "$t_t" ] || fail "indices missing from sensitivity.json"
+awk -v s="$s_w" -v se="$se_w" -v t="$t_w" -v sm="$s_m" -v sem="$se_m" -v tm="$t_m" 'BEGIN {
+    ok = s > 0.8 && t > 0.8 && s > sm && t > tm && tm < 0.01;
+    d = s + sm - 1; e = 4 * sqrt(se * se + sem * sem);
+    exit !(ok && d < e && -d < e) }' || fail "wind_scale does not dominate, or the first-order indices do not sum to ~1"
+[ "$s_t" = 0 ] && [ "$t_t" = 0 ] || fail "the zero-spread tilt got $s_t, $t_t instead of 0"
+grep -q '"zero_spread": true' s1/sensitivity.json || fail "zero_spread not marked"
+awk '/"y_m": {/ { y = 1 } y && /"indices": null/ { f = 1 } END { exit !f }' s1/sensitivity.json ||
+    fail "the constant y got indices"
+
+# 2 threads: the same numbers (wall time aside).
+run 0 "$CHUTE" sensitivity windy.yaml --threads 2 --out s2 --quiet
+grep -v '"wall_s"' s1/sensitivity.json > a.json
+grep -v '"wall_s"' s2/sensitivity.json > b.json
+cmp a.json b.json || fail "sensitivity.json differs between 1 and 2 threads"
+if command -v xmllint > /dev/null 2>&1; then xmllint --noout s1/sensitivity.svg || fail "sensitivity.svg is not XML"; fi
+"$CHECK" --json s1/sensitivity.json || fail "sensitivity.json is not well-formed"
+
+# SRC screening: x is linear in the scale to ~1e-3: R^2 near 1, SRC(wind_scale) near 1.
+run 0 "$CHUTE" sensitivity windy.yaml --method src --out s3 --quiet
+grep -q '"method": "src"' s3/sensitivity.json || fail "src method not recorded"
+r2=$(awk '/"x_m": {/ { x = 1 } x && /"r2": / { v = $0; sub(/.*": /, "", v); sub(/,$/, "", v); print v; exit }' s3/sensitivity.json)
+src=$(get s3/sensitivity.json x_m wind_scale src)
+awk -v r="$r2" -v s="$src" 'BEGIN { exit !(r > 0.99 && s > 0.99 && s < 1.01) }' || fail "SRC: R^2 $r2, SRC $src"
+grep -q '"descents": 150,' s3/sensitivity.json || fail "SRC runs N descents"
+
+# Bad usage.
+run 2 "$CHUTE" sensitivity windy.yaml --method anova --out bad
+grep -q "expected sobol or src, got 'anova'" err.txt || fail "bad --method: $(cat err.txt)"
+cat > calm.yaml <<'YAML'
+wind: {gust: {mode: none}}
+release: {altitude_m: 150}
+YAML
+run 2 "$CHUTE" sensitivity calm.yaml --out bad
+grep -q "nothing is uncertain" err.txt || fail "nothing uncertain: $(cat err.txt)"
+[ ! -e bad ] || fail "a refused run made its output directory"
+"$CHUTE" sensitivity --help | grep -q "(k + 2) N descents" || fail "--help does not give the cost"
+echo "PASS"
