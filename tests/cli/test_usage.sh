@@ -4,7 +4,7 @@
 run 0 "$CHUTE" --version
 grep -q "libchute" out.txt || fail "--version does not name the library"
 run 0 "$CHUTE" --help
-for cmd in mc sim study atmosphere wind config-keys; do
+for cmd in mc sim study sensitivity atmosphere wind config-keys; do
     run 0 "$CHUTE" $cmd --help
     grep -q "usage: chute $cmd" out.txt || fail "$cmd --help has no usage line"
 done
@@ -28,6 +28,10 @@ run 2 "$CHUTE" study extra.yaml
 run 2 "$CHUTE" sim --sample -1
 run 2 "$CHUTE" atmosphere --step 0
 run 2 "$CHUTE" config-keys extra
+run 2 "$CHUTE" sensitivity --until "se(cep) < 1"
+grep -q "unknown option .--until." err.txt || fail "sensitivity accepts --until"
+run 2 "$CHUTE" mc --method sobol
+grep -q "unknown option .--method." err.txt || fail "mc accepts --method"
 run 2 "$CHUTE" mc no-such-config.yaml
 grep -q "cannot open config 'no-such-config.yaml'" err.txt || fail "missing config message"
 [ ! -e chute-out ] || fail "a usage error created the output directory"
