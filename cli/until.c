@@ -194,7 +194,7 @@ int until_run(chute_mc *mc, mc_results *r, cli_config *cfg, const until_target *
         return CHUTE_E_NOMEM;
     }
     progress prog;
-    progress_init(&prog, quiet, "mc ");
+    progress_init(&prog, quiet, "mc --until ");
     block_progress bp = {&prog, 0, cap};
     chute_mc_set_progress(mc, block_update, &bp, 0.2);
     interrupt_install();
