@@ -54,6 +54,10 @@ void sens_print_table(FILE *f, const sens_study *s)
         for (int o = 0; o < SENS_NOUT; o++) fprintf(f, "  %7.3f        ", s->ok[o] ? 1 - s->r2[o] : NAN);
         fprintf(f, "\n");
     }
+    if (s->rows < s->samples)
+        fprintf(f, "warning: %zu of %zu rows left out (a sample failed in %s): the indices are those of the inputs "
+                   "restricted to what lands, biased if failures depend on the inputs\n",
+                s->samples - s->rows, s->samples, s->method == SENS_SOBOL ? "some matrix" : "the run");
     fprintf(f, "%-26s", "std of the output, m");
     for (int o = 0; o < SENS_NOUT; o++)
         fprintf(f, s->method == SENS_SOBOL ? "  %-29.3f" : "  %-15.3f", sqrt(s->variance[o]));

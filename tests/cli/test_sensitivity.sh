@@ -68,6 +68,28 @@ src=$(get s3/sensitivity.json x_m wind_scale src)
 awk -v r="$r2" -v s="$src" 'BEGIN { exit !(r > 0.99 && s > 0.99 && s < 1.01) }' || fail "SRC: R^2 $r2, SRC $src"
 grep -q '"descents": 150,' s3/sensitivity.json || fail "SRC runs N descents"
 
+# Failed samples: a mass N(1000, 600) draws masses <= 0 (invalid_input). Only the mass makes
+# a sample fail, so a row is used iff its sample lands in A (seed 1) and in B (AB_mass
+# fails with B's mass): the count of both from two plain runs, and a warning.
+cat > failing.yaml <<'YAML'
+wind:
+  gust: {mode: 3d, psi_m_s: 8, zone_thickness_m: 50, z_top_m: 200}
+uncertain:
+  payload_mass_kg: {distribution: normal, mean: 1000, sd: 600}
+release:
+  altitude_m: 150
+samples: 100
+seed: 1
+YAML
+run 0 "$CHUTE" sensitivity failing.yaml --out s4 --quiet
+grep -q "^warning: .* rows left out" out.txt || fail "no warning for the rows left out: $(cat out.txt)"
+run 0 "$CHUTE" mc failing.yaml --out ma --quiet
+run 0 "$CHUTE" mc failing.yaml --seed 11400714819323198486 --out mb --quiet
+both=$(awk -F, 'FNR == 1 { next } FNR == NR { a[$1] = $NF; next } a[$1] == "ok" && $NF == "ok" { n++ } END { print n + 0 }' \
+    ma/landings.csv mb/landings.csv)
+grep -q "\"rows_used\": $both," s4/sensitivity.json || fail "rows_used is not $both (rows landed in A and B): $(grep rows_used s4/sensitivity.json)"
+[ "$both" -lt 100 ] || fail "the failing case did not fail"
+
 # Bad usage.
 run 2 "$CHUTE" sensitivity windy.yaml --method anova --out bad
 grep -q "expected sobol or src, got 'anova'" err.txt || fail "bad --method: $(cat err.txt)"
