@@ -5,7 +5,7 @@ libchute.so.1 to choose one, otherwise the dynamic loader finds it. docs/python.
 user guide.
 """
 from ._lib import path as library_path, version_tuple
-from ._lib import lib as _lib, decode as _decode
+from ._lib import lib as _f, decode as _decode
 from .errors import *  # noqa: F401,F403  (ChuteError and one subclass per status)
 from .errors import ChuteError, ConfigUnavailable, BY_STATUS as _BY_STATUS
 from .enums import (AtmosphereModel, Counter, Distribution, FillKind, GustMode, McColumn, McInput, MeanWindKind,
@@ -19,9 +19,9 @@ from .config import Config, load_config
 
 __version__ = "1.1.0"
 #: Version of the loaded library, "MAJOR.MINOR.PATCH".
-library_version = _decode(_lib.chute_version())
+library_version = _decode(_f.chute_version())
 
 
 def random_uniform(seed, stream, counter):
     """The library's portable counter-based uniform in [0, 1)."""
-    return _lib.chute_random_uniform(int(seed), int(stream), int(counter))
+    return _f.chute_random_uniform(int(seed), int(stream), int(counter))

@@ -18,8 +18,8 @@ _live = {}
 
 
 def live_handles():
-    """Owned handles not yet destroyed, per kind ({"canopy": 0, ...})."""
-    return dict(_live)
+    """Owned handles not yet destroyed, per kind ({"canopy": 2, ...}; kinds with none left out)."""
+    return {k: v for k, v in _live.items() if v}
 
 
 def _destroy(kind, destroy_fn, ptr):

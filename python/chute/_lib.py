@@ -55,12 +55,16 @@ def load():
     except AttributeError:
         raise ImportError(f"chute: {name} is not libchute (no chute_version_number)") from None
     vn.restype, vn.argtypes = C.c_uint32, []
-    number = vn()
+    return lib, name, check_version(vn(), name)
+
+
+def check_version(number, name):
+    """(major, minor, patch) of a chute_version_number(); ImportError unless this package fits it."""
     major, minor, patch = number // 1000000, number // 1000 % 1000, number % 1000
     if major != MAJOR or minor < MIN_MINOR:
         raise ImportError(f"chute: {name} is libchute {major}.{minor}.{patch}; this package needs "
                           f"{MAJOR}.x with x >= {MIN_MINOR} (set CHUTE_LIBRARY to a matching library)")
-    return lib, name, (major, minor, patch)
+    return major, minor, patch
 
 
 # Prototypes: name -> (restype, argtypes). Only what the package calls; a function a library

@@ -16,22 +16,28 @@ def run_interruptible(call, cancel):
     if threading.current_thread() is not threading.main_thread():
         return call(), False
     box = {}
+    done = threading.Event()
 
     def target():
         try:
             box["rc"] = call()
         except BaseException as e:  # never lose an error of the worker
             box["exc"] = e
+        finally:
+            done.set()
 
+    # Waiting on an Event, not on Thread.join: a KeyboardInterrupt inside join() can leave the
+    # thread's state lock released early, so that is_alive() says False while it still runs.
     t = threading.Thread(target=target, name="chute-run", daemon=True)
     interrupted = False
     t.start()
-    while t.is_alive():
+    while not done.is_set():
         try:
-            t.join(0.05)
+            done.wait(0.05)
         except KeyboardInterrupt:
             cancel()
             interrupted = True
+    t.join()
     if "exc" in box:
         raise box["exc"]
     return box["rc"], interrupted

@@ -326,8 +326,16 @@ class Wind(_Created):
 
 
 class Profile(_Created):
-    """A measured or forecast weather profile (weather.h) in declared units, stored in SI."""
+    """A measured or forecast weather profile (weather.h) in declared units, stored in SI.
+
+    Profile(units={"height": "m", "height_reference": "msl", "speed": "kt", ...}) declares
+    the units of the values given afterwards (the library never guesses them)."""
     _kind = "profile"
+
+    def __init__(self, units=None):
+        super().__init__()
+        for q, u in (units or {}).items():
+            self.set_unit(q, u)
 
     def set_unit(self, quantity, unit):
         self._call("set_unit", quantity.encode(), unit.encode())

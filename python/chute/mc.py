@@ -221,7 +221,7 @@ class MonteCarlo(Handle):
         h = self._w()
         whole = samples is None and first == 0
         n = self.samples if samples is None else int(samples)
-        data = np.empty(n, dtype=result_dtype())
+        data = np.zeros(n, dtype=result_dtype())  # zeros: the padding bytes are defined too
         stride = data.dtype.itemsize
         base = data.ctypes.data
         for c in McColumn:

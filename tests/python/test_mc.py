@@ -1,0 +1,123 @@
+"""Monte Carlo through the package: zero-copy results, inputs, progress, cancel and Ctrl-C."""
+import os
+import signal
+import threading
+import time
+
+import numpy as np
+import pytest
+
+import chute
+from chute import experimental as X
+
+
+def _quick_mc(samples=40, z=150.0):
+    wind = chute.Wind()
+    wind.set_gust("3d", 8.0, 50.0, z + 50.0, 0.0)
+    sim = X.case_p(1)
+    sim.set_level_release((0, 0, z), (0, 0, -19.2))
+    mc = chute.MonteCarlo(sim, wind)
+    mc.seed, mc.samples, mc.threads = 7, samples, 2
+    return mc
+
+
+def test_results_are_written_in_place_and_match_run_sample():
+    mc = _quick_mc()
+    res = mc.run(progress=False)
+    assert res.data.dtype.names == tuple(c.libname for c in chute.McColumn) + ("status",)
+    assert res["x_m"].base is not None  # a field view of the one structured array
+    assert mc.counts == (40, 40, 0)
+    for i in (0, 13, 39):
+        row, st = mc.run_sample(i)
+        assert st == chute.SampleStatus.OK
+        assert row["x_m"] == res["x_m"][i] and row["t_land_s"] == res["t_land_s"][i]
+    assert res.counts()["ok"] == 40 and res.summary().n == 40
+    d = res.as_dict()
+    assert set(d) == set(res.columns)
+
+
+def test_uncertain_inputs():
+    mc = _quick_mc(20)
+    mc.set_input("payload_mass_kg", "normal", 1000.0, 50.0)
+    assert mc.inputs == {"payload_mass_kg": (chute.Distribution.NORMAL, 1000.0, 50.0)}
+    masses = [mc.sample_inputs(i)["payload_mass_kg"] for i in range(20)]
+    assert len(set(masses)) == 20 and all(800 < m < 1200 for m in masses)  # 4 sd
+    with pytest.raises(chute.InvalidArgError) as e:
+        mc.set_input("payload_mass_kg", "normal", 1000.0, -1.0)
+    assert e.value.message
+
+
+def test_progress_callback_and_cancel():
+    mc = _quick_mc(400, z=600.0)
+    mc.threads = 1
+    calls = []
+
+    def progress(done, total):
+        calls.append((done, total))
+        return done >= 20  # stop early
+
+    res = mc.run(progress=progress, progress_interval=0.0)
+    assert calls and all(t == 400 for _, t in calls)
+    assert res.cancelled and 20 <= res.finished < 400
+    notrun = res.status == chute.SampleStatus.NOT_RUN
+    assert np.isnan(res["x_m"][notrun]).all() and np.isfinite(res["x_m"][res.ok]).all()
+    assert mc.counts[0] == res.finished
+
+
+def test_exception_in_progress_callback_cancels_and_propagates():
+    mc = _quick_mc(400, z=600.0)
+
+    def progress(done, total):
+        raise RuntimeError("boom")
+
+    with pytest.raises(RuntimeError, match="boom"):
+        mc.run(progress=progress, progress_interval=0.0)
+    assert mc.results.cancelled
+
+
+def test_keyboard_interrupt_cancels_cleanly():
+    """SIGINT sent to this process while a long run is going: chute.Interrupted (a
+    KeyboardInterrupt) with the finished samples; the handle stays usable."""
+    mc = _quick_mc(200000, z=1000.0)  # ~1 h on two cores: only a cancel ends it in time
+    started = threading.Event()
+
+    def progress(done, total):
+        if done > 0:
+            started.set()
+        return False
+
+    def killer():
+        if started.wait(20):
+            os.kill(os.getpid(), signal.SIGINT)
+
+    t = threading.Thread(target=killer, daemon=True)
+    t.start()
+    t0 = time.monotonic()
+    with pytest.raises(chute.Interrupted) as e:
+        mc.run(progress=progress, progress_interval=0.05)
+    elapsed = time.monotonic() - t0
+    t.join()
+    assert isinstance(e.value, KeyboardInterrupt)
+    res = e.value.result
+    assert res.interrupted and res.cancelled and 0 < res.finished < 200000
+    assert elapsed < 20
+    # a finished sample is what the sample alone gives, to the bit
+    i = int(np.flatnonzero(res.ok)[0])
+    row, st = mc.run_sample(i)
+    assert row["x_m"] == res["x_m"][i]
+    # the request did not outlive the run: the next run completes
+    mc.samples = 4
+    assert mc.run(progress=False).ok.all()
+
+
+def test_text_bar(capsys):
+    import io
+    from chute.mc import _TextBar
+    buf = io.StringIO()
+    bar = _TextBar(buf)
+    bar(5, 10)
+    bar(10, 10)
+    out = buf.getvalue()
+    assert "5/10" in out and "10/10" in out and out.endswith("\n")  # a new line once done
+    mc = _quick_mc(4)
+    assert mc.run(progress=_TextBar(buf)).ok.all() and "4/4" in buf.getvalue()
