@@ -123,6 +123,8 @@ endif()
 if(CHUTE_BUILD_BENCH)
   add_subdirectory(bench)
 endif()
+# The Python package (python/, docs/python.md): installed by cmake --install (CHUTE_INSTALL_PYTHON).
+add_subdirectory(python)
 if(CHUTE_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)

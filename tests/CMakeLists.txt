@@ -39,6 +39,8 @@ add_subdirectory(fault)
 if(NOT CHUTE_FUZZ)
   add_subdirectory(fuzz)
 endif()
+# The Python package (python/) through pytest (issue 13).
+add_subdirectory(python)
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/abi/CMakeLists.txt)
   add_subdirectory(abi)
 endif()

@@ -2,6 +2,7 @@
 
 The library is found, in this order:
   1. the path in the environment variable CHUTE_LIBRARY;
+  1b. the library installed together with this package by cmake --install (chute/_paths.py);
   2. ``ctypes.util.find_library("chute")`` (ldconfig cache, LD_LIBRARY_PATH via the loader);
   3. the dynamic loader's own search for the SONAME ``libchute.so.<major>``.
 Its version (chute_version_number) must have the major version this package was written for
@@ -38,6 +39,12 @@ def find_library():
     env = os.environ.get("CHUTE_LIBRARY")
     if env:
         return env
+    try:  # written by cmake --install next to this file: the library installed with the package
+        from ._paths import LIBRARY
+        if os.path.exists(LIBRARY):
+            return LIBRARY
+    except ImportError:
+        pass
     found = ctypes.util.find_library("chute")
     return found or f"libchute.so.{MAJOR}"
 

@@ -1,0 +1,47 @@
+# Installs the Python package chute (pure Python over libchute.so.1; docs/python.md,
+# "Installing"). CHUTE_PYTHON_INSTALL_DIR, relative to the install prefix unless absolute,
+# defaults to the directory Debian's python3 searches under that prefix:
+# lib/python3.X/dist-packages (site-packages for a non-Debian interpreter). The installed
+# copy also records where libchute.so.1 was installed (chute/_paths.py), so that it loads
+# that library even before ldconfig has run; CHUTE_LIBRARY still overrides it.
+option(CHUTE_INSTALL_PYTHON "Install the Python package chute with cmake --install" ON)
+if(NOT CHUTE_INSTALL_PYTHON)
+  return()
+endif()
+set(chute_pyi_candidates ${CHUTE_PYTHON})
+if(EXISTS /usr/bin/python3)
+  list(APPEND chute_pyi_candidates /usr/bin/python3)
+endif()
+find_package(Python3 QUIET COMPONENTS Interpreter)
+if(Python3_EXECUTABLE)
+  list(APPEND chute_pyi_candidates ${Python3_EXECUTABLE})
+endif()
+set(chute_py_default_dir "")
+foreach(cand ${chute_pyi_candidates})
+  execute_process(COMMAND ${cand} -c
+    "import sys, sysconfig; print('lib/python%d.%d/%s' % (sys.version_info[0], sys.version_info[1], 'dist-packages' if 'dist-packages' in sysconfig.get_path('purelib') else 'site-packages'))"
+    RESULT_VARIABLE rc OUTPUT_VARIABLE out OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
+  if(rc EQUAL 0 AND out)
+    set(chute_py_default_dir ${out})
+    break()
+  endif()
+endforeach()
+if(NOT chute_py_default_dir)
+  set(chute_py_default_dir lib/python3/dist-packages)
+endif()
+set(CHUTE_PYTHON_INSTALL_DIR ${chute_py_default_dir} CACHE PATH
+    "Where cmake --install puts the Python package chute (relative to the prefix unless absolute)")
+install(DIRECTORY chute DESTINATION ${CHUTE_PYTHON_INSTALL_DIR} PATTERN __pycache__ EXCLUDE PATTERN "*.pyc" EXCLUDE)
+set(chute_soname libchute.so.${CHUTE_SOVERSION})
+install(CODE "
+  set(pydir \"${CHUTE_PYTHON_INSTALL_DIR}\")
+  if(NOT IS_ABSOLUTE \"\${pydir}\")
+    set(pydir \"\${CMAKE_INSTALL_PREFIX}/\${pydir}\")
+  endif()
+  set(libdir \"${CMAKE_INSTALL_LIBDIR}\")
+  if(NOT IS_ABSOLUTE \"\${libdir}\")
+    set(libdir \"\${CMAKE_INSTALL_PREFIX}/\${libdir}\")
+  endif()
+  file(WRITE \"\$ENV{DESTDIR}\${pydir}/chute/_paths.py\"
+    \"# Written by cmake --install: where libchute was installed with this package.\\nLIBRARY = '\${libdir}/${chute_soname}'\\n\")
+")

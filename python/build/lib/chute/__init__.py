@@ -1,0 +1,27 @@
+"""chute: Python interface to libchute (parachute descent and landing dispersion).
+
+Pure Python over the installed shared library (ctypes): set CHUTE_LIBRARY to the path of
+libchute.so.1 to choose one, otherwise the dynamic loader finds it. docs/python.md is the
+user guide.
+"""
+from ._lib import path as library_path, version_tuple
+from ._lib import lib as _f, decode as _decode
+from .errors import *  # noqa: F401,F403  (ChuteError and one subclass per status)
+from .errors import ChuteError, ConfigUnavailable, BY_STATUS as _BY_STATUS
+from .enums import (AtmosphereModel, Counter, Distribution, FillKind, GustMode, McColumn, McInput, MeanWindKind,
+                    Param, RecordColumn, SampleStatus, StageKind, Status, TriggerKind, param_info)
+from .components import Atmosphere, Canopy, Network, Payload, Profile, Wind
+from .sim import BodyState, Interrupted, Landing, Sim, record_dtype
+from .mc import MonteCarlo, Results, result_dtype
+from . import stats
+from ._handle import live_handles
+from .config import Config, load_config
+
+__version__ = "1.1.0"
+#: Version of the loaded library, "MAJOR.MINOR.PATCH".
+library_version = _decode(_f.chute_version())
+
+
+def random_uniform(seed, stream, counter):
+    """The library's portable counter-based uniform in [0, 1)."""
+    return _f.chute_random_uniform(int(seed), int(stream), int(counter))

@@ -1,0 +1,81 @@
+"""Library statuses as exceptions: one ChuteError subclass per status the loaded library has.
+
+The classes are made at import time from chute_status_count()/chute_status_name(), so a
+status a later library adds gets its class too. Each carries the status (an int), its
+constant name ("CHUTE_E_INVALID_ARG") and the library's message (the errbuf of a
+constructor or chute_X_last_error of the handle), which names the parameter and its value.
+Where a built-in exception means the same, the class also derives from it, so
+``except ValueError`` catches an invalid argument and ``except OSError`` an unreadable file.
+"""
+from ._lib import lib, decode
+
+
+class ChuteError(Exception):
+    """A libchute call failed. ``status`` is the status code, ``message`` the library's text."""
+
+    status = None
+    status_name = None
+
+    def __init__(self, message, status=None):
+        if status is not None:
+            self.status = status
+        self.message = message
+        super().__init__(message)
+
+    def __str__(self):
+        return f"{self.status_name}: {self.message}" if self.status_name else self.message
+
+
+class ConfigUnavailable(ImportError):
+    """libchute_config (the YAML config loader) could not be loaded: chute.load_config needs it."""
+
+
+# Built-ins that mean the same as a status (by the status's constant name).
+_EXTRA_BASES = {
+    "CHUTE_E_INVALID_ARG": (ValueError,),
+    "CHUTE_E_NOMEM": (MemoryError,),
+    "CHUTE_E_IO": (OSError,),
+    "CHUTE_E_UNSUPPORTED": (NotImplementedError,),
+}
+
+
+# Names that would otherwise be unclear or shadow a built-in (BufferError).
+_RENAMES = {"CHUTE_E_NOMEM": "OutOfMemoryError", "CHUTE_E_IO": "ChuteIOError",
+            "CHUTE_E_BUFFER": "BufferTooSmallError", "CHUTE_E_THREAD": "ThreadStartError"}
+
+
+def _class_name(status_name):
+    """CHUTE_E_INVALID_ARG -> InvalidArgError, CHUTE_E_TIME_LIMIT -> TimeLimitError."""
+    if status_name in _RENAMES:
+        return _RENAMES[status_name]
+    core = status_name[len("CHUTE_E_"):] if status_name.startswith("CHUTE_E_") else status_name
+    return "".join(w.capitalize() for w in core.split("_")) + "Error"
+
+
+#: status code -> exception class
+BY_STATUS = {}
+for _s in range(1, lib.chute_status_count()):
+    _name = decode(lib.chute_status_name(_s))
+    _cls = type(_class_name(_name), (ChuteError,) + _EXTRA_BASES.get(_name, ()),
+                {"status": _s, "status_name": _name,
+                 "__doc__": decode(lib.chute_status_message(_s)), "__module__": "chute"})
+    BY_STATUS[_s] = _cls
+    globals()[_cls.__name__] = _cls
+
+__all__ = ["ChuteError", "ConfigUnavailable"] + [c.__name__ for c in BY_STATUS.values()]
+
+
+def error_for(status, message):
+    """The exception for a failed status (ChuteError itself for a status unknown to this library)."""
+    cls = BY_STATUS.get(status)
+    if cls is None:
+        e = ChuteError(message or f"status {status}", status)
+        e.status_name = decode(lib.chute_status_name(status))
+        return e
+    return cls(message or decode(lib.chute_status_message(status)))
+
+
+def check(status, message_fn=None):
+    """Raises the exception of a non-zero status; message_fn() gives the library's message."""
+    if status != 0:
+        raise error_for(status, message_fn() if message_fn else "")

@@ -1,0 +1,60 @@
+"""EXPERIMENTAL: the reference-case fixtures of experimental.h (version node CHUTE_EXPERIMENTAL_1.0).
+
+No API promise, as in C: they may change or go in any release. They build the systems of
+docs/reference-cases.md (case P of the paper, case S) so that scripts and tests mean the same
+system as the C tests and the tool; build your own systems from the stable classes.
+"""
+import ctypes as C
+
+import numpy as np
+
+from ._lib import lib
+from .components import Canopy, Network, Payload, Wind
+from .enums import GustMode
+from .sim import Sim
+
+
+def case_p_canopy(variant=1):
+    """Canopy of case P: variant 1 (T1 stable), 2 (T2 pure drag), 3 (T3 trim at 20 deg)."""
+    return Canopy._construct(lib.chute_case_p_canopy_create, int(variant))
+
+
+def case_p_payload():
+    return Payload._construct(lib.chute_case_p_payload_create)
+
+
+def case_p_network():
+    return Network._construct(lib.chute_case_p_network_create)
+
+
+def case_p_wind(mode="3d", psi_m_s=8.0):
+    """Gust wind of case P: 50 m zones from 1100 m down, no mean wind (draw it with .draw)."""
+    return Wind._construct(lib.chute_case_p_wind_create, int(GustMode.parse(mode)), float(psi_m_s))
+
+
+def case_p(variant=1, wind=None):
+    """The complete case P simulation with its reference release (1000 m, -19.2 m/s)."""
+    s = Sim._construct(lib.chute_case_p_create, int(variant), wind._h if wind is not None else None)
+    if wind is not None:
+        s._keep = list(wind._keep)
+    return s
+
+
+def case_s(confluence_mass_kg=0.0):
+    """Case S (paper Section 3.1): a box hanging from a fixed riser, no air."""
+    return Sim._construct(lib.chute_case_s_create, float(confluence_mass_kg))
+
+
+def set_case_p_initial_state(sim):
+    sim._check(lib.chute_case_p_set_initial_state(sim._w()))
+
+
+def case_p_coefficients(variant):
+    """The built-in table T1..T3 as an (n, 3) array: alpha_deg, c_t, c_n."""
+    n = C.c_size_t()
+    if lib.chute_case_p_coefficients(int(variant), 0, None, None, None, C.byref(n)) != 0:
+        raise ValueError(f"case_p_coefficients: variant must be 1, 2 or 3, got {variant}")
+    cols = [np.empty(n.value) for _ in range(3)]
+    lib.chute_case_p_coefficients(int(variant), n.value, *[c.ctypes.data_as(C.POINTER(C.c_double)) for c in cols],
+                                  C.byref(n))
+    return np.column_stack(cols)

@@ -1,0 +1,284 @@
+"""The Monte Carlo driver (mc.h): MonteCarlo and its Results.
+
+Results are filled zero-copy: before a run every library result column and the status
+column are bound (chute_mc_bind_column / chute_mc_bind_status) to the fields of one numpy
+structured array, so the workers write straight into the array the caller gets. The
+bindings are removed when the run returns, so the library never holds a pointer into
+memory Python may free.
+"""
+import ctypes as C
+import sys
+import time
+
+import numpy as np
+
+from ._handle import Handle, dprop, iprop
+from ._lib import MC_PROGRESS_FN, decode, dptr, errbuf, lib
+from ._run import run_interruptible
+from .enums import Distribution, McColumn, McInput, SampleStatus
+from .errors import check, error_for
+from .sim import Interrupted, Sim
+
+
+def result_dtype():
+    """One float64 field per library result column (library names), then int32 "status";
+    aligned, so that each field is a strided column of float64 (int32) elements."""
+    fields = [(c.libname, np.float64) for c in McColumn] + [("status", np.int32)]
+    dt = np.dtype(fields, align=True)
+    assert dt.itemsize % 8 == 0
+    return dt
+
+
+class Results:
+    """Per-sample results of a run: ``data`` is the structured array (one row per sample).
+
+    results["x_m"] is a column (a view), results.ok the mask of samples that landed,
+    results.status the SampleStatus codes. ``cancelled`` is true when the run stopped early
+    (progress callback or Ctrl-C); the samples not run have status NOT_RUN and NaNs."""
+
+    def __init__(self, data, first=0, cancelled=False, interrupted=False):
+        self.data = data
+        self.first = first
+        self.cancelled = cancelled
+        self.interrupted = interrupted
+
+    def __len__(self):
+        return len(self.data)
+
+    def __getitem__(self, name):
+        return self.data[name]
+
+    @property
+    def columns(self):
+        return list(self.data.dtype.names)
+
+    @property
+    def status(self):
+        return self.data["status"]
+
+    @property
+    def ok(self):
+        return self.data["status"] == SampleStatus.OK
+
+    @property
+    def finished(self):
+        return int(np.count_nonzero(self.data["status"] != SampleStatus.NOT_RUN))
+
+    @property
+    def x(self):
+        return self.data["x_m"][self.ok]
+
+    @property
+    def y(self):
+        return self.data["y_m"][self.ok]
+
+    def counts(self):
+        """Samples per status, by the library's status names."""
+        return {s.libname: int(np.count_nonzero(self.data["status"] == s)) for s in SampleStatus}
+
+    def as_dict(self):
+        """Dict of column arrays (views of data)."""
+        return {n: self.data[n] for n in self.data.dtype.names}
+
+    def summary(self, target=None):
+        """chute.stats.summarize of the landed samples."""
+        from .stats import summarize
+        return summarize(self.x, self.y, target)
+
+    def __repr__(self):
+        return f"<chute.Results {len(self)} samples, {int(self.ok.sum())} ok, cancelled={self.cancelled}>"
+
+
+class _TextBar:
+    """A one-line progress bar on stderr."""
+
+    def __init__(self, stream):
+        self.stream = stream
+        self.t0 = time.monotonic()
+
+    def __call__(self, done, total):
+        frac = done / total if total else 1.0
+        n = int(30 * frac)
+        el = time.monotonic() - self.t0
+        self.stream.write(f"\r[{'#' * n}{'.' * (30 - n)}] {done}/{total} {el:5.1f} s")
+        if done >= total:
+            self.stream.write("\n")
+        self.stream.flush()
+
+
+class MonteCarlo(Handle):
+    """A Monte Carlo run on copies of a base Sim and a wind sampler (mean wind + gusts).
+
+    MonteCarlo(sim, wind=None); settings are properties (samples, seed, threads, step,
+    time_limit, auto_step, retries); inputs vary by set_input; run() returns Results."""
+    _kind = "mc"
+
+    def __init__(self, sim, wind=None):
+        out, err = C.c_void_p(), errbuf()
+        check(lib.chute_mc_create(sim._h, wind._h if wind is not None else None, C.byref(out), err, len(err)),
+              lambda: decode(err.value))
+        Handle.__init__(self, out.value)
+        self._keep = list(sim._keep) + (list(wind._keep) if wind is not None else [])
+        self.results = None
+
+    samples = property(lambda self: self._z("get_samples"), lambda self, v: self._call("set_samples", int(v)))
+    threads = iprop("threads", doc="worker threads (0 = online processors)")
+    step = dprop("step", "integration step, s")
+    time_limit = dprop("time_limit", "s")
+    auto_step = iprop("auto_step", bool)
+    retries = iprop("retries")
+
+    def _z(self, name):
+        v = C.c_size_t()
+        self._get(name, C.byref(v))
+        return v.value
+
+    @property
+    def seed(self):
+        v = C.c_uint64()
+        self._get("get_seed", C.byref(v))
+        return v.value
+
+    @seed.setter
+    def seed(self, v):
+        self._call("set_seed", int(v))
+
+    @property
+    def effective_threads(self):
+        v = C.c_int()
+        self._get("get_effective_threads", C.byref(v))
+        return v.value
+
+    def set_input(self, input, distribution, a=0.0, b=0.0):
+        """How an uncertain input varies: input a McInput or library name ("payload_mass_kg"),
+        distribution "normal" (a mean, b sd), "uniform" [a, b) or "none"."""
+        self._call("set_input", int(McInput.parse(input)), int(Distribution.parse(distribution)), float(a), float(b))
+
+    def get_input(self, input):
+        """(Distribution, a, b) of an input."""
+        d, a, b = C.c_int(), C.c_double(), C.c_double()
+        self._get("get_input", int(McInput.parse(input)), C.byref(d), C.byref(a), C.byref(b))
+        return Distribution(d.value), a.value, b.value
+
+    @property
+    def inputs(self):
+        """The varied inputs: {library name: (Distribution, a, b)}."""
+        out = {}
+        for i in McInput:
+            d = self.get_input(i)
+            if d[0] != Distribution.NONE:
+                out[i.libname] = d
+        return out
+
+    def sample_inputs(self, sample):
+        """The input values sample i uses, {library name: value}."""
+        n = len(McInput)
+        v = np.empty(n)
+        cnt = C.c_size_t()
+        self._get("sample_inputs", int(sample), dptr(v), n, C.byref(cnt))
+        return {i.libname: float(v[int(i)]) for i in McInput}
+
+    def set_wind_ensemble(self, profiles, weights=None):
+        """Each sample's mean wind from one of the Profiles (weights: None = equal)."""
+        arr = (C.c_void_p * max(len(profiles), 1))(*[p._h.value for p in profiles])
+        w = np.ascontiguousarray(weights, dtype=float) if weights is not None else None
+        self._call("set_wind_ensemble", len(profiles), arr, dptr(w))
+
+    @property
+    def ensemble_size(self):
+        return self._z("get_ensemble_size")
+
+    def cancel(self):
+        """Asks a run in progress to stop (any thread)."""
+        lib.chute_mc_cancel(self._h)
+
+    def sample_sim(self, sample):
+        """Sample i as a ready-to-run Sim (lands where the run said, to the bit)."""
+        out, err = C.c_void_p(), errbuf()
+        check(lib.chute_mc_sample_sim(self._h, int(sample), C.byref(out), err, len(err)), lambda: decode(err.value))
+        s = Sim._construct_from(out.value)
+        s._keep = list(self._keep)
+        return s
+
+    def run_sample(self, sample):
+        """Runs sample i alone: (row as a dict by column name, SampleStatus)."""
+        n = len(McColumn)
+        row = np.empty(n)
+        st = C.c_int32()
+        err = errbuf()
+        rc = lib.chute_mc_run_sample(self._h, int(sample), dptr(row), n, C.byref(st), err, len(err))
+        if rc != 0 and st.value == SampleStatus.OK:
+            raise error_for(rc, decode(err.value))
+        return {c.libname: float(row[int(c)]) for c in McColumn}, SampleStatus(st.value)
+
+    def run(self, samples=None, first=0, progress=None, progress_interval=0.2):
+        """Runs samples first .. first+samples-1 (default: all of the samples setting).
+
+        progress: fn(done, total) -> truthy to cancel; True for a text bar on stderr (also
+        the default when stderr is a terminal); False for none. Returns Results; a Ctrl-C
+        cancels the run cleanly and raises chute.Interrupted with .result = the Results so
+        far (the finished samples are in it, the rest NOT_RUN)."""
+        h = self._w()
+        whole = samples is None and first == 0
+        n = self.samples if samples is None else int(samples)
+        data = np.zeros(n, dtype=result_dtype())  # zeros: the padding bytes are defined too
+        stride = data.dtype.itemsize
+        base = data.ctypes.data
+        for c in McColumn:
+            off = data.dtype.fields[c.libname][1]
+            self._check(lib.chute_mc_bind_column(h, int(c), base + off, n, stride // 8))
+        self._check(lib.chute_mc_bind_status(h, base + data.dtype.fields["status"][1], n, stride // 4))
+        if progress is None:
+            progress = sys.stderr is not None and sys.stderr.isatty()
+        if progress is True:
+            progress = _TextBar(sys.stderr)
+        cb_error = []
+        prog_cb = None
+        if progress:
+            def prog(user, done, total):
+                try:
+                    return 1 if progress(done, total) else 0
+                except BaseException as e:  # an exception in the callback cancels the run
+                    cb_error.append(e)
+                    return 1
+            prog_cb = MC_PROGRESS_FN(prog)
+            self._check(lib.chute_mc_set_progress(h, prog_cb, None, float(progress_interval)))
+        try:
+            call = (lambda: lib.chute_mc_run(h)) if whole else (lambda: lib.chute_mc_run_range(h, int(first), n))
+            rc, interrupted = run_interruptible(call, lambda: lib.chute_mc_cancel(h))
+        finally:
+            for c in McColumn:
+                lib.chute_mc_bind_column(h, int(c), None, 0, 1)
+            lib.chute_mc_bind_status(h, None, 0, 1)
+            if prog_cb is not None:
+                lib.chute_mc_set_progress(h, MC_PROGRESS_FN(), None, float(progress_interval))
+        cancelled = rc == 9 or interrupted  # CHUTE_E_CANCELLED
+        res = Results(data, first, cancelled=cancelled, interrupted=interrupted)
+        self.results = res
+        if interrupted:
+            raise Interrupted(f"Monte Carlo interrupted (Ctrl-C) after {res.finished} of {n} samples", res)
+        if cb_error:
+            raise cb_error[0]
+        if rc != 0 and not cancelled:
+            raise error_for(rc, self._last_error())
+        return res
+
+    @property
+    def counts(self):
+        """(finished, ok, failed) of the last run."""
+        f, o, x = C.c_size_t(), C.c_size_t(), C.c_size_t()
+        self._get("get_counts", C.byref(f), C.byref(o), C.byref(x))
+        return f.value, o.value, x.value
+
+
+def _construct_from(cls, ptr):
+    obj = cls.__new__(cls)
+    Handle.__init__(obj, ptr)
+    if cls is Sim:
+        from .sim import _Generation
+        obj._wind_gen = _Generation(obj)
+        obj.trajectory = None
+    return obj
+
+
+Sim._construct_from = classmethod(_construct_from)

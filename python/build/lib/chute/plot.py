@@ -1,0 +1,83 @@
+"""Plots with matplotlib (optional: importing this module needs it). Each returns its Axes.
+
+landing_scatter: landing points with the CEP circle about the mean and confidence ellipses
+(chute_stats_ellipse, bivariate-normal); convergence: running mean and std of x and y
+against the sample count (the paper's Fig. 12); trajectory: ground track and altitude of a
+recorded trajectory (Sim.run_to_landing(record_interval=...)).
+"""
+import numpy as np
+
+try:
+    import matplotlib.pyplot as plt
+    from matplotlib.patches import Circle, Ellipse as _MplEllipse
+except ImportError as e:  # pragma: no cover - exercised only without matplotlib
+    raise ImportError("chute.plot needs matplotlib (Debian: apt-get install python3-matplotlib)") from e
+
+from . import stats
+
+
+def _xy(results_or_x, y=None):
+    if y is None:
+        return np.asarray(results_or_x.x), np.asarray(results_or_x.y)
+    return np.asarray(results_or_x, dtype=float), np.asarray(y, dtype=float)
+
+
+def landing_scatter(results, y=None, ax=None, probabilities=(0.5, 0.9, 0.99), target=None, **scatter_kw):
+    """Landing points (Results, or x and y arrays), CEP circle about the mean, ellipses of p."""
+    x, y = _xy(results, y)
+    if ax is None:
+        _, ax = plt.subplots(figsize=(6, 6))
+    s = stats.summarize(x, y, target)
+    ax.scatter(x, y, s=scatter_kw.pop("s", 6), alpha=scatter_kw.pop("alpha", 0.6), label=f"landings (n = {s.n})",
+               **scatter_kw)
+    ax.plot(*s.mean, "k+", ms=12, label="mean")
+    ax.add_patch(Circle(tuple(s.mean), s.cep_mean, fill=False, color="k", ls="--",
+                        label=f"CEP {s.cep_mean:.1f} m"))
+    for p in probabilities:
+        e = stats.ellipse(s.cov, p)
+        ax.add_patch(_MplEllipse(tuple(s.mean), 2 * e.semi_major, 2 * e.semi_minor, angle=np.degrees(e.angle),
+                                 fill=False, color="C3", alpha=0.4 + 0.6 * p, label=f"{100 * p:g} % ellipse"))
+    if target is not None:
+        ax.plot(*target, "rx", ms=10, label="target")
+    ax.set_aspect("equal", adjustable="datalim")
+    ax.set_xlabel("east x (m)")
+    ax.set_ylabel("north y (m)")
+    ax.legend(loc="best", fontsize="small")
+    ax.autoscale_view()
+    return ax
+
+
+def convergence(results, y=None, ax=None, counts=None):
+    """Running mean and std of x and y vs samples."""
+    x, y = _xy(results, y)
+    c = stats.convergence(x, y, counts)
+    if ax is None:
+        _, ax = plt.subplots(figsize=(7, 4))
+    for key, style in (("mean_x", "C0-"), ("mean_y", "C1-"), ("std_x", "C0--"), ("std_y", "C1--")):
+        ax.plot(c["count"], c[key], style, label=key)
+    ax.set_xscale("log")
+    ax.set_xlabel("samples")
+    ax.set_ylabel("m")
+    ax.legend(fontsize="small")
+    ax.grid(True, alpha=0.3)
+    return ax
+
+
+def trajectory(traj, axes=None):
+    """Ground track (payload and canopy) and altitude vs time; returns (ax_track, ax_alt)."""
+    if axes is None:
+        fig, axes = plt.subplots(1, 2, figsize=(10, 4.5))
+    a1, a2 = axes
+    a1.plot(traj["payload_x_m"], traj["payload_y_m"], label="payload")
+    a1.plot(traj["canopy_x_m"], traj["canopy_y_m"], alpha=0.6, label="canopy")
+    a1.plot(traj["payload_x_m"][-1], traj["payload_y_m"][-1], "kx", label="landing")
+    a1.set_aspect("equal", adjustable="datalim")
+    a1.set_xlabel("east x (m)")
+    a1.set_ylabel("north y (m)")
+    a1.legend(fontsize="small")
+    a2.plot(traj["time_s"], traj["payload_z_m"], label="payload")
+    a2.plot(traj["time_s"], traj["canopy_z_m"], alpha=0.6, label="canopy")
+    a2.set_xlabel("time (s)")
+    a2.set_ylabel("altitude (m)")
+    a2.legend(fontsize="small")
+    return a1, a2

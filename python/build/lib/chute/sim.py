@@ -1,0 +1,335 @@
+"""The simulation (sim.h): Sim, its landing and its recorded trajectory."""
+import ctypes as C
+from collections import namedtuple
+
+import numpy as np
+
+from ._handle import Handle, as_array, dprop, iprop, tprop
+from ._lib import RECORD_FN, SIM_PROGRESS_FN, decode, dptr, errbuf, lib
+from ._run import run_interruptible
+from .components import Atmosphere, Canopy, Network, Payload, Wind
+from .enums import Counter, FillKind, RecordColumn, StageKind, TriggerKind
+from .errors import check, error_for
+
+Landing = namedtuple("Landing", "time position velocity")
+BodyState = namedtuple("BodyState", "position quaternion velocity omega")
+Stage = namedtuple("Stage", "kind trigger value")
+
+
+class Interrupted(KeyboardInterrupt):
+    """Ctrl-C stopped a run cleanly; ``result`` holds what it finished (MonteCarlo: Results)."""
+
+    def __init__(self, message, result=None):
+        super().__init__(message)
+        self.result = result
+
+
+def record_dtype():
+    """Structured dtype of a trajectory row: one float64 field per library record column."""
+    return np.dtype([(c.libname, np.float64) for c in RecordColumn])
+
+
+class _Generation:
+    """Owner token of a borrowed wind view: dead once the simulation's wind is replaced."""
+
+    def __init__(self, sim):
+        self.sim = sim
+        self.current = True
+
+    def _alive(self):
+        return self.current and self.sim._alive()
+
+
+class Sim(Handle):
+    """A simulation built from copies of its components (changing them later changes nothing).
+
+    Sim(canopy, payload, network, atmosphere=None, wind=None): atmosphere None is U.S. 1976,
+    wind None calm air, canopy None a network with a fixed anchor (case S). The initial
+    state is at rest at the origin: call set_level_release before running.
+    """
+    _kind = "sim"
+
+    def __init__(self, canopy, payload, network, atmosphere=None, wind=None):
+        own_atm = atmosphere is None
+        if own_atm:
+            atmosphere = Atmosphere()
+        out, err = C.c_void_p(), errbuf()
+        rc = lib.chute_sim_create(canopy._h if canopy is not None else None, payload._h, network._h,
+                                  atmosphere._h, wind._h if wind is not None else None, C.byref(out), err, len(err))
+        if own_atm:
+            atmosphere.close()
+        check(rc, lambda: decode(err.value))
+        Handle.__init__(self, out.value)
+        self._keep = list(wind._keep) if wind is not None else []
+        self._wind_gen = _Generation(self)
+        self.trajectory = None
+
+    @classmethod
+    def _construct(cls, fn, *args):
+        obj = super()._construct(fn, *args)
+        obj._wind_gen = _Generation(obj)
+        obj.trajectory = None
+        return obj
+
+    # --- borrowed read-only views of the simulation's copies
+    def _view(self, name, cls, owner=None):
+        p = C.c_void_p()
+        self._get(f"get_{name}", C.byref(p))
+        if not p.value:
+            return None
+        return cls.__new__(cls)._borrow(p.value, owner or self)
+
+    canopy = property(lambda self: self._view("canopy", Canopy), doc="read-only view of the sim's canopy")
+    payload = property(lambda self: self._view("payload", Payload), doc="read-only view of the sim's payload")
+    network = property(lambda self: self._view("network", Network), doc="read-only view of the sim's network")
+    atmosphere = property(lambda self: self._view("atmosphere", Atmosphere), doc="read-only view")
+
+    @property
+    def wind(self):
+        """Read-only view of the sim's wind (None for calm); invalid after the wind is replaced."""
+        return self._view("wind", Wind, self._wind_gen)
+
+    @wind.setter
+    def wind(self, wind):
+        self._call("set_wind", wind._h if wind is not None else None)
+        self._wind_gen.current = False
+        self._wind_gen = _Generation(self)
+        self._keep = self._keep + (list(wind._keep) if wind is not None else [])
+
+    def draw_wind(self, seed, stream=0):
+        self._call("draw_wind", int(seed), int(stream))
+
+    def set_payload_mass(self, mass_kg):
+        self._call("set_payload_mass", float(mass_kg))
+
+    def set_canopy_coefficient_scales(self, c_t_scale, c_n_scale):
+        self._call("set_canopy_coefficient_scales", float(c_t_scale), float(c_n_scale))
+
+    # --- settings
+    gravity = dprop("gravity", "m/s^2 (sim.gravity_m_s2)")
+    ground_altitude = dprop("ground_altitude", "m")
+    max_stretch = dprop("max_stretch", "divergence stretch (sim.max_stretch)")
+    time = dprop("time", "simulated time, s")
+    zone_splitting = iprop("zone_splitting", bool, "split steps at gust-zone boundaries")
+
+    @property
+    def solver(self):
+        """(force tolerance N, max iterations) of the confluence Newton solver."""
+        t, n = C.c_double(), C.c_int()
+        self._get("get_solver", C.byref(t), C.byref(n))
+        return t.value, n.value
+
+    @solver.setter
+    def solver(self, value):
+        tol, it = value
+        self._call("set_solver", float(tol), int(it))
+
+    @property
+    def max_steps(self):
+        v = C.c_uint64()
+        self._get("get_max_steps", C.byref(v))
+        return v.value
+
+    @max_steps.setter
+    def max_steps(self, v):
+        self._call("set_max_steps", int(v))
+
+    # --- state
+    def set_level_release(self, payload_position_m, velocity_m_s):
+        self._call("set_level_release", (C.c_double * 3)(*as_array(payload_position_m, "position", 3)),
+                   (C.c_double * 3)(*as_array(velocity_m_s, "velocity", 3)))
+
+    def _state(self, which):
+        a = [(C.c_double * n)() for n in (3, 4, 3, 3)]
+        self._get(f"get_{which}_state", *a)
+        return BodyState(*[np.array(x[:]) for x in a])
+
+    def _set_state(self, which, position, quaternion, velocity=(0, 0, 0), omega=(0, 0, 0)):
+        arrs = [(C.c_double * n)(*as_array(v, name, n)) for v, name, n in
+                ((position, "position", 3), (quaternion, "quaternion", 4), (velocity, "velocity", 3),
+                 (omega, "omega", 3))]
+        self._call(f"set_{which}_state", *arrs)
+
+    canopy_state = property(lambda self: self._state("canopy"),
+                            lambda self, s: self._set_state("canopy", *s), doc="BodyState of the canopy")
+    payload_state = property(lambda self: self._state("payload"),
+                             lambda self, s: self._set_state("payload", *s), doc="BodyState of the payload")
+
+    @property
+    def confluence_state(self):
+        p, v = (C.c_double * 3)(), (C.c_double * 3)()
+        self._get("get_confluence_state", p, v)
+        return np.array(p[:]), np.array(v[:])
+
+    def set_confluence_state(self, position_m, velocity_m_s=None):
+        v = (C.c_double * 3)(*as_array(velocity_m_s, "velocity", 3)) if velocity_m_s is not None else None
+        self._call("set_confluence_state", (C.c_double * 3)(*as_array(position_m, "position", 3)), v)
+
+    def tilt_canopy(self, axis, angle_rad):
+        self._call("tilt_canopy", (C.c_double * 3)(*as_array(axis, "axis", 3)), float(angle_rad))
+
+    @property
+    def state_vector(self):
+        n = C.c_size_t()
+        self._get("get_state_vector", None, 0, C.byref(n))
+        s = np.empty(n.value)
+        self._get("get_state_vector", dptr(s), n.value, C.byref(n))
+        return s
+
+    @state_vector.setter
+    def state_vector(self, s):
+        a = as_array(s, "state")
+        self._call("set_state_vector", dptr(a), a.size)
+
+    # --- diagnostics
+    def update(self):
+        self._call("update")
+
+    @property
+    def line_tensions(self):
+        """(tensions N, slack flags) of every line: bridles, then the riser."""
+        n = C.c_size_t()
+        self._get("get_line_count", C.byref(n))
+        t, s = np.empty(n.value), np.empty(n.value, dtype=np.intc)
+        self._get("get_line_tensions", n.value, dptr(t), s.ctypes.data_as(C.POINTER(C.c_int)))
+        return t, s.astype(bool)
+
+    def _d(self, name):
+        v = C.c_double()
+        self._get(name, C.byref(v))
+        return v.value
+
+    canopy_alpha = property(lambda self: self._d("get_canopy_alpha"), doc="degrees, last evaluation")
+    max_alpha = property(lambda self: self._d("get_max_alpha"), doc="largest alpha at step ends, degrees")
+    stable_step = property(lambda self: self._d("estimate_stable_step"), doc="RK4 stable step estimate, s")
+    auto_step = property(lambda self: self._d("get_auto_step"), doc="the step `auto` means, s")
+
+    @property
+    def energy(self):
+        """(kinetic, gravitational, strain), J."""
+        k, g, s = C.c_double(), C.c_double(), C.c_double()
+        self._get("get_energy", C.byref(k), C.byref(g), C.byref(s))
+        return k.value, g.value, s.value
+
+    @property
+    def counters(self):
+        """Work counters by library name ({"steps": ..., ...})."""
+        out = {}
+        v = C.c_uint64()
+        for c in Counter:
+            self._get("get_counter", int(c), C.byref(v))
+            out[c.libname] = v.value
+        return out
+
+    def reset_counters(self):
+        self._call("reset_counters")
+
+    # --- stages (1.1)
+    def add_stage(self, kind, trigger, value):
+        """Appends a stage: kind "drogue"/"deploy"/"line_stretch"/"disreef", trigger e.g. "height_m"."""
+        self._call("add_stage", int(StageKind.parse(kind)), int(TriggerKind.parse(trigger)), float(value))
+
+    def clear_stages(self):
+        self._call("clear_stages")
+
+    @property
+    def stages(self):
+        n = C.c_size_t()
+        self._get("get_stage_count", C.byref(n))
+        out = []
+        for i in range(n.value):
+            k, t, v = C.c_int(), C.c_int(), C.c_double()
+            self._get("get_stage", i, C.byref(k), C.byref(t), C.byref(v))
+            out.append(Stage(StageKind(k.value), TriggerKind(t.value), v.value))
+        return out
+
+    @property
+    def inflation(self):
+        """(FillKind, value, exponent)."""
+        k, v, e = C.c_int(), C.c_double(), C.c_double()
+        self._get("get_inflation", C.byref(k), C.byref(v), C.byref(e))
+        return FillKind(k.value), v.value, e.value
+
+    @inflation.setter
+    def inflation(self, value):
+        kind, v, e = value
+        self._call("set_inflation", int(FillKind.parse(kind)), float(v), float(e))
+
+    def set_reefing(self, fractions, fill_times_s):
+        f, t = as_array(fractions, "fraction"), as_array(fill_times_s, "fill_time_s")
+        self._call("set_reefing", f.size, dptr(f), dptr(t))
+
+    def set_drogue(self, cd_area_m2, fill_time_s=0.0, attach_m=(0, 0, 0)):
+        self._call("set_drogue", float(cd_area_m2), float(fill_time_s),
+                   (C.c_double * 3)(*as_array(attach_m, "attach_m", 3)))
+
+    # --- running
+    def step(self, dt_s):
+        self._call("step", float(dt_s))
+
+    def interrupt(self):
+        """Asks a run in progress to stop (safe from any thread)."""
+        lib.chute_sim_interrupt(self._h)
+
+    def run_to_landing(self, dt=0.01, t_max=3600.0, record_interval=None, retries=None, progress=None,
+                       progress_interval=1.0):
+        """Runs to the ground; returns a Landing(time, position, velocity).
+
+        record_interval (s): also records the trajectory into self.trajectory (a numpy
+        structured array with one field per record column, see record_dtype()).
+        retries: use chute_sim_run_to_landing_retry (dt = 0 is the auto step).
+        progress: fn(time_s, height_m) -> truthy to stop (CancelledError).
+        Ctrl-C stops the run cleanly and raises chute.Interrupted."""
+        h = self._w()
+        rows = []
+        if record_interval is not None:
+            ncol = len(RecordColumn)
+
+            def rec(user, row, n):
+                rows.append(np.ctypeslib.as_array(row, (min(n, ncol),)).copy())
+                return 0
+            rec_cb = RECORD_FN(rec)
+            self._check(lib.chute_sim_set_recorder(h, float(record_interval), rec_cb, None))
+        if progress is not None:
+            def prog(user, t, height):
+                try:
+                    return 1 if progress(t, height) else 0
+                except BaseException:
+                    return 1
+            prog_cb = SIM_PROGRESS_FN(prog)
+            self._check(lib.chute_sim_set_progress(h, prog_cb, None, float(progress_interval)))
+        try:
+            if retries is None:
+                call = lambda: lib.chute_sim_run_to_landing(h, float(dt), float(t_max))  # noqa: E731
+            else:
+                used = C.c_double()
+                call = lambda: lib.chute_sim_run_to_landing_retry(h, float(dt), float(t_max), int(retries),  # noqa
+                                                                  C.byref(used))
+            rc, interrupted = run_interruptible(call, lambda: lib.chute_sim_interrupt(h))
+        finally:
+            if record_interval is not None:
+                lib.chute_sim_set_recorder(h, 1.0, RECORD_FN(), None)
+            if progress is not None:
+                lib.chute_sim_set_progress(h, SIM_PROGRESS_FN(), None, 1.0)
+        if record_interval is not None:
+            arr = np.vstack(rows) if rows else np.empty((0, len(RecordColumn)))
+            self.trajectory = np.ascontiguousarray(arr).view(record_dtype()).reshape(-1)
+        if interrupted:
+            raise Interrupted("simulation interrupted (Ctrl-C)", None)
+        if rc != 0:
+            raise error_for(rc, self._last_error())
+        return self.landing
+
+    @property
+    def landing(self):
+        t, p, v = C.c_double(), (C.c_double * 3)(), (C.c_double * 3)()
+        self._get("get_landing", C.byref(t), p, v)
+        return Landing(t.value, np.array(p[:]), np.array(v[:]))
+
+
+def _borrow(self, ptr, owner, writable=False):
+    Handle.__init__(self, ptr, owner=owner, writable=writable)
+    return self
+
+
+Handle._borrow = _borrow

@@ -1,0 +1,129 @@
+"""Statistics of landing points (stats.h) with numpy arrays in and dataclasses out."""
+import ctypes as C
+from dataclasses import dataclass
+
+import numpy as np
+
+from ._lib import DP, cdll, decode, dptr, lib
+from .errors import error_for
+
+
+class _CSummary(C.Structure):
+    # chute_stats_summary of stats.h (extensible: the library fills what struct_size covers).
+    _fields_ = [("struct_size", C.c_size_t), ("n", C.c_size_t), ("mean", C.c_double * 2),
+                ("std", C.c_double * 2), ("cov", C.c_double * 3), ("se_mean", C.c_double * 2),
+                ("se_std", C.c_double * 2), ("cep_mean", C.c_double), ("cep_target", C.c_double),
+                ("se_cep_mean", C.c_double), ("se_cep_target", C.c_double), ("target", C.c_double * 2)]
+
+
+_summarize = cdll.chute_stats_summarize
+_summarize.restype = C.c_int
+_summarize.argtypes = [C.c_size_t, DP, DP, DP, C.POINTER(_CSummary)]
+
+
+@dataclass(frozen=True)
+class Summary:
+    """chute_stats_summarize of a point set: means, spread, CEPs and their standard errors."""
+    n: int
+    mean: np.ndarray       # (x, y)
+    std: np.ndarray        # sample standard deviations
+    cov: np.ndarray        # 2x2 sample covariance
+    se_mean: np.ndarray
+    se_std: np.ndarray
+    cep_mean: float        # median radial distance about the mean
+    cep_target: float      # ... about the target
+    se_cep_mean: float
+    se_cep_target: float
+    target: np.ndarray
+
+
+@dataclass(frozen=True)
+class Ellipse:
+    """Confidence ellipse of probability p: semi-axes (m) and major-axis angle from +x (rad)."""
+    p: float
+    semi_major: float
+    semi_minor: float
+    angle: float
+
+
+def _xy(x, y):
+    x = np.ascontiguousarray(x, dtype=float).reshape(-1)
+    y = np.ascontiguousarray(y, dtype=float).reshape(-1)
+    if x.size != y.size:
+        raise ValueError(f"x and y differ in length ({x.size} and {y.size})")
+    return x, y
+
+
+def _chk(status, what):
+    """stats.h has no message buffer: the error is the status's own description."""
+    if status != 0:
+        raise error_for(status, f"chute_stats_{what}: {decode(lib.chute_status_message(status))}")
+
+
+def summarize(x, y, target=None):
+    x, y = _xy(x, y)
+    s = _CSummary()
+    s.struct_size = C.sizeof(_CSummary)
+    t = (C.c_double * 2)(*target) if target is not None else None
+    _chk(_summarize(x.size, dptr(x), dptr(y), t, C.byref(s)), "summarize")
+    c = s.cov
+    return Summary(int(s.n), np.array(s.mean[:]), np.array(s.std[:]), np.array([[c[0], c[1]], [c[1], c[2]]]),
+                   np.array(s.se_mean[:]), np.array(s.se_std[:]), s.cep_mean, s.cep_target, s.se_cep_mean,
+                   s.se_cep_target, np.array(s.target[:]))
+
+
+def mean_cov(x, y):
+    """(mean (2,), covariance (2, 2))."""
+    x, y = _xy(x, y)
+    m, c = (C.c_double * 2)(), (C.c_double * 3)()
+    _chk(lib.chute_stats_mean_cov(x.size, dptr(x), dptr(y), m, c), "mean_cov")
+    return np.array(m[:]), np.array([[c[0], c[1]], [c[1], c[2]]])
+
+
+def cep(x, y, center=(0.0, 0.0)):
+    """(median radius about center, its standard error)."""
+    x, y = _xy(x, y)
+    r, se = C.c_double(), C.c_double()
+    _chk(lib.chute_stats_cep(x.size, dptr(x), dptr(y), float(center[0]), float(center[1]), C.byref(r),
+                              C.byref(se)), "cep")
+    return r.value, se.value
+
+
+def ellipse(cov, p=0.95):
+    cv = np.asarray(cov, dtype=float)
+    c3 = (C.c_double * 3)(cv[0, 0], cv[0, 1], cv[1, 1]) if cv.shape == (2, 2) else (C.c_double * 3)(*cv)
+    a, b, th = C.c_double(), C.c_double(), C.c_double()
+    _chk(lib.chute_stats_ellipse(c3, float(p), C.byref(a), C.byref(b), C.byref(th)), "ellipse")
+    return Ellipse(float(p), a.value, b.value, th.value)
+
+
+def convergence(x, y, counts=None):
+    """Running mean and std after counts[k] points (default: ~50 log-spaced counts)."""
+    x, y = _xy(x, y)
+    if counts is None:
+        counts = np.unique(np.geomspace(2, x.size, min(50, max(x.size - 1, 1))).astype(np.uint64))
+    cnt = np.ascontiguousarray(counts, dtype=np.uintp)
+    outs = [np.empty(cnt.size) for _ in range(4)]
+    _chk(lib.chute_stats_convergence(x.size, dptr(x), dptr(y), cnt.size, cnt.ctypes.data_as(C.POINTER(C.c_size_t)),
+                                      *[dptr(o) for o in outs]), "convergence")
+    return {"count": cnt.astype(np.int64), "mean_x": outs[0], "mean_y": outs[1], "std_x": outs[2], "std_y": outs[3]}
+
+
+def fraction_in_circle(x, y, center, radius):
+    """(fraction inside, 95 % Wilson lo, hi)."""
+    x, y = _xy(x, y)
+    f, lo, hi = C.c_double(), C.c_double(), C.c_double()
+    _chk(lib.chute_stats_fraction_in_circle(x.size, dptr(x), dptr(y), float(center[0]), float(center[1]),
+                                             float(radius), C.byref(f), C.byref(lo), C.byref(hi)),
+          "fraction_in_circle")
+    return f.value, lo.value, hi.value
+
+
+def fraction_in_polygon(x, y, vertices):
+    x, y = _xy(x, y)
+    v = np.asarray(vertices, dtype=float)
+    vx, vy = np.ascontiguousarray(v[:, 0]), np.ascontiguousarray(v[:, 1])
+    f, lo, hi = C.c_double(), C.c_double(), C.c_double()
+    _chk(lib.chute_stats_fraction_in_polygon(x.size, dptr(x), dptr(y), vx.size, dptr(vx), dptr(vy), C.byref(f),
+                                              C.byref(lo), C.byref(hi)), "fraction_in_polygon")
+    return f.value, lo.value, hi.value

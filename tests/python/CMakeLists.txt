@@ -1,0 +1,48 @@
+# The Python package's pytest suite (python/, docs/python.md) as one ctest test, against the
+# libchute.so.1 (and chute program) of this build. It needs an interpreter that imports numpy
+# and pytest: CHUTE_PYTHON if given, else Debian's /usr/bin/python3 (where apt installs
+# python3-numpy and python3-pytest; a pyenv or venv python3 first on PATH usually lacks
+# them), else the python3 CMake finds. Without one the test is registered as skipped (exit
+# 77) and says how to get one: tools/deps.sh with CHUTE_DEPS_PYTHON=1.
+set(CHUTE_PYTHON "" CACHE FILEPATH "Python interpreter for the Python package tests (needs numpy and pytest)")
+set(chute_py_candidates ${CHUTE_PYTHON})
+if(NOT CHUTE_PYTHON)
+  if(EXISTS /usr/bin/python3)
+    list(APPEND chute_py_candidates /usr/bin/python3)
+  endif()
+  find_package(Python3 QUIET COMPONENTS Interpreter)
+  if(Python3_EXECUTABLE)
+    list(APPEND chute_py_candidates ${Python3_EXECUTABLE})
+  endif()
+endif()
+set(chute_py "")
+foreach(cand ${chute_py_candidates})
+  execute_process(COMMAND ${cand} -c "import numpy, pytest" RESULT_VARIABLE rc OUTPUT_QUIET ERROR_QUIET)
+  if(rc EQUAL 0)
+    set(chute_py ${cand})
+    break()
+  endif()
+endforeach()
+
+if(chute_py)
+  message(STATUS "Python package tests: ${chute_py}")
+  set(chute_py_env CHUTE_LIBRARY=$<TARGET_SONAME_FILE:chute> PYTHONPATH=${PROJECT_SOURCE_DIR}/python
+      MPLBACKEND=Agg PYTHONDONTWRITEBYTECODE=1)
+  if(TARGET chute_cli)
+    list(APPEND chute_py_env CHUTE_CLI=$<TARGET_FILE:chute_cli>)
+  endif()
+  if(TARGET chute_config)
+    # libchute_config (issue 13, lib/config) when this tree builds it: chute.load_config's tests run
+    list(APPEND chute_py_env CHUTE_CONFIG_LIBRARY=$<TARGET_SONAME_FILE:chute_config>)
+  endif()
+  add_test(NAME python_pytest
+    COMMAND ${CMAKE_COMMAND} -E env ${chute_py_env}
+            ${chute_py} -m pytest -q -rs -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR})
+  set_tests_properties(python_pytest PROPERTIES TIMEOUT 300)
+else()
+  message(WARNING "No Python interpreter with numpy and pytest (tried: ${chute_py_candidates}): the test "
+                  "python_pytest is skipped. On Debian: CHUTE_DEPS_PYTHON=1 tools/deps.sh, or -DCHUTE_PYTHON=...")
+  add_test(NAME python_pytest COMMAND sh -c
+    "echo 'python_pytest skipped: no interpreter with numpy and pytest (CHUTE_DEPS_PYTHON=1 tools/deps.sh)'; exit 77")
+  set_tests_properties(python_pytest PROPERTIES SKIP_RETURN_CODE 77)
+endif()
