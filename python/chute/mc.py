@@ -188,6 +188,12 @@ class MonteCarlo(Handle):
     def ensemble_size(self):
         return self._z("get_ensemble_size")
 
+    def sample_member(self, sample):
+        """The ensemble member sample i uses (a function of (seed, i))."""
+        v = C.c_size_t()
+        self._get("sample_member", int(sample), C.byref(v))
+        return v.value
+
     def cancel(self):
         """Asks a run in progress to stop (any thread)."""
         lib.chute_mc_cancel(self._h)

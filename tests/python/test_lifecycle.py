@@ -141,3 +141,20 @@ def test_sim_settings_and_trajectory(parts):
     assert sim.counters["steps"] > 0
     k, g, s = sim.energy
     assert k > 0
+
+
+def test_stages_and_inflation(parts):
+    sim = chute.Sim(*parts)
+    sim.add_stage("line_stretch", "time_s", 1.0)
+    sim.add_stage(chute.StageKind.DISREEF, "after_previous_s", 2.0)
+    sim.set_reefing([0.3], [1.5])
+    sim.inflation = ("time", 0.8, 2.0)
+    assert sim.inflation == (chute.FillKind.TIME, 0.8, 2.0)
+    st = sim.stages
+    assert [s.kind.libname for s in st] == ["line_stretch", "disreef"]
+    assert st[1].trigger == chute.TriggerKind.AFTER_PREVIOUS_S and st[1].value == 2.0
+    with pytest.raises(chute.InvalidArgError) as e:
+        sim.add_stage("line_stretch", "time_s", 3.0)  # a second line stretch
+    assert e.value.message
+    sim.clear_stages()
+    assert sim.stages == []

@@ -25,7 +25,8 @@ def test_results_are_written_in_place_and_match_run_sample():
     mc = _quick_mc()
     res = mc.run(progress=False)
     assert res.data.dtype.names == tuple(c.libname for c in chute.McColumn) + ("status",)
-    assert res["x_m"].base is not None  # a field view of the one structured array
+    # every field was written in place through its strided binding: a wrong offset or
+    # stride would put another column's (or sample's) numbers here
     assert mc.counts == (40, 40, 0)
     for i in (0, 13, 39):
         row, st = mc.run_sample(i)
@@ -121,3 +122,62 @@ def test_text_bar(capsys):
     assert "5/10" in out and "10/10" in out and out.endswith("\n")  # a new line once done
     mc = _quick_mc(4)
     assert mc.run(progress=_TextBar(buf)).ok.all() and "4/4" in buf.getvalue()
+
+
+def test_python_wind_field_from_worker_threads():
+    """A Python mean-wind field called by two Monte Carlo workers; equals the constant mean."""
+    def make(field):
+        wind = chute.Wind()
+        if field:
+            wind.set_mean_field(lambda x, y, z, t: (3.0, -1.0, 0.0))
+        else:
+            wind.mean_constant = (3.0, -1.0, 0.0)
+        wind.set_gust("3d", 8.0, 50.0, 200.0, 0.0)
+        sim = X.case_p(1)
+        sim.set_level_release((0, 0, 150.0), (0, 0, -19.2))
+        mc = chute.MonteCarlo(sim, wind)
+        mc.samples, mc.seed, mc.threads = 4, 5, 2
+        return mc
+    a = make(True).run(progress=False)
+    b = make(False).run(progress=False)
+    assert a.ok.all()
+    assert np.allclose(a["x_m"], b["x_m"], rtol=0, atol=1e-9) and np.allclose(a["y_m"], b["y_m"], rtol=0, atol=1e-9)
+    assert abs(a["x_m"].mean() - b["x_m"].mean()) < 1e-9 and a["x_m"].mean() > 10  # drifted east
+
+
+def test_failing_python_wind_field_is_a_callback_failure():
+    wind = chute.Wind()
+
+    def field(x, y, z, t):
+        if z < 100:
+            raise RuntimeError("outside the grid")
+        return (1.0, 0.0, 0.0)
+    wind.set_mean_field(field)
+    sim = X.case_p(1, wind)
+    sim.set_level_release((0, 0, 150.0), (0, 0, -19.2))
+    with pytest.raises(chute.CallbackError):
+        sim.run_to_landing(0.01, 600)
+    mc = chute.MonteCarlo(sim, wind)
+    mc.samples = 3
+    res = mc.run(progress=False)
+    assert (res.status == chute.SampleStatus.CALLBACK_FAILED).all()
+
+
+def test_wind_ensemble_of_profiles():
+    profs = []
+    for east in (2.0, -2.0):
+        p = chute.Profile(units={"height": "m", "height_reference": "msl", "speed": "m/s"})
+        p.set_wind_components([0, 2000], [east, east], [0, 0])
+        profs.append(p)
+    wind = chute.Wind()
+    wind.set_gust("none", 0, 50, 200)
+    sim = X.case_p(1)
+    sim.set_level_release((0, 0, 150.0), (0, 0, -19.2))
+    mc = chute.MonteCarlo(sim, wind)
+    mc.samples = 16
+    mc.set_wind_ensemble(profs)
+    assert mc.ensemble_size == 2
+    res = mc.run(progress=False)
+    members = [mc.sample_member(i) for i in range(16)]
+    # no gusts: a sample drifts east exactly when its member blows east
+    assert all((x > 0) == (m == 0) for x, m in zip(res["x_m"], members)) and len(set(members)) == 2

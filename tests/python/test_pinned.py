@@ -75,3 +75,31 @@ def test_case_p_parts_equal_the_complete_fixture():
     la, lb = a.run_to_landing(0.01, 3600), b.run_to_landing(0.01, 3600)
     assert la.time == lb.time and np.array_equal(la.position, lb.position)
     assert np.array_equal(X.case_p_coefficients(1), X.case_p_canopy(1).coefficients)
+
+
+def test_quick_yaml_equals_chute_mc_to_the_bit(root, tmp_path):
+    """The whole `chute mc examples/quick.yaml` (40 samples) against the same system built
+    from classes as test_pinned.c does, row by row (landings.csv is %.17g: exact)."""
+    import csv
+    import subprocess
+    from conftest import chute_cli
+    cli = chute_cli()
+    if cli is None:
+        pytest.skip("CHUTE_CLI (the chute program of the build) not set")
+    subprocess.run([cli, "mc", str(root / "examples" / "quick.yaml"), "--out", str(tmp_path / "o"), "--quiet"],
+                   check=True, capture_output=True)
+    with open(tmp_path / "o" / "landings.csv") as f:
+        rows = list(csv.DictReader(f))
+    wind = chute.Wind()
+    wind.set_gust("3d", 8.0, 50.0, 200.0, 0.0)
+    sim = X.case_p(1)
+    sim.set_level_release((0, 0, 150.0), (0, 0, -19.2))
+    mc = chute.MonteCarlo(sim, wind)
+    mc.seed, mc.samples = 7, 40
+    res = mc.run(progress=False)
+    assert len(rows) == 40
+    for r in rows:
+        i = int(r["index"])
+        assert r["status"] == chute.SampleStatus(res.status[i]).libname
+        for col in COLS:
+            assert res[col][i] == float(r[col]), (i, col)
