@@ -2,8 +2,8 @@
 # Installs what building and testing libchute needs on Debian/Ubuntu, if it is missing:
 # a C compiler, CMake, make, pkg-config, cmocka (tests), libyaml (the chute tool's config
 # parser), xmllint (tests check the SVG/KML outputs are well-formed), ecCodes (the GRIB2
-# component), Debian's python3 with numpy, pytest, matplotlib and setuptools (the Python
-# package's tests; CHUTE_DEPS_PYTHON=0 skips them) and, with
+# component), Debian's python3 with numpy, pytest, matplotlib, setuptools and pip (the
+# Python package's tests; CHUTE_DEPS_PYTHON=0 skips them) and, with
 # CHUTE_DEPS_ABI=1, abigail-tools (abidiff, the ABI check of tools/test.sh) and binutils.
 # Runs apt-get only when something is missing, and only as root (otherwise it says what to
 # install).
@@ -20,11 +20,11 @@ command -v xmllint >/dev/null 2>&1 || need+=(libxml2-utils)
 # GRIB2 profiles with CHUTE_E_UNSUPPORTED.
 [ -f /usr/include/eccodes.h ] || [ -f /usr/include/x86_64-linux-gnu/eccodes.h ] || ls /usr/include/*/eccodes.h >/dev/null 2>&1 || need+=(libeccodes-dev)
 # The Python package's tests (tests/python, docs/python.md) use Debian's python3 with numpy,
-# pytest and matplotlib; python3-setuptools lets `pip install --no-build-isolation ./python`
-# work offline. CHUTE_DEPS_PYTHON=0 leaves them out (the test python_pytest is then skipped).
+# pytest and matplotlib; python3-setuptools and python3-pip let `pip install
+# --no-build-isolation ./python` work offline (a test does it). CHUTE_DEPS_PYTHON=0 leaves them out (the test python_pytest is then skipped).
 if [ "${CHUTE_DEPS_PYTHON:-1}" = 1 ]; then
     [ -x /usr/bin/python3 ] || need+=(python3)
-    for m in numpy:python3-numpy pytest:python3-pytest matplotlib:python3-matplotlib setuptools:python3-setuptools; do
+    for m in numpy:python3-numpy pytest:python3-pytest matplotlib:python3-matplotlib setuptools:python3-setuptools pip:python3-pip; do
         /usr/bin/python3 -c "import ${m%%:*}" >/dev/null 2>&1 || need+=("${m#*:}")
     done
 fi

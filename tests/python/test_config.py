@@ -60,8 +60,8 @@ def test_overrides_and_errors(root):
         mc.samples  # lent before the set: rebuilt since
     assert cfg.mc.samples == 6
     with pytest.raises(chute.ChuteError) as e:
-        cfg.set("wind.psi_m_s", -1)
-    assert "wind.psi_m_s" in e.value.message
+        cfg.set("wind.gust.psi_m_s", -1)  # docs/cli.md: gust.psi_m_s under wind
+    assert "psi_m_s" in e.value.message
     cfg.close()
     with pytest.raises(ValueError, match="closed"):
         cfg.mc
