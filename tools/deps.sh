@@ -21,7 +21,8 @@ command -v xmllint >/dev/null 2>&1 || need+=(libxml2-utils)
 [ -f /usr/include/eccodes.h ] || [ -f /usr/include/x86_64-linux-gnu/eccodes.h ] || ls /usr/include/*/eccodes.h >/dev/null 2>&1 || need+=(libeccodes-dev)
 # The Python package's tests (tests/python, docs/python.md) use Debian's python3 with numpy,
 # pytest and matplotlib; python3-setuptools and python3-pip let `pip install
-# --no-build-isolation ./python` work offline (a test does it). CHUTE_DEPS_PYTHON=0 leaves them out (the test python_pytest is then skipped).
+# --no-build-isolation ./python` work offline (a test does it). CHUTE_DEPS_PYTHON=0 leaves
+# them out (the test python_pytest is then skipped).
 if [ "${CHUTE_DEPS_PYTHON:-1}" = 1 ]; then
     [ -x /usr/bin/python3 ] || need+=(python3)
     for m in numpy:python3-numpy pytest:python3-pytest matplotlib:python3-matplotlib setuptools:python3-setuptools pip:python3-pip; do
