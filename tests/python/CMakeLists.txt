@@ -24,10 +24,32 @@ foreach(cand ${chute_py_candidates})
   endif()
 endforeach()
 
-if(chute_py)
+# A sanitizer build's libchute needs its runtime loaded first: under ASan (GCC) the
+# interpreter gets libasan and libubsan preloaded, leak reports off (the interpreter's own
+# allocations at exit are not libchute's), and CHUTE_SANITIZED=1 tells the leak test that
+# malloc statistics and RSS mean nothing there (ASan's quarantine holds freed blocks); ASan
+# itself then checks the binding for double frees and use after free. Under TSan the test is
+# skipped: TSan cannot be preloaded into an uninstrumented interpreter reliably.
+set(chute_py_skip "")
+set(chute_py_san_env "")
+if(CHUTE_SANITIZE_THREAD)
+  set(chute_py_skip "the TSan build's libchute cannot be loaded into an uninstrumented python3")
+elseif(CHUTE_SANITIZE)
+  if(CMAKE_C_COMPILER_ID STREQUAL "GNU")
+    execute_process(COMMAND ${CMAKE_C_COMPILER} -print-file-name=libasan.so OUTPUT_VARIABLE chute_asan
+                    OUTPUT_STRIP_TRAILING_WHITESPACE)
+    execute_process(COMMAND ${CMAKE_C_COMPILER} -print-file-name=libubsan.so OUTPUT_VARIABLE chute_ubsan
+                    OUTPUT_STRIP_TRAILING_WHITESPACE)
+    set(chute_py_san_env "LD_PRELOAD=${chute_asan} ${chute_ubsan}" ASAN_OPTIONS=detect_leaks=0 CHUTE_SANITIZED=1)
+  else()
+    set(chute_py_skip "a non-GCC sanitizer build (its runtime is not preloaded into python3)")
+  endif()
+endif()
+
+if(chute_py AND NOT chute_py_skip)
   message(STATUS "Python package tests: ${chute_py}")
   set(chute_py_env CHUTE_LIBRARY=$<TARGET_SONAME_FILE:chute> PYTHONPATH=${PROJECT_SOURCE_DIR}/python
-      MPLBACKEND=Agg PYTHONDONTWRITEBYTECODE=1)
+      MPLBACKEND=Agg PYTHONDONTWRITEBYTECODE=1 ${chute_py_san_env})
   if(TARGET chute_cli)
     list(APPEND chute_py_env CHUTE_CLI=$<TARGET_FILE:chute_cli>)
   endif()
@@ -39,6 +61,9 @@ if(chute_py)
     COMMAND ${CMAKE_COMMAND} -E env ${chute_py_env}
             ${chute_py} -m pytest -q -rs -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR})
   set_tests_properties(python_pytest PROPERTIES TIMEOUT 300)
+elseif(chute_py_skip)
+  add_test(NAME python_pytest COMMAND sh -c "echo 'python_pytest skipped: ${chute_py_skip}'; exit 77")
+  set_tests_properties(python_pytest PROPERTIES SKIP_RETURN_CODE 77)
 else()
   message(WARNING "No Python interpreter with numpy and pytest (tried: ${chute_py_candidates}): the test "
                   "python_pytest is skipped. On Debian: CHUTE_DEPS_PYTHON=1 tools/deps.sh, or -DCHUTE_PYTHON=...")

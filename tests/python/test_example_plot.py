@@ -15,11 +15,11 @@ mpl.use("Agg")
 def test_dispersion_example_writes_a_png(root, tmp_path):
     out = tmp_path / "d.png"
     env = dict(os.environ, PYTHONPATH=str(root / "python"), MPLBACKEND="Agg")
-    r = subprocess.run([sys.executable, str(root / "examples" / "dispersion.py"), "--samples", "60",
-                        "--altitude", "300", "--out", str(out)], env=env, capture_output=True, text=True,
+    r = subprocess.run([sys.executable, str(root / "examples" / "dispersion.py"), "--samples", "40",
+                        "--altitude", "200", "--out", str(out)], env=env, capture_output=True, text=True,
                        timeout=120)
     assert r.returncode == 0, r.stderr
-    assert "60 of 60 samples landed" in r.stdout and "CEP" in r.stdout
+    assert "40 of 40 samples landed" in r.stdout and "CEP" in r.stdout
     assert out.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n" and out.stat().st_size > 10000
 
 

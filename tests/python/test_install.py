@@ -14,8 +14,10 @@ def test_pip_install_offline(root, tmp_path):
     src = tmp_path / "src"
     shutil.copytree(root / "python", src, ignore=shutil.ignore_patterns("__pycache__", "build", "*.egg-info"))
     target = tmp_path / "site"
+    pip_env = {k: v for k, v in os.environ.items() if k != "LD_PRELOAD"}  # pip never loads libchute
     r = subprocess.run([sys.executable, "-m", "pip", "install", "--no-index", "--no-build-isolation", "--no-deps",
-                        "--target", str(target), str(src)], capture_output=True, text=True, timeout=120)
+                        "--target", str(target), str(src)], capture_output=True, text=True, timeout=120,
+                       env=pip_env)
     assert r.returncode == 0, r.stdout + r.stderr
     env = dict(os.environ, PYTHONPATH=str(target))
     r = subprocess.run([sys.executable, "-c", "import chute; print(chute.__file__, chute.McColumn.X_M.libname)"],

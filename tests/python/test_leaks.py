@@ -73,6 +73,8 @@ def test_create_destroy_cycles_keep_memory_flat():
     gc.collect()
     r1, m1 = _rss(), _malloc_in_use()
     assert chute.live_handles() == before
+    if os.environ.get("CHUTE_SANITIZED"):
+        return  # ASan's allocator: no meaningful malloc statistics or RSS (it checks frees itself)
     if m0 is not None:
         assert m1 - m0 < 2000 * 8, (m1 - m0)
     for _ in range(200):
@@ -84,6 +86,7 @@ def test_create_destroy_cycles_keep_memory_flat():
 
 
 def test_python_side_memory_is_flat():
+    """tracemalloc sees only Python's allocations: no wrapper, callback or array is retained."""
     import tracemalloc
     for _ in range(100):
         _cycle()

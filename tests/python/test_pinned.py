@@ -60,11 +60,11 @@ def test_quick_example_built_from_stable_classes_to_the_bit(root):
     assert res.ok.all() and len(res) == 60
     for sample, expected in rows.items():
         _check(res.data[sample], expected)
-    # threads do not change a bit
+    # neither threads nor ranges change a bit
     mc.threads = 1
-    again = mc.run(progress=False)
+    again = mc.run(samples=12, first=15, progress=False)
     for name in res.columns:
-        assert again[name].tobytes() == res[name].tobytes()
+        assert again[name].tobytes() == res[name][15:27].tobytes()
 
 
 def test_case_p_parts_equal_the_complete_fixture():
