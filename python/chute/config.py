@@ -14,7 +14,7 @@ import os
 
 from ._handle import Handle
 from ._lib import MAJOR, VPP, CP, decode, errbuf, path as _chute_path, size_t, vp
-from .errors import ConfigUnavailable, check, error_for
+from .errors import ConfigUnavailable, check
 
 _cfg = None
 

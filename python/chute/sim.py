@@ -4,7 +4,7 @@ from collections import namedtuple
 
 import numpy as np
 
-from ._handle import Handle, as_array, dprop, iprop, tprop
+from ._handle import Handle, as_array, dprop, iprop
 from ._lib import RECORD_FN, SIM_PROGRESS_FN, decode, dptr, errbuf, lib
 from ._run import run_interruptible
 from .components import Atmosphere, Canopy, Network, Payload, Wind

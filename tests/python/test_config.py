@@ -5,7 +5,6 @@ built with libyaml; CHUTE_CONFIG_LIBRARY names it)."""
 import csv
 import subprocess
 
-import numpy as np
 import pytest
 
 import chute

@@ -11,7 +11,6 @@ import ctypes
 import gc
 import os
 
-import numpy as np
 
 import chute
 from chute import _handle
