@@ -252,6 +252,7 @@ class MonteCarlo(Handle):
         try:
             call = (lambda: lib.chute_mc_run(h)) if whole else (lambda: lib.chute_mc_run_range(h, int(first), n))
             rc, interrupted = run_interruptible(call, lambda: lib.chute_mc_cancel(h))
+            message = self._last_error() if rc != 0 else ""  # before the unbinding clears it
         finally:
             for c in McColumn:
                 lib.chute_mc_bind_column(h, int(c), None, 0, 1)
@@ -266,7 +267,7 @@ class MonteCarlo(Handle):
         if cb_error:
             raise cb_error[0]
         if rc != 0 and not cancelled:
-            raise error_for(rc, self._last_error())
+            raise error_for(rc, message)
         return res
 
     @property

@@ -306,6 +306,7 @@ class Sim(Handle):
                 call = lambda: lib.chute_sim_run_to_landing_retry(h, float(dt), float(t_max), int(retries),  # noqa
                                                                   C.byref(used))
             rc, interrupted = run_interruptible(call, lambda: lib.chute_sim_interrupt(h))
+            message = self._last_error() if rc != 0 else ""  # before the cleanup's setters clear it
         finally:
             if record_interval is not None:
                 lib.chute_sim_set_recorder(h, 1.0, RECORD_FN(), None)
@@ -317,7 +318,7 @@ class Sim(Handle):
         if interrupted:
             raise Interrupted("simulation interrupted (Ctrl-C)", None)
         if rc != 0:
-            raise error_for(rc, self._last_error())
+            raise error_for(rc, message)
         return self.landing
 
     @property

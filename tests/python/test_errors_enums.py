@@ -42,8 +42,12 @@ def test_file_errors(tmp_path):
 def test_run_errors_raise(parts):
     sim = chute.Sim(*parts)
     sim.set_level_release((0, 0, 1000), (0, 0, -19.2))
-    with pytest.raises(chute.TimeLimitError):
-        sim.run_to_landing(0.01, 1.0)
+    with pytest.raises(chute.TimeLimitError) as e:
+        sim.run_to_landing(0.01, 1.0, record_interval=0.1)
+    assert e.value.message != chute.TimeLimitError.__doc__  # the run's own message, not the generic one
+    with pytest.raises(chute.InvalidArgError) as e:
+        sim.run_to_landing(1e-6, 3600.0, progress=lambda t, h: False)  # beyond sim.max_steps
+    assert "sim.max_steps" in e.value.message
 
 
 def test_one_exception_class_per_library_status():

@@ -158,3 +158,16 @@ def test_stages_and_inflation(parts):
     assert e.value.message
     sim.clear_stages()
     assert sim.stages == []
+
+
+def test_case_s_without_canopy():
+    from chute import experimental as X
+    with X.case_s(0.0) as sim:
+        assert sim.canopy is None
+        with pytest.raises(chute.StateError):
+            sim.canopy_state
+        e0 = sum(sim.energy)
+        for _ in range(100):
+            sim.step(1e-3)
+        # no air, no damping: RK4 at 1 ms keeps the mechanical energy to ~1e-6 relative
+        assert sum(sim.energy) == pytest.approx(e0, rel=1e-4)

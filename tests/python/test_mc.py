@@ -181,3 +181,23 @@ def test_wind_ensemble_of_profiles():
     members = [mc.sample_member(i) for i in range(16)]
     # no gusts: a sample drifts east exactly when its member blows east
     assert all((x > 0) == (m == 0) for x, m in zip(res["x_m"], members)) and len(set(members)) == 2
+
+
+def test_keyboard_interrupt_stops_a_single_run():
+    """The same for Sim.run_to_landing (chute_sim_interrupt): state left at a step's end."""
+    sim = X.case_p(1)
+    started = threading.Event()
+
+    def progress(t, height):
+        started.set()
+        return False
+
+    def killer():
+        if started.wait(20):
+            time.sleep(0.05)
+            os.kill(os.getpid(), signal.SIGINT)
+
+    threading.Thread(target=killer, daemon=True).start()
+    with pytest.raises(chute.Interrupted):
+        sim.run_to_landing(1e-4, 3600.0, progress=progress, progress_interval=0.01)  # ~5e5 steps
+    assert 0 < sim.time < 50 and sim.payload_state.position[2] > 0
