@@ -53,9 +53,14 @@ if(chute_py AND NOT chute_py_skip)
   if(TARGET chute_cli)
     list(APPEND chute_py_env CHUTE_CLI=$<TARGET_FILE:chute_cli>)
   endif()
+  # libchute_config (issue 13, lib/config) when this tree builds it as a shared library:
+  # chute.load_config's tests then run (the package also looks beside libchute and in its
+  # config/ subdirectory); without it they are skipped, saying so.
   if(TARGET chute_config)
-    # libchute_config (issue 13, lib/config) when this tree builds it: chute.load_config's tests run
-    list(APPEND chute_py_env CHUTE_CONFIG_LIBRARY=$<TARGET_SONAME_FILE:chute_config>)
+    get_target_property(chute_cfg_type chute_config TYPE)
+    if(chute_cfg_type STREQUAL "SHARED_LIBRARY")
+      list(APPEND chute_py_env CHUTE_CONFIG_LIBRARY=$<TARGET_SONAME_FILE:chute_config>)
+    endif()
   endif()
   add_test(NAME python_pytest
     COMMAND ${CMAKE_COMMAND} -E env ${chute_py_env}
