@@ -15,7 +15,7 @@ import numpy as np
 from ._handle import Handle, dprop, iprop
 from ._lib import MC_PROGRESS_FN, decode, dptr, errbuf, lib
 from ._run import run_interruptible
-from .enums import Distribution, McColumn, McInput, SampleStatus
+from .enums import Distribution, McColumn, McInput, SampleStatus, Status
 from .errors import check, error_for
 from .sim import Interrupted, Sim
 
@@ -230,10 +230,6 @@ class MonteCarlo(Handle):
         data = np.zeros(n, dtype=result_dtype())  # zeros: the padding bytes are defined too
         stride = data.dtype.itemsize
         base = data.ctypes.data
-        for c in McColumn:
-            off = data.dtype.fields[c.libname][1]
-            self._check(lib.chute_mc_bind_column(h, int(c), base + off, n, stride // 8))
-        self._check(lib.chute_mc_bind_status(h, base + data.dtype.fields["status"][1], n, stride // 4))
         if progress is None:
             progress = sys.stderr is not None and sys.stderr.isatty()
         if progress is True:
@@ -248,8 +244,13 @@ class MonteCarlo(Handle):
                     cb_error.append(e)
                     return 1
             prog_cb = MC_PROGRESS_FN(prog)
-            self._check(lib.chute_mc_set_progress(h, prog_cb, None, float(progress_interval)))
-        try:
+        try:  # from the first binding on: whatever fails, the library lets go of data below
+            for c in McColumn:
+                off = data.dtype.fields[c.libname][1]
+                self._check(lib.chute_mc_bind_column(h, int(c), base + off, n, stride // 8))
+            self._check(lib.chute_mc_bind_status(h, base + data.dtype.fields["status"][1], n, stride // 4))
+            if prog_cb is not None:
+                self._check(lib.chute_mc_set_progress(h, prog_cb, None, float(progress_interval)))
             call = (lambda: lib.chute_mc_run(h)) if whole else (lambda: lib.chute_mc_run_range(h, int(first), n))
             rc, interrupted = run_interruptible(call, lambda: lib.chute_mc_cancel(h))
             message = self._last_error() if rc != 0 else ""  # before the unbinding clears it
@@ -259,7 +260,7 @@ class MonteCarlo(Handle):
             lib.chute_mc_bind_status(h, None, 0, 1)
             if prog_cb is not None:
                 lib.chute_mc_set_progress(h, MC_PROGRESS_FN(), None, float(progress_interval))
-        cancelled = rc == 9 or interrupted  # CHUTE_E_CANCELLED
+        cancelled = rc == Status.E_CANCELLED or interrupted
         res = Results(data, first, cancelled=cancelled, interrupted=interrupted)
         self.results = res
         if interrupted:
