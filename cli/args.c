@@ -55,7 +55,7 @@ static const struct opt_def {
     {"--out", OPT_OUT, 1},         {"--samples", OPT_SAMPLES, 1}, {"--seed", OPT_SEED, 1},
     {"--threads", OPT_THREADS, 1}, {"--quiet", OPT_QUIET, 0},     {"--sample", OPT_SAMPLE, 1},
     {"--step", OPT_STEP, 1},       {"--from", OPT_RANGE, 1},      {"--to", OPT_RANGE, 1},
-    {"--memory-limit", OPT_MEMORY, 1},
+    {"--memory-limit", OPT_MEMORY, 1}, {"--set", OPT_SET, 1},        {"--sweep", OPT_SWEEP, 1},
 };
 
 int args_parse(const char *cmd, int argc, char **argv, unsigned allowed, usage_fn usage, cli_opts *o)
@@ -85,7 +85,9 @@ int args_parse(const char *cmd, int argc, char **argv, unsigned allowed, usage_f
         const struct opt_def *d = NULL;
         for (size_t k = 0; k < sizeof opt_defs / sizeof opt_defs[0]; k++)
             if (strlen(opt_defs[k].name) == len && strncmp(opt_defs[k].name, a, len) == 0) d = &opt_defs[k];
-        if (!d || !(allowed & d->flag)) {
+        /* --set goes with a config: every command that reads one takes overrides of it. */
+        unsigned allowed_here = allowed | ((allowed & OPT_CONFIG) ? OPT_SET : 0);
+        if (!d || !(allowed_here & d->flag)) {
             fprintf(stderr, "chute %s: unknown option '%.*s' (see chute %s --help)\n", cmd, (int)len, a, cmd);
             return EXIT_USAGE;
         }
@@ -139,6 +141,14 @@ int args_parse(const char *cmd, int argc, char **argv, unsigned allowed, usage_f
         } else if (strcmp(d->name, "--memory-limit") == 0) {
             if (limit_parse_size(val, &o->memory_limit) != 0)
                 return bad(cmd, d->name, "a size in bytes, or with K, M, G, T (powers of 1024)", val);
+        } else if (strcmp(d->name, "--set") == 0 || strcmp(d->name, "--sweep") == 0) {
+            int set = d->name[3] == 'e';
+            const char *eqv = strchr(val, '=');
+            if (!eqv || eqv == val) return bad(cmd, d->name, set ? "key=value" : "key=v1,v2,... or key=lo:hi:n", val);
+            if (set && o->nsets == ARGS_MAX_SETS) return bad(cmd, d->name, "at most " "64" " of them", val);
+            if (!set && o->nsweeps == ARGS_MAX_SWEEPS) return bad(cmd, d->name, "one or two of them (a grid)", val);
+            if (set) o->sets[o->nsets++] = val;
+            else o->sweeps[o->nsweeps++] = val;
         } else if (strcmp(d->name, "--from") == 0) {
             if (to_double(val, &o->from) != 0) return bad(cmd, d->name, "an altitude in metres", val);
             o->has_from = 1;
@@ -150,10 +160,23 @@ int args_parse(const char *cmd, int argc, char **argv, unsigned allowed, usage_f
     return -1;
 }
 
+int args_apply_set(cli_config *cfg, const char *key_value)
+{
+    const char *eq = strchr(key_value, '=');
+    char key[256], label[1024];
+    size_t n = eq ? (size_t)(eq - key_value) : strlen(key_value);
+    snprintf(key, sizeof key, "%.*s", (int)(n < sizeof key ? n : sizeof key - 1), key_value);
+    snprintf(label, sizeof label, "--set %s", key_value);
+    return config_set(cfg, key, eq ? eq + 1 : "", label);
+}
+
 int args_load_config(const cli_opts *o, cli_config *cfg)
 {
     if (config_default(cfg) != 0) return -1;
     if (o->config && config_load(cfg, o->config) != 0) return -1;
+    /* --set after the file, in order, each checked as the file's keys are (config_set.c). */
+    for (size_t i = 0; i < o->nsets; i++)
+        if (args_apply_set(cfg, o->sets[i]) != 0) return -1;
     /* An option wins over the file's key, and so does the blame for its value. */
     if (o->has_samples) cfg->samples = o->samples;
     if (o->has_seed) cfg->seed = o->seed;

@@ -21,8 +21,13 @@ enum {
     OPT_SAMPLE = 1 << 6,   /* --sample i */
     OPT_STEP = 1 << 7,     /* --step M */
     OPT_RANGE = 1 << 8,    /* --from M --to M */
-    OPT_MEMORY = 1 << 9    /* --memory-limit SIZE */
+    OPT_MEMORY = 1 << 9,   /* --memory-limit SIZE */
+    OPT_SET = 1 << 10,     /* --set key=value, repeatable (allowed wherever CONFIG is) */
+    OPT_SWEEP = 1 << 11    /* --sweep key=v1,v2,... (chute study), up to ARGS_MAX_SWEEPS */
 };
+
+#define ARGS_MAX_SETS 64
+#define ARGS_MAX_SWEEPS 2
 
 /* Exit codes. */
 enum { EXIT_OK = 0, EXIT_RUN_FAILED = 1, EXIT_USAGE = 2 };
@@ -35,6 +40,9 @@ typedef struct cli_opts {
     int threads;
     double step, from, to;
     uint64_t memory_limit;  /* bytes; 0 = the default (limits.h) */
+    size_t nsets, nsweeps;
+    const char *sets[ARGS_MAX_SETS];     /* "key=value" as given, in order */
+    const char *sweeps[ARGS_MAX_SWEEPS]; /* "key=v1,v2,..." as given */
 } cli_opts;
 
 typedef void (*usage_fn)(FILE *f);
@@ -47,6 +55,8 @@ int args_parse(const char *cmd, int argc, char **argv, unsigned allowed, usage_f
 
 /* Default config, the file (if any), then the command-line overrides. -1 on error (printed). */
 int args_load_config(const cli_opts *o, cli_config *cfg);
+/* One "key=value" override onto cfg as --set gives it (messages "--set key=value: key: ..."). 0 or -1. */
+int args_apply_set(cli_config *cfg, const char *key_value);
 
 /* Default and range of a config key that is a library setting ("samples"), for --help texts. */
 void args_key_default(const char *key, char *buf, size_t size);

@@ -20,10 +20,10 @@
     } while (0)
 
 /* A new component handle; NULL after printing why (only memory can run out here). */
-static int created(int rc, const char *what, const char *err)
+static int created(const cli_config *cfg, int rc, const char *what, const char *err)
 {
     if (rc == CHUTE_OK) return 1;
-    fprintf(stderr, "chute: cannot create the %s: %s\n", what, err[0] ? err : chute_status_message(rc));
+    config_msg(cfg, "chute: cannot create the %s: %s\n", what, err[0] ? err : chute_status_message(rc));
     return 0;
 }
 
@@ -31,7 +31,7 @@ static chute_canopy *build_canopy(const cli_config *cfg)
 {
     chute_canopy *c = NULL;
     char err[256] = "";
-    if (!created(chute_canopy_create(&c, err, sizeof err), "canopy", err)) return NULL;
+    if (!created(cfg, chute_canopy_create(&c, err, sizeof err), "canopy", err)) return NULL;
     int ok = chute_canopy_set_mass(c, cfg->canopy.mass_kg) == CHUTE_OK;
     const char *key = "canopy.mass_kg";
     if (ok) key = "canopy.inertia_kg_m2", ok = chute_canopy_set_inertia(c, cfg->canopy.inertia) == CHUTE_OK;
@@ -61,7 +61,7 @@ static chute_payload *build_payload(const cli_config *cfg)
 {
     chute_payload *p = NULL;
     char err[256] = "";
-    if (!created(chute_payload_create(&p, err, sizeof err), "payload", err)) return NULL;
+    if (!created(cfg, chute_payload_create(&p, err, sizeof err), "payload", err)) return NULL;
     const char *key = "payload.mass_kg";
     int ok = chute_payload_set_mass(p, cfg->payload.mass_kg) == CHUTE_OK;
     if (ok) key = "payload.inertia_kg_m2", ok = chute_payload_set_inertia(p, cfg->payload.inertia) == CHUTE_OK;
@@ -90,7 +90,7 @@ static chute_network *build_network(const cli_config *cfg)
 {
     chute_network *n = NULL;
     char err[256] = "";
-    if (!created(chute_network_create(&n, err, sizeof err), "network", err)) return NULL;
+    if (!created(cfg, chute_network_create(&n, err, sizeof err), "network", err)) return NULL;
     char key[128] = "network";
     int ok = 1;
     for (size_t i = 0; ok && i < cfg->network.nbridles; i++) {
@@ -127,7 +127,7 @@ static chute_atmosphere *build_atmosphere(const cli_config *cfg)
 {
     chute_atmosphere *a = NULL;
     char err[256] = "";
-    if (!created(chute_atmosphere_create(&a, err, sizeof err), "atmosphere", err)) return NULL;
+    if (!created(cfg, chute_atmosphere_create(&a, err, sizeof err), "atmosphere", err)) return NULL;
     int rc = CHUTE_OK;
     const char *key = "atmosphere.model";
     if (cfg->atmosphere.model == CHUTE_ATMOSPHERE_CONSTANT) {
@@ -152,7 +152,7 @@ static chute_wind *build_wind(const cli_config *cfg, int gusts)
 {
     chute_wind *w = NULL;
     char err[256] = "";
-    if (!created(chute_wind_create(&w, err, sizeof err), "wind", err)) return NULL;
+    if (!created(cfg, chute_wind_create(&w, err, sizeof err), "wind", err)) return NULL;
     const char *key = "wind.mean";
     int ok;
     if (cfg->wind.mean_kind == CFG_MEAN_TABLE) {

@@ -63,6 +63,31 @@ const char *config_gust_name(int mode)
     }
 }
 
+void config_msg(const cli_config *cfg, const char *fmt, ...)
+{
+    va_list ap;
+    va_start(ap, fmt);
+    if (!cfg || !cfg->sink) {
+        vfprintf(stderr, fmt, ap);
+        va_end(ap);
+        return;
+    }
+    char small[1024];
+    va_list again;
+    va_copy(again, ap);
+    int n = vsnprintf(small, sizeof small, fmt, ap);
+    if (n >= 0 && (size_t)n < sizeof small) {
+        cfg->sink(cfg->sink_user, small);
+    } else if (n >= 0) {
+        char *big = malloc((size_t)n + 1);
+        if (big) vsnprintf(big, (size_t)n + 1, fmt, again);
+        cfg->sink(cfg->sink_user, big ? big : small); /* out of memory: the message cut short */
+        free(big);
+    }
+    va_end(again);
+    va_end(ap);
+}
+
 const char *config_name(const cli_config *cfg)
 {
     return cfg->path ? cfg->path : "(built-in default)";
@@ -78,11 +103,13 @@ const struct cfg_mark *config_find_mark(const cli_config *cfg, const char *key)
 static void error_at(const cli_config *cfg, const char *where, const char *key, const char *fmt, va_list ap)
 {
     const struct cfg_mark *m = config_find_mark(cfg, where);
-    if (m && m->option) fprintf(stderr, "chute: %s (overrides %s): ", m->option, key);
-    else if (m) fprintf(stderr, "%s:%d:%d: %s: ", config_name(cfg), m->line, m->column, key);
-    else fprintf(stderr, "%s: %s: ", config_name(cfg), key);
-    vfprintf(stderr, fmt, ap);
-    fputc('\n', stderr);
+    char text[2048];
+    vsnprintf(text, sizeof text, fmt, ap);
+    /* A --set names itself as a file would ("--set k=v: k: ..."); --threads says what it overrides. */
+    if (m && m->option && strncmp(m->option, "--set ", 6) == 0) config_msg(cfg, "%s: %s: %s\n", m->option, key, text);
+    else if (m && m->option) config_msg(cfg, "chute: %s (overrides %s): %s\n", m->option, key, text);
+    else if (m) config_msg(cfg, "%s:%d:%d: %s: %s\n", config_name(cfg), m->line, m->column, key, text);
+    else config_msg(cfg, "%s: %s: %s\n", config_name(cfg), key, text);
 }
 
 void config_error(const cli_config *cfg, const char *key, const char *fmt, ...)
@@ -119,8 +146,12 @@ int config_add_mark(cli_config *cfg, const char *key, int line, int column)
 int config_add_option_mark(cli_config *cfg, const char *key, const char *option)
 {
     /* The latest mark wins (config_find_mark searches from the end). */
-    if (config_add_mark(cfg, key, 0, 0) != 0) return -1;
-    cfg->marks[cfg->nmarks - 1].option = option;
+    char *copy = xstrdup(option);
+    if (!copy || config_add_mark(cfg, key, 0, 0) != 0) {
+        free(copy);
+        return -1;
+    }
+    cfg->marks[cfg->nmarks - 1].option = copy;
     return 0;
 }
 
@@ -203,9 +234,13 @@ static int case_p_defaults(cli_config *cfg, const chute_canopy *canopy, const ch
     return ok ? 0 : -1;
 }
 
-int config_default(cli_config *cfg)
+int config_default(cli_config *cfg) { return config_default_to(cfg, NULL, NULL); }
+
+int config_default_to(cli_config *cfg, void (*sink)(void *user, const char *text), void *user)
 {
     memset(cfg, 0, sizeof *cfg);
+    cfg->sink = sink;
+    cfg->sink_user = user;
     int rc = -1;
     chute_canopy *canopy = NULL;
     chute_payload *payload = NULL;
@@ -247,8 +282,8 @@ done:
     chute_wind_destroy(wind);
     chute_sim_destroy(sim);
     if (rc != 0) {
-        fprintf(stderr, "chute: cannot build the default configuration%s%s\n", err[0] ? ": " : " (out of memory)",
-                err);
+        config_msg(cfg, "chute: cannot build the default configuration%s%s\n", err[0] ? ": " : " (out of memory)",
+                   err);
         config_free(cfg);
     }
     return rc;
@@ -272,7 +307,7 @@ void config_free(cli_config *cfg)
     free(cfg->wind.mean_csv);
     free(cfg->outputs.dir);
     weather_cfg_free(&cfg->weather);
-    for (size_t i = 0; i < cfg->nmarks; i++) free(cfg->marks[i].key);
+    for (size_t i = 0; i < cfg->nmarks; i++) free(cfg->marks[i].key), free((char *)cfg->marks[i].option);
     free(cfg->marks);
     memset(cfg, 0, sizeof *cfg);
 }

@@ -140,13 +140,28 @@ typedef struct cli_config {
      * command-line option that set it instead ("--threads"), or NULL. */
     size_t nmarks, capmarks;
     struct cfg_mark { char *key; int line, column; const char *option; } *marks;
+
+    /* Where this config's messages go (config_msg): NULL is stderr, as the tool prints them;
+     * libchute_config keeps them in its handle instead (lib/config), since a library may not
+     * print. Per config, so two handles never share one. */
+    void (*sink)(void *user, const char *text);
+    void *sink_user;
 } cli_config;
 
 /* Case-P defaults (canopy T1, 3-D gust psi 8, 1000 samples, seed 1). 0 or -1 (out of memory). */
 int config_default(cli_config *cfg);
+/* The same, with the messages going to sink (NULL: stderr) from the start. */
+int config_default_to(cli_config *cfg, void (*sink)(void *user, const char *text), void *user);
 /* Reads a YAML file over the defaults. 0, or -1 after printing errors to stderr. */
 int config_load(cli_config *cfg, const char *path);
 void config_free(cli_config *cfg);
+/*
+ * Overrides one key after the file (config_set.c): key a dotted path ("wind.gust.psi_m_s"),
+ * value YAML flow text ("4", "[0, 0, 1500]"), checked as the file's keys are, every message
+ * naming label ("--set wind.gust.psi_m_s=-1"). 0, or -1 after telling the sink (cfg may then
+ * hold part of the value: reload it to go on).
+ */
+int config_set(cli_config *cfg, const char *key, const char *value, const char *label);
 
 /* Prints "file:line:col: key: message" (or "file: key: message" for a key not in the file). */
 void config_error(const cli_config *cfg, const char *key, const char *fmt, ...)
@@ -160,6 +175,13 @@ void config_error_at(const cli_config *cfg, const char *where, const char *key, 
     __attribute__((format(printf, 4, 5)))
 #endif
     ;
+/* Text for the config's message sink (stderr unless a sink is set); pieces may be sent one by
+ * one, every message ends with a newline. cfg may be NULL (stderr). */
+void config_msg(const cli_config *cfg, const char *fmt, ...)
+#if defined(__GNUC__)
+    __attribute__((format(printf, 2, 3)))
+#endif
+    ;
 /* The file's name for messages ("(built-in default)" without a file). */
 const char *config_name(const cli_config *cfg);
 
@@ -171,7 +193,7 @@ const char *config_gust_name(int mode);
 /* Key marks: config_yaml.c records where each key was read; messages look them up, and the
  * rules between keys ask whether a key was given at all. */
 int config_add_mark(cli_config *cfg, const char *key, int line, int column);
-/* The key was set by a command-line option (a static string): later messages about it name the option. */
+/* The key was set by a command-line option ("--threads", "--set k=v"; copied): later messages about it name the option. */
 int config_add_option_mark(cli_config *cfg, const char *key, const char *option);
 const struct cfg_mark *config_find_mark(const cli_config *cfg, const char *key);
 

@@ -21,24 +21,29 @@ static int col_of(const node_t *n) { return (int)n->start_mark.column + 1; }
 
 int cv_error(cfg_walk *w, const node_t *n, const char *key, const char *fmt, ...)
 {
-    fprintf(stderr, "%s:%d:%d: %s: ", w->file, line_of(n), col_of(n), key);
+    char text[2048];
     va_list ap;
     va_start(ap, fmt);
-    vfprintf(stderr, fmt, ap);
+    vsnprintf(text, sizeof text, fmt, ap);
     va_end(ap);
-    fputc('\n', stderr);
+    /* An override (--set, chute_config_set) has no line: its label names it instead. */
+    if (w->no_lines) config_msg(w->cfg, "%s: %s: %s\n", w->file, key, text);
+    else config_msg(w->cfg, "%s:%d:%d: %s: %s\n", w->file, line_of(n), col_of(n), key, text);
     return -1;
 }
 
 int cv_no_memory(cfg_walk *w)
 {
-    fprintf(stderr, "chute: out of memory reading %s\n", w->file);
+    config_msg(w->cfg, "chute: out of memory reading %s\n", w->file);
     return -1;
 }
 
 int cv_note(cfg_walk *w, const char *key, const node_t *n)
 {
-    return config_add_mark(w->cfg, key, line_of(n), col_of(n)) == 0 ? 0 : cv_no_memory(w);
+    /* An override's keys are blamed on it (its label) in later messages, as --threads is. */
+    int rc = w->no_lines ? config_add_option_mark(w->cfg, key, w->file)
+                         : config_add_mark(w->cfg, key, line_of(n), col_of(n));
+    return rc == 0 ? 0 : cv_no_memory(w);
 }
 
 node_t *cv_child(cfg_walk *w, yaml_node_item_t item) { return yaml_document_get_node(w->doc, item); }

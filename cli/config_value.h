@@ -70,6 +70,18 @@ int cv_numbers(cfg_walk *w, const node_t *n, const char *key, const cfg_bounds *
  * then runs check (may be NULL). config_yaml.c; used by conversions of lists of tables.
  */
 int config_walk_mapping(cfg_walk *w, const char *spath, const node_t *n, const char *key, cfg_check_fn check);
+/* One value of row k (display path key), as the walk converts it: config_yaml.c; for overrides. */
+int config_walk_value(cfg_walk *w, const cfg_key *k, const node_t *v, const char *key);
+/* "unknown key (did you mean ...? known keys here: ...)" for name under spath. Returns -1. */
+int config_unknown_key(cfg_walk *w, const node_t *at, const char *spath, const char *name, const char *key);
+/*
+ * Parses text (named path in messages) into *doc, with the file's limits and checks (one
+ * document, not empty) and its explicitly tagged nodes in *tags. 0 (the caller deletes doc
+ * and config_free_tags(tags)) or -1, told to cfg's sink.
+ */
+int config_parse_text(const cli_config *cfg, const char *path, const unsigned char *text, size_t len,
+                      yaml_document_t *doc, cv_tagset *tags);
+void config_free_tags(cv_tagset *t);
 
 /* The generic conversion of row k by its type into target. */
 int cv_convert(cfg_walk *w, const cfg_key *k, const node_t *n, const char *key, void *target);

@@ -182,7 +182,7 @@ static int set_file(cli_config *cfg, const char *path)
         cfg->dir = dup_string(".");
     }
     if (!cfg->path || !cfg->dir) {
-        fprintf(stderr, "chute: out of memory\n");
+        config_msg(cfg, "chute: out of memory\n");
         return -1;
     }
     return 0;
@@ -212,39 +212,40 @@ static void locate(const unsigned char *text, size_t len, size_t off, size_t *li
     }
 }
 
-static void syntax_error(const char *path, const yaml_parser_t *parser, const unsigned char *text, size_t len)
+static void syntax_error(const cli_config *cfg, const char *path, const yaml_parser_t *parser,
+                         const unsigned char *text, size_t len)
 {
     const char *problem = parser->problem ? parser->problem : "malformed YAML";
     if (parser->error == YAML_MEMORY_ERROR) {
-        fprintf(stderr, "%s: out of memory reading the config\n", path);
+        config_msg(cfg, "%s: out of memory reading the config\n", path);
     } else if (parser->error == YAML_READER_ERROR) {
         /* The reader knows only the byte: say where it is, and what it is. */
         size_t line, col;
         locate(text, len, parser->problem_offset, &line, &col);
-        fprintf(stderr, "%s:%zu:%zu: YAML reader error: %s", path, line, col, problem);
-        if (parser->problem_value >= 0) fprintf(stderr, " (byte 0x%02x)", (unsigned)parser->problem_value & 0xffu);
-        fputs("; a config is UTF-8 text without control characters\n", stderr);
+        config_msg(cfg, "%s:%zu:%zu: YAML reader error: %s", path, line, col, problem);
+        if (parser->problem_value >= 0) config_msg(cfg, " (byte 0x%02x)", (unsigned)parser->problem_value & 0xffu);
+        config_msg(cfg, "; a config is UTF-8 text without control characters\n");
     } else {
-        fprintf(stderr, "%s:%zu:%zu: YAML syntax error: %s", path, parser->problem_mark.line + 1,
-                parser->problem_mark.column + 1, problem);
+        config_msg(cfg, "%s:%zu:%zu: YAML syntax error: %s", path, parser->problem_mark.line + 1,
+                   parser->problem_mark.column + 1, problem);
         if (parser->context)
-            fprintf(stderr, " (%s, from line %zu column %zu)", parser->context, parser->context_mark.line + 1,
-                    parser->context_mark.column + 1);
-        fputc('\n', stderr);
+            config_msg(cfg, " (%s, from line %zu column %zu)", parser->context, parser->context_mark.line + 1,
+                       parser->context_mark.column + 1);
+        config_msg(cfg, "\n");
     }
 }
 
 /* The whole file, at most CFG_MAX_BYTES. NULL after printing why. */
-static unsigned char *read_config(const char *path, size_t *len)
+static unsigned char *read_config(const cli_config *cfg, const char *path, size_t *len)
 {
     int fd = open(path, O_RDONLY | O_CLOEXEC);
     if (fd < 0) {
-        fprintf(stderr, "chute: cannot open config '%s': %s\n", path, strerror(errno));
+        config_msg(cfg, "chute: cannot open config '%s': %s\n", path, strerror(errno));
         return NULL;
     }
     struct stat st;
     if (fstat(fd, &st) == 0 && S_ISDIR(st.st_mode)) {
-        fprintf(stderr, "chute: config '%s' is a directory, not a YAML file\n", path);
+        config_msg(cfg, "chute: config '%s' is a directory, not a YAML file\n", path);
         close(fd);
         return NULL;
     }
@@ -255,7 +256,7 @@ static unsigned char *read_config(const char *path, size_t *len)
         if (n == cap) {
             size_t ncap = cap * 2 > (size_t)CFG_MAX_BYTES + 1 ? (size_t)CFG_MAX_BYTES + 1 : cap * 2;
             if (ncap == cap) {
-                fprintf(stderr, "chute: config '%s' is larger than %u MiB: not a config file\n", path,
+                config_msg(cfg, "chute: config '%s' is larger than %u MiB: not a config file\n", path,
                         CFG_MAX_BYTES >> 20);
                 free(buf);
                 close(fd);
@@ -269,7 +270,7 @@ static unsigned char *read_config(const char *path, size_t *len)
         ssize_t r = read(fd, buf + n, cap - n);
         if (r < 0 && errno == EINTR) continue;
         if (r < 0) {
-            fprintf(stderr, "chute: cannot read config '%s': %s\n", path, strerror(errno));
+            config_msg(cfg, "chute: cannot read config '%s': %s\n", path, strerror(errno));
             free(buf);
             close(fd);
             return NULL;
@@ -281,7 +282,7 @@ static unsigned char *read_config(const char *path, size_t *len)
         }
         n += (size_t)r;
     }
-    fprintf(stderr, "chute: out of memory reading config '%s'\n", path);
+    config_msg(cfg, "chute: out of memory reading config '%s'\n", path);
     free(buf);
     close(fd);
     return NULL;
@@ -314,11 +315,11 @@ static int add_tag(cv_tagset *t, const yaml_mark_t *at, int type, const yaml_cha
  * than CFG_MAX_NODES nodes as soon as it meets them (before the slow document is built), and
  * notes the nodes with an explicit tag. 0 or -1 (printed).
  */
-static int prescan(const char *path, const unsigned char *text, size_t len, cv_tagset *tags)
+static int prescan(const cli_config *cfg, const char *path, const unsigned char *text, size_t len, cv_tagset *tags)
 {
     yaml_parser_t parser;
     if (!yaml_parser_initialize(&parser)) {
-        fprintf(stderr, "chute: out of memory\n");
+        config_msg(cfg, "chute: out of memory\n");
         return -1;
     }
     yaml_parser_set_input_string(&parser, text, len);
@@ -327,7 +328,7 @@ static int prescan(const char *path, const unsigned char *text, size_t len, cv_t
     for (;;) {
         yaml_event_t e;
         if (!yaml_parser_parse(&parser, &e)) {
-            syntax_error(path, &parser, text, len);
+            syntax_error(cfg, path, &parser, text, len);
             break;
         }
         const yaml_char_t *tag = NULL;
@@ -340,16 +341,16 @@ static int prescan(const char *path, const unsigned char *text, size_t len, cv_t
         if (type == YAML_SEQUENCE_NODE || type == YAML_MAPPING_NODE) depth++;
         if (e.type == YAML_SEQUENCE_END_EVENT || e.type == YAML_MAPPING_END_EVENT) depth--;
         if (depth > CFG_MAX_DEPTH) {
-            fprintf(stderr, "%s:%zu:%zu: (top level): lists and mappings nested deeper than %d levels: not a config\n",
+            config_msg(cfg, "%s:%zu:%zu: (top level): lists and mappings nested deeper than %d levels: not a config\n",
                     path, e.start_mark.line + 1, e.start_mark.column + 1, CFG_MAX_DEPTH);
             ok = 0;
         } else if (nodes > CFG_MAX_NODES) {
-            fprintf(stderr, "%s:%zu:%zu: (top level): more than %d values: put large tables in CSV files\n", path,
+            config_msg(cfg, "%s:%zu:%zu: (top level): more than %d values: put large tables in CSV files\n", path,
                     e.start_mark.line + 1, e.start_mark.column + 1, CFG_MAX_NODES);
             ok = 0;
         } else if (tag && add_tag(tags, &e.start_mark, type, tag) != 0) {
             /* Every explicit tag, "!" too (`! 5` is the string "5" in YAML). */
-            fprintf(stderr, "chute: out of memory\n");
+            config_msg(cfg, "chute: out of memory\n");
             ok = 0;
         }
         yaml_event_delete(&e);
@@ -363,55 +364,78 @@ static int prescan(const char *path, const unsigned char *text, size_t len, cv_t
     return rc;
 }
 
-int config_load(cli_config *cfg, const char *path)
+int config_parse_text(const cli_config *cfg, const char *path, const unsigned char *text, size_t len,
+                      yaml_document_t *doc, cv_tagset *tags)
 {
-    if (set_file(cfg, path) != 0) return -1;
-    size_t len = 0;
-    unsigned char *text = read_config(path, &len);
-    if (!text) return -1;
-    cv_tagset tags;
-    memset(&tags, 0, sizeof tags);
+    memset(tags, 0, sizeof *tags);
     yaml_parser_t parser;
-    yaml_document_t doc;
     int rc = -1, have_doc = 0, have_parser = 0;
-    if (prescan(path, text, len, &tags) != 0) goto done;
+    if (prescan(cfg, path, text, len, tags) != 0) goto done;
     if (!yaml_parser_initialize(&parser)) {
-        fprintf(stderr, "chute: out of memory\n");
+        config_msg(cfg, "chute: out of memory\n");
         goto done;
     }
     have_parser = 1;
     yaml_parser_set_input_string(&parser, text, len);
-    if (!yaml_parser_load(&parser, &doc)) {
-        syntax_error(path, &parser, text, len);
+    if (!yaml_parser_load(&parser, doc)) {
+        syntax_error(cfg, path, &parser, text, len);
         goto done;
     }
     have_doc = 1;
-    yaml_node_t *root = yaml_document_get_root_node(&doc);
+    yaml_node_t *root = yaml_document_get_root_node(doc);
     if (!root) {
-        fprintf(stderr, "%s:1:1: (top level): the config file is empty (write at least one key, e.g. samples: 100)\n",
+        config_msg(cfg, "%s:1:1: (top level): the config file is empty (write at least one key, e.g. samples: 100)\n",
                 path);
         goto done;
     }
     /* A second document would be silently ignored: refuse it instead. */
     yaml_document_t extra;
     if (!yaml_parser_load(&parser, &extra)) {
-        syntax_error(path, &parser, text, len);
+        syntax_error(cfg, path, &parser, text, len);
         goto done;
     }
     yaml_node_t *xr = yaml_document_get_root_node(&extra);
     int second = xr != NULL;
     if (second)
-        fprintf(stderr, "%s:%zu:%zu: (top level): only one YAML document is allowed in a config\n", path,
+        config_msg(cfg, "%s:%zu:%zu: (top level): only one YAML document is allowed in a config\n", path,
                 xr->start_mark.line + 1, xr->start_mark.column + 1);
     yaml_document_delete(&extra);
-    if (second) goto done;
-    cfg_walk w = {cfg, &doc, path, NULL, &tags};
-    const cfg_key *top = schema_find("");
-    rc = config_walk_mapping(&w, "", root, "", top ? top->check : NULL);
+    if (!second) rc = 0;
 done:
-    if (have_doc) yaml_document_delete(&doc);
+    if (rc != 0 && have_doc) yaml_document_delete(doc);
     if (have_parser) yaml_parser_delete(&parser);
-    free_tags(&tags);
+    if (rc != 0) free_tags(tags);
+    return rc;
+}
+
+void config_free_tags(cv_tagset *t) { free_tags(t); }
+
+int config_walk_value(cfg_walk *w, const cfg_key *k, const node_t *v, const char *key)
+{
+    return walk_value(w, k, v, key);
+}
+
+int config_unknown_key(cfg_walk *w, const node_t *at, const char *spath, const char *name, const char *key)
+{
+    return unknown_key(w, at, spath, name, key);
+}
+
+int config_load(cli_config *cfg, const char *path)
+{
+    if (set_file(cfg, path) != 0) return -1;
+    size_t len = 0;
+    unsigned char *text = read_config(cfg, path, &len);
+    if (!text) return -1;
+    cv_tagset tags;
+    yaml_document_t doc;
+    int rc = -1;
+    if (config_parse_text(cfg, path, text, len, &doc, &tags) == 0) {
+        cfg_walk w = {cfg, &doc, path, NULL, &tags, 0};
+        const cfg_key *top = schema_find("");
+        rc = config_walk_mapping(&w, "", yaml_document_get_root_node(&doc), "", top ? top->check : NULL);
+        yaml_document_delete(&doc);
+        free_tags(&tags);
+    }
     free(text);
     return rc;
 }

@@ -584,7 +584,7 @@ int schema_set_library_defaults(cli_config *cfg)
         double v;
         void *t = schema_target(k, cfg, NULL);
         if (p < 0 || !t || chute_param_get_info(p, &v, NULL, NULL, NULL) != CHUTE_OK) {
-            fprintf(stderr, "chute: the library has no setting %s (key %s)\n", k->setting, k->path);
+            config_msg(cfg, "chute: the library has no setting %s (key %s)\n", k->setting, k->path);
             return -1;
         }
         switch (k->type) {
@@ -593,7 +593,7 @@ int schema_set_library_defaults(cli_config *cfg)
         case CFG_SIZE: *(size_t *)t = (size_t)v; break;
         case CFG_U64: *(uint64_t *)t = v >= 18446744073709551615.0 ? UINT64_MAX : (uint64_t)v; break;
         default:
-            fprintf(stderr, "chute: key %s: a library setting must be a number\n", k->path);
+            config_msg(cfg, "chute: key %s: a library setting must be a number\n", k->path);
             return -1;
         }
     }

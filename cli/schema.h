@@ -79,6 +79,7 @@ typedef struct cfg_walk {
     const char *file;
     void *item;          /* the list item being read, for CFG_IN_ITEM rows */
     const cv_tagset *tags; /* explicitly tagged nodes (NULL: none) */
+    int no_lines;        /* an override (config_set.c): file is its label, positions mean nothing */
 } cfg_walk;
 
 typedef struct cfg_key cfg_key;

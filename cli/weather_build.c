@@ -33,7 +33,7 @@ static int load_source(const cli_config *cfg, const cfg_source *src, const char 
     char err[512] = "";
     *out = NULL;
     if (chute_profile_create(&p, err, sizeof err) != CHUTE_OK) {
-        fprintf(stderr, "chute: cannot create a profile: %s\n", err);
+        config_msg(cfg, "chute: cannot create a profile: %s\n", err);
         return -1;
     }
     int rc = CHUTE_OK;
@@ -168,12 +168,12 @@ int weather_atmosphere(const cli_config *cfg, chute_atmosphere *a, const chute_p
     if (!thermo_span(p, &lo, &hi, &ttop)) return 0;
     double top = cfg->release.position_m[2];
     if (top > hi + 1.0)
-        fprintf(stderr,
+        config_msg(cfg,
                 "chute: note: the profile's temperatures end at %.6g m, below the release at %.6g m: above them the "
                 "atmosphere is U.S. 1976 shifted to meet the highest level (docs/model.md)\n",
                 hi, top);
     if (cfg->release.ground_altitude_m < lo - 1.0)
-        fprintf(stderr, "chute: note: the profile's temperatures start at %.6g m, above the ground at %.6g m: the "
+        config_msg(cfg, "chute: note: the profile's temperatures start at %.6g m, above the ground at %.6g m: the "
                         "lowest level's values hold below it\n",
                 lo, cfg->release.ground_altitude_m);
     return 0;
@@ -206,12 +206,12 @@ int weather_wind(const cli_config *cfg, chute_wind *w, const chute_profile *p, v
         if (sampler && wind_span(p, &lo, &hi)) {
             double top = cfg->release.position_m[2];
             if (top > hi + 1.0)
-                fprintf(stderr,
+                config_msg(cfg,
                         "chute: note: the profile's wind ends at %.6g m, below the release at %.6g m: its highest "
                         "level's wind holds above %.6g m\n",
                         hi, top, hi);
             if (cfg->release.ground_altitude_m < lo - 1.0)
-                fprintf(stderr,
+                config_msg(cfg,
                         "chute: note: the profile's wind starts at %.6g m, above the ground at %.6g m: its lowest "
                         "level's wind holds below %.6g m\n",
                         lo, cfg->release.ground_altitude_m, lo);
@@ -259,7 +259,7 @@ int weather_gust_cover(const cli_config *cfg, const chute_sim *sim, chute_wind *
         config_error(cfg, "wind.gust.extend_to_release", "%s", chute_wind_last_error(sampler));
         return -1;
     }
-    fprintf(stderr, "chute: note: wind.gust.extend_to_release: z_top_m raised from %.6g to %.6g m (%g more zones of %g m)\n",
+    config_msg(cfg, "chute: note: wind.gust.extend_to_release: z_top_m raised from %.6g to %.6g m (%g more zones of %g m)\n",
             z_top, z_top + k * d_l, k, d_l);
     return 0;
 }
@@ -269,12 +269,12 @@ int weather_mc(const cli_config *cfg, chute_mc *mc)
     const cfg_weather *wc = &cfg->weather;
     if (wc->nmembers == 0) return 0;
     if (given(cfg, "wind.mean") || (wc->profile.kind != CFG_SRC_NONE && !wc->no_wind))
-        fprintf(stderr, "chute: note: with an ensemble, each sample's mean wind is its member's (wind.mean or the "
+        config_msg(cfg, "chute: note: with an ensemble, each sample's mean wind is its member's (wind.mean or the "
                         "profile's wind is not used)\n");
     chute_profile **m = calloc(wc->nmembers, sizeof *m);
     double *wts = malloc(wc->nmembers * sizeof *wts);
     int rc = m && wts ? 0 : -1;
-    if (rc) fprintf(stderr, "chute: out of memory\n");
+    if (rc) config_msg(cfg, "chute: out of memory\n");
     for (size_t i = 0; rc == 0 && i < wc->nmembers; i++) {
         char key[64];
         snprintf(key, sizeof key, "ensemble[%zu]", i);

@@ -1,0 +1,91 @@
+/*
+ * One override of a config key after the file ("--set wind.gust.psi_m_s=4", and
+ * chute_config_set of libchute_config): the value is YAML flow text, parsed with the file's
+ * limits, converted by the key's own schema row, and then the rules of every table above
+ * the key run again, exactly as when the file is read; so an override is checked as if it
+ * were in the file. It has no line and column: its messages, and later ones about the key
+ * (a library setter refusing it), name the override instead ("--set k=v: k: ...").
+ */
+#include "config.h"
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include "config_value.h"
+
+/* A dotted key of plain words ("wind.gust.psi_m_s"): list items are set as a whole list. */
+static int plain_key(const char *key)
+{
+    if (!key[0] || key[0] == '.') return 0;
+    for (const char *p = key; *p; p++) {
+        int word = (*p >= 'a' && *p <= 'z') || (*p >= 'A' && *p <= 'Z') || (*p >= '0' && *p <= '9') || *p == '_';
+        if (!word && !(*p == '.' && p[1] && p[1] != '.')) return 0;
+    }
+    return 1;
+}
+
+int config_set(cli_config *cfg, const char *key, const char *value, const char *label)
+{
+    if (!plain_key(key)) {
+        config_msg(cfg, "%s: %s: not a config key (a dotted path of the keys in docs/cli.md, e.g. wind.gust.psi_m_s)\n",
+                   label, key);
+        return -1;
+    }
+    if (!value[0]) {
+        config_msg(cfg, "%s: %s: needs a value (key=value, the value as YAML flow text: 4, [0, 0, 1500], 3d)\n",
+                   label, key);
+        return -1;
+    }
+    if (strlen(key) >= CV_KEY_MAX) {
+        config_msg(cfg, "%s: %s: key too long\n", label, key);
+        return -1;
+    }
+    yaml_document_t doc;
+    cv_tagset tags;
+    if (config_parse_text(cfg, label, (const unsigned char *)value, strlen(value), &doc, &tags) != 0) return -1;
+    const node_t *v = yaml_document_get_root_node(&doc);
+    cfg_walk w = {cfg, &doc, label, NULL, &tags, 1};
+
+    /* Down the tables: each part but the last must be a table the schema walks key by key. */
+    const cfg_key *chain[CV_KEY_MAX / 2];
+    char shown[CV_KEY_MAX] = "", spath[CV_KEY_MAX] = "";
+    size_t depth = 0;
+    int rc = -1;
+    const char *part = key;
+    for (;;) {
+        const char *dot = strchr(part, '.');
+        size_t n = dot ? (size_t)(dot - part) : strlen(part);
+        char name[CV_KEY_MAX];
+        memcpy(name, part, n);
+        name[n] = '\0';
+        char full[CV_KEY_MAX];
+        cv_join_key(full, shown, name);
+        const cfg_key *k = schema_child(spath, name);
+        if (!k) {
+            config_unknown_key(&w, v, spath, name, full);
+            goto done;
+        }
+        if (!dot) {
+            rc = cv_note(&w, full, v) == 0 && config_walk_value(&w, k, v, full) == 0 ? 0 : -1;
+            break;
+        }
+        if (k->type != CFG_TABLE || k->apply) {
+            cv_error(&w, v, full, "is one value, not a table of keys: give it whole (%s=...)", full);
+            goto done;
+        }
+        chain[depth++] = k;
+        snprintf(shown, sizeof shown, "%s", full);
+        snprintf(spath, sizeof spath, "%s", k->path);
+        part = dot + 1;
+    }
+    /* The rules between keys of every table above it, innermost first, then the file's. */
+    while (rc == 0 && depth > 0) {
+        const cfg_key *t = chain[--depth];
+        if (t->check && t->check(&w, t->path) != 0) rc = -1;
+    }
+    const cfg_key *top = schema_find("");
+    if (rc == 0 && top && top->check && top->check(&w, "") != 0) rc = -1;
+done:
+    yaml_document_delete(&doc);
+    config_free_tags(&tags);
+    return rc;
+}
