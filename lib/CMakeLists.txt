@@ -86,3 +86,5 @@ install(DIRECTORY ${PROJECT_SOURCE_DIR}/include/chute DESTINATION ${CMAKE_INSTAL
   FILES_MATCHING PATTERN "*.h")
 install(FILES ${PROJECT_BINARY_DIR}/include/chute/version.h DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/chute)
 add_subdirectory(grib)
+add_subdirectory(config)
+set(CHUTE_WITH_CONFIG ${CHUTE_WITH_CONFIG} PARENT_SCOPE)

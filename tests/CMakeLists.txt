@@ -9,6 +9,8 @@ file(GLOB CHUTE_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_
 list(REMOVE_ITEM CHUTE_TEST_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/test_util.c)
 # test_grib.c needs the optional GRIB2 component: built below, when there is one.
 list(REMOVE_ITEM CHUTE_TEST_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/test_grib.c)
+# test_config_api.c needs the optional config component: built below, when there is one.
+list(REMOVE_ITEM CHUTE_TEST_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/test_config_api.c)
 foreach(src ${CHUTE_TEST_SOURCES})
   get_filename_component(name ${src} NAME_WE)
   add_executable(${name} ${src} test_util.c)
@@ -28,6 +30,27 @@ if(TARGET chute_grib)
   target_link_libraries(test_grib PRIVATE chute_grib chute ${ECCODES_LIBRARY} ${CMOCKA_LIBRARY} m)
   add_test(NAME test_grib COMMAND test_grib)
   set_tests_properties(test_grib PROPERTIES TIMEOUT 120)
+endif()
+# The config component (lib/config) against the shared libraries, as a program using it
+# links; it compares its runs with the chute program's when this build has it. Its exports:
+# chute_config_* only, each in lib/config/chute_config.map, SONAME libchute_config.so.1.
+if(TARGET chute_config)
+  add_executable(test_config_api test_config_api.c test_util.c)
+  target_include_directories(test_config_api PRIVATE ${CMOCKA_INCLUDE_DIR} ${CMAKE_CURRENT_SOURCE_DIR})
+  target_link_libraries(test_config_api PRIVATE chute_config chute ${CMOCKA_LIBRARY} m)
+  target_compile_definitions(test_config_api PRIVATE _POSIX_C_SOURCE=200809L CHUTE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  if(TARGET chute_cli)
+    target_compile_definitions(test_config_api PRIVATE CHUTE_CLI_PATH="$<TARGET_FILE:chute_cli>")
+    add_dependencies(test_config_api chute_cli)
+  endif()
+  add_test(NAME test_config_api COMMAND test_config_api)
+  set_tests_properties(test_config_api PROPERTIES TIMEOUT 120)
+  if(CMAKE_SYSTEM_NAME STREQUAL "Linux")
+    add_test(NAME abi_config_symbols
+      COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/abi/check_config_symbols.sh $<TARGET_FILE:chute_config>
+              ${PROJECT_SOURCE_DIR}/lib/config/chute_config.map ${PROJECT_SOURCE_DIR}/lib/config/chute_config.h)
+    set_tests_properties(abi_config_symbols PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 60 LABELS abi)
+  endif()
 endif()
 if(CHUTE_BUILD_CLI AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/cli/CMakeLists.txt)
   add_subdirectory(cli)

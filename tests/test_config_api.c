@@ -1,0 +1,298 @@
+/*
+ * libchute_config (lib/config/chute_config.h): a config loaded through the library runs the
+ * Monte Carlo study `chute mc` runs, to the bit; its errors come back in buffers, naming
+ * file:line:column and the key, and nothing is printed; overrides are checked as the file's
+ * keys are and a refused one leaves the config as it was; no leaks over many cycles.
+ * Built only with the component (CHUTE_WITH_CONFIG); linked against the shared libraries.
+ */
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <unistd.h>
+#include "chute_config.h"
+#include "test_util.h"
+
+#define QUICK CHUTE_SOURCE_DIR "/examples/quick.yaml"
+
+/* Runs mc's samples with the landing x, y bound; *n gets the sample count. */
+static void run_landings(chute_mc *mc, double **x, double **y, size_t *n)
+{
+    assert_ok(chute_mc_get_samples(mc, n));
+    *x = calloc(*n, sizeof **x);
+    *y = calloc(*n, sizeof **y);
+    assert_non_null(*x);
+    assert_non_null(*y);
+    assert_ok(chute_mc_bind_column(mc, CHUTE_MC_LAND_X, *x, *n, 1));
+    assert_ok(chute_mc_bind_column(mc, CHUTE_MC_LAND_Y, *y, *n, 1));
+    assert_ok(chute_mc_run(mc));
+}
+
+static int same_bits(double a, double b) { return memcmp(&a, &b, sizeof a) == 0; }
+
+/*
+ * The old tool's landings of `chute mc examples/quick.yaml --samples 60` (tests/cli/
+ * test_golden.sh, rows 0 and 59, as text): the library's run of the same file and override
+ * must give them, parsed back from their round-trip decimal text, to the bit.
+ */
+static void test_quick_matches_pinned_rows(void **state)
+{
+    (void)state;
+    chute_config *cfg = NULL;
+    char err[512] = "";
+    assert_ok(chute_config_load(QUICK, &cfg, err, sizeof err));
+    assert_string_equal(err, "");
+    assert_ok(chute_config_set(cfg, "samples", "60"));
+    chute_mc *mc = NULL;
+    assert_ok(chute_config_get_mc(cfg, &mc));
+    double *x, *y;
+    size_t n;
+    run_landings(mc, &x, &y, &n);
+    assert_int_equal(n, 60);
+    assert_true(same_bits(x[0], strtod("-3.3060848150758719", NULL)));
+    assert_true(same_bits(y[0], strtod("-6.757548119600834", NULL)));
+    assert_true(same_bits(x[59], strtod("-5.472536322611222", NULL)));
+    assert_true(same_bits(y[59], strtod("-2.4816963085497554", NULL)));
+    free(x);
+    free(y);
+    chute_config_destroy(cfg);
+}
+
+/* Every landing of `chute mc examples/quick.yaml` (landings.csv, round-trip decimals) = the API's run. */
+static void test_quick_matches_cli(void **state)
+{
+    (void)state;
+#ifndef CHUTE_CLI_PATH
+    skip();
+#else
+    char dir[] = "/tmp/chute-config-test.XXXXXX";
+    assert_non_null(mkdtemp(dir));
+    char cmd[1024], path[1100];
+    snprintf(cmd, sizeof cmd, "'%s' mc '%s' --out '%s/out' --quiet >/dev/null", CHUTE_CLI_PATH, QUICK, dir);
+    assert_int_equal(system(cmd), 0);
+    snprintf(path, sizeof path, "%s/out/landings.csv", dir);
+
+    chute_config *cfg = NULL;
+    char err[512] = "";
+    assert_ok(chute_config_load(QUICK, &cfg, err, sizeof err));
+    chute_mc *mc = NULL;
+    assert_ok(chute_config_get_mc(cfg, &mc));
+    double *x, *y;
+    size_t n;
+    run_landings(mc, &x, &y, &n);
+    assert_int_equal(n, 40);
+
+    FILE *f = fopen(path, "r");
+    assert_non_null(f);
+    char line[1024];
+    assert_non_null(fgets(line, sizeof line, f)); /* header */
+    size_t rows = 0;
+    while (fgets(line, sizeof line, f)) {
+        char *p = line;
+        size_t i = strtoul(p, &p, 10);
+        assert_true(i < n);
+        double cx = strtod(p + 1, &p), cy = strtod(p + 1, &p);
+        if (!same_bits(cx, x[i]) || !same_bits(cy, y[i]))
+            fail_msg("sample %zu: cli %.17g %.17g, api %.17g %.17g", i, cx, cy, x[i], y[i]);
+        rows++;
+    }
+    fclose(f);
+    assert_int_equal(rows, n);
+    free(x);
+    free(y);
+    chute_config_destroy(cfg);
+    snprintf(cmd, sizeof cmd, "rm -rf '%s'", dir);
+    assert_int_equal(system(cmd), 0);
+#endif
+}
+
+/* Runs load(path) with fd 2 sent to a file; returns what was written there (malloc'd). */
+static char *stderr_of_load(const char *path, int *rc, chute_config **cfg, char *err, size_t size)
+{
+    char name[] = "/tmp/chute-config-stderr.XXXXXX";
+    int fd = mkstemp(name);
+    assert_true(fd >= 0);
+    fflush(stderr);
+    int saved = dup(2);
+    assert_true(saved >= 0);
+    assert_true(dup2(fd, 2) >= 0);
+    *rc = chute_config_load(path, cfg, err, size);
+    fflush(stderr);
+    assert_true(dup2(saved, 2) >= 0);
+    close(saved);
+    char *text = calloc(4096, 1);
+    assert_non_null(text);
+    assert_true(lseek(fd, 0, SEEK_SET) == 0);
+    ssize_t got = read(fd, text, 4095);
+    assert_true(got >= 0);
+    close(fd);
+    unlink(name);
+    return text;
+}
+
+static void write_file(const char *path, const char *text)
+{
+    FILE *f = fopen(path, "w");
+    assert_non_null(f);
+    fputs(text, f);
+    assert_int_equal(fclose(f), 0);
+}
+
+/* A bad value: "file:line:col: key: ..." in errbuf, NULL handle, nothing on stderr. */
+static void test_bad_file(void **state)
+{
+    (void)state;
+    char path[] = "/tmp/chute-config-bad.XXXXXX";
+    int fd = mkstemp(path);
+    assert_true(fd >= 0);
+    close(fd);
+    write_file(path, "samples: 10\nwind:\n  gust: {mode: 2d, psi_m_s: -1}\n");
+    chute_config *cfg = (chute_config *)1;
+    char err[512] = "x";
+    int rc;
+    char *printed = stderr_of_load(path, &rc, &cfg, err, sizeof err);
+    assert_int_equal(rc, CHUTE_E_PARSE);
+    assert_null(cfg);
+    assert_string_equal(printed, "");
+    char want[600];
+    snprintf(want, sizeof want, "%s:3:29: wind.gust.psi_m_s: must be >= 0, got -1", path);
+    assert_string_equal(err, want);
+    free(printed);
+
+    /* A syntax error: libyaml's place and problem. */
+    write_file(path, "samples: [1, 2\n");
+    printed = stderr_of_load(path, &rc, &cfg, err, sizeof err);
+    assert_int_equal(rc, CHUTE_E_PARSE);
+    assert_string_equal(printed, "");
+    snprintf(want, sizeof want, "%s:2:1: YAML syntax error", path);
+    assert_contains(err, want);
+    free(printed);
+
+    /* A short errbuf gets the start of the message, terminated. */
+    write_file(path, "wind:\n  gust: {psi_m_s: -1}\n");
+    char small[8];
+    assert_int_equal(chute_config_load(path, &cfg, small, sizeof small), CHUTE_E_PARSE);
+    assert_int_equal(strlen(small), sizeof small - 1);
+    assert_memory_equal(small, path, sizeof small - 1);
+    unlink(path);
+}
+
+static void test_missing_file(void **state)
+{
+    (void)state;
+    chute_config *cfg = NULL;
+    char err[512] = "";
+    int rc;
+    char *printed = stderr_of_load("/nonexistent/case.yaml", &rc, &cfg, err, sizeof err);
+    assert_int_equal(rc, CHUTE_E_IO);
+    assert_null(cfg);
+    assert_string_equal(printed, "");
+    assert_string_equal(err, "chute: cannot open config '/nonexistent/case.yaml': No such file or directory");
+    free(printed);
+    assert_int_equal(chute_config_load(QUICK, NULL, err, sizeof err), CHUTE_E_INVALID_ARG);
+    /* NULL path: the built-in default (case P). */
+    assert_ok(chute_config_load(NULL, &cfg, err, sizeof err));
+    const char *dir = NULL;
+    assert_ok(chute_config_get_output_dir(cfg, &dir));
+    assert_string_equal(dir, "chute-out");
+    chute_config_destroy(cfg);
+}
+
+/* Landings of a 6-sample run of cfg, into x, y. */
+static void six_landings(chute_config *cfg, double x[6], double y[6])
+{
+    chute_mc *mc = NULL;
+    assert_ok(chute_config_get_mc(cfg, &mc));
+    assert_ok(chute_mc_set_samples(mc, 6));
+    double *px, *py;
+    size_t n;
+    run_landings(mc, &px, &py, &n);
+    memcpy(x, px, 6 * sizeof *x);
+    memcpy(y, py, 6 * sizeof *y);
+    free(px);
+    free(py);
+}
+
+static void test_set(void **state)
+{
+    (void)state;
+    chute_config *cfg = NULL, *ref = NULL;
+    char err[512] = "";
+    assert_ok(chute_config_load(QUICK, &cfg, err, sizeof err));
+    assert_ok(chute_config_load(QUICK, &ref, err, sizeof err));
+    /* Good: the run changes as the value says (psi 4 halves the gusts of psi 8: a smaller spread). */
+    assert_ok(chute_config_set(cfg, "wind.gust.psi_m_s", "4"));
+    assert_string_equal(chute_config_last_error(cfg), "");
+    double x4[6], y4[6], x8[6], y8[6];
+    six_landings(cfg, x4, y4);
+    six_landings(ref, x8, y8);
+    double s4 = 0, s8 = 0;
+    for (int i = 0; i < 6; i++) s4 += x4[i] * x4[i] + y4[i] * y4[i], s8 += x8[i] * x8[i] + y8[i] * y8[i];
+    assert_true(s4 < s8);
+    /* A list value as YAML flow text. */
+    assert_ok(chute_config_set(cfg, "outputs.radii_m", "[5, 10]"));
+
+    /* Bad: the file's message shape, naming the override; the config stays as it was. */
+    assert_int_equal(chute_config_set(cfg, "wind.gust.psi_m_s", "-1"), CHUTE_E_INVALID_ARG);
+    assert_string_equal(chute_config_last_error(cfg), "--set wind.gust.psi_m_s=-1: wind.gust.psi_m_s: must be >= 0, got -1");
+    double xa[6], ya[6];
+    six_landings(cfg, xa, ya);
+    for (int i = 0; i < 6; i++) assert_true(same_bits(xa[i], x4[i]) && same_bits(ya[i], y4[i]));
+    assert_string_equal(chute_config_last_error(cfg), "");
+
+    assert_int_equal(chute_config_set(cfg, "wind.gust.psi", "4"), CHUTE_E_INVALID_ARG);
+    assert_contains(chute_config_last_error(cfg), "--set wind.gust.psi=4: wind.gust.psi: unknown key");
+    assert_int_equal(chute_config_set(cfg, "wind.gust.mode", "4d"), CHUTE_E_INVALID_ARG);
+    assert_contains(chute_config_last_error(cfg), "wind.gust.mode: expected 2d, 3d or none, got '4d'");
+    assert_int_equal(chute_config_set(cfg, "samples", "\"40\""), CHUTE_E_INVALID_ARG);
+    assert_int_equal(chute_config_set(cfg, "release.position_m", "[0, 0]"), CHUTE_E_INVALID_ARG);
+    assert_contains(chute_config_last_error(cfg), "release.position_m");
+    /* A rule between keys: the ground above the release. */
+    assert_int_equal(chute_config_set(cfg, "release.ground_altitude_m", "500"), CHUTE_E_INVALID_ARG);
+    assert_contains(chute_config_last_error(cfg), "must be above release.ground_altitude_m");
+    assert_int_equal(chute_config_set(cfg, NULL, "1"), CHUTE_E_INVALID_ARG);
+    assert_int_equal(chute_config_set(cfg, "samples", NULL), CHUTE_E_INVALID_ARG);
+    six_landings(cfg, xa, ya);
+    for (int i = 0; i < 6; i++) assert_true(same_bits(xa[i], x4[i]) && same_bits(ya[i], y4[i]));
+
+    /* The handles are the config's: sim and wind are there too. */
+    chute_sim *sim = NULL;
+    chute_wind *wind = NULL;
+    assert_ok(chute_config_get_sim(cfg, &sim));
+    assert_ok(chute_config_get_wind(cfg, &wind));
+    assert_non_null(sim);
+    assert_non_null(wind);
+    chute_config_destroy(cfg);
+    chute_config_destroy(ref);
+    chute_config_destroy(NULL);
+}
+
+/* Many cycles (the ASan build finds any leak; flat memory otherwise). */
+static void test_cycles(void **state)
+{
+    (void)state;
+    for (int i = 0; i < 100; i++) {
+        chute_config *cfg = NULL;
+        char err[256];
+        assert_ok(chute_config_load(QUICK, &cfg, err, sizeof err));
+        if (i % 2) assert_ok(chute_config_set(cfg, "wind.gust.psi_m_s", "6"));
+        if (i % 3 == 0) assert_int_equal(chute_config_set(cfg, "wind.gust.psi_m_s", "-6"), CHUTE_E_INVALID_ARG);
+        chute_mc *mc = NULL;
+        assert_ok(chute_config_get_mc(cfg, &mc));
+        chute_config_destroy(cfg);
+        assert_int_equal(chute_config_load("/nonexistent.yaml", &cfg, err, sizeof err), CHUTE_E_IO);
+    }
+}
+
+int main(void)
+{
+    const struct CMUnitTest tests[] = {
+        cmocka_unit_test(test_quick_matches_pinned_rows),
+        cmocka_unit_test(test_quick_matches_cli),
+        cmocka_unit_test(test_bad_file),
+        cmocka_unit_test(test_missing_file),
+        cmocka_unit_test(test_set),
+        cmocka_unit_test(test_cycles),
+    };
+    return cmocka_run_group_tests(tests, NULL, NULL);
+}
