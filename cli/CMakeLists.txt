@@ -12,6 +12,7 @@ add_library(chute_cli_core STATIC
   run_mc.c
   run_sim.c
   run_study.c
+  run_sweep.c
   run_profile.c
   run_keys.c
   drift.c

@@ -18,6 +18,7 @@
 #include "outfile.h"
 #include "progress.h"
 #include "report.h"
+#include "sweep.h"
 
 #define NPSI 5
 #define NVAR 3
@@ -37,7 +38,15 @@ static void usage(FILE *f)
     args_key_default("samples", samples, sizeof samples);
     fprintf(f,
           "usage: chute study [--samples N] [--out DIR] [--seed S] [--threads T] [--quiet] [--memory-limit SIZE]\n"
+          "       chute study [CONFIG] --sweep KEY=V1,V2,... [--sweep KEY2=...] [--set KEY=VALUE]... [options]\n"
           "\n"
+          "With --sweep: the config's Monte Carlo study (CONFIG, default case P, then --set) at every\n"
+          "value of KEY (YAML flow values, or LO:HI:N for N evenly spaced numbers); two --sweep give a\n"
+          "grid. Each point is what `chute mc CONFIG --set KEY=V` runs. Writes study.csv, study.json\n"
+          "(per point: the values, counts, fraction ok, mean, std, CEP) and study.svg (std x, std y and\n"
+          "CEP against the first key, one line per value of the second) into DIR (default chute-study).\n"
+          "\n"
+          "Without --sweep:\n"
           "The paper's Table 3 grid on reference case P: canopies T1, T2, T3 under the 2-D gust at\n"
           "psi = 4, 6, 8, 10, 12 m/s, plus the 3-D gust at psi = 8; N samples per point (default %s).\n"
           "Prints std(x) beside the paper's value and the perfect-drift estimate\n"
@@ -146,9 +155,17 @@ int cmd_study(int argc, char **argv)
 {
     interrupt_install(); /* from the start: a signal during setup stops the command before any file exists */
     cli_opts o;
-    int rc = args_parse("study", argc, argv, OPT_OUT | OPT_SAMPLES | OPT_SEED | OPT_THREADS | OPT_QUIET | OPT_MEMORY,
+    int rc = args_parse("study", argc, argv,
+                        OPT_CONFIG | OPT_SWEEP | OPT_OUT | OPT_SAMPLES | OPT_SEED | OPT_THREADS | OPT_QUIET | OPT_MEMORY,
                         usage, &o);
     if (rc >= 0) return rc;
+    /* A config or overrides belong to a sweep; without one, the paper's Table 3 as always. */
+    if (o.nsweeps > 0) return study_sweep(&o);
+    if (o.config || o.nsets > 0) {
+        fprintf(stderr, "chute study: %s needs --sweep KEY=V1,V2,... (without one, chute study is the paper's "
+                        "Table 3 on case P)\n", o.config ? "a config" : "--set");
+        return EXIT_USAGE;
+    }
     cli_config cfg;
     if (args_load_config(&o, &cfg) != 0) {
         config_free(&cfg);
