@@ -24,7 +24,7 @@ static void usage(FILE *f)
     args_key_bounds("threads", threads_range, sizeof threads_range);
     fprintf(f,
             "usage: chute mc [CONFIG] [--out DIR] [--samples N] [--seed S] [--threads T] [--quiet]\n"
-            "                [--memory-limit SIZE]\n"
+            "                [--memory-limit SIZE] [--set KEY=VALUE]...\n"
             "\n"
             "Monte Carlo landing-dispersion study: runs N descents, each with its own random gust\n"
             "profile (and uncertain inputs), and writes the landing points and their statistics.\n"
@@ -37,6 +37,8 @@ static void usage(FILE *f)
             "  --seed S      master seed, %s (overrides seed)\n"
             "  --threads T   worker threads, %s, 0 = all processors (overrides threads)\n"
             "  --quiet       no progress bar\n"
+            "  --set KEY=VALUE  override a config key after the file (repeatable), e.g. --set\n"
+            "                wind.gust.psi_m_s=4; VALUE is YAML flow text ([0, 0, 1500]), checked as in the file\n"
             "  --memory-limit SIZE  most memory for the result arrays (%.0f bytes a sample), e.g. 8G;\n"
             "                default half the physical memory\n"
             "\n"

@@ -13,7 +13,7 @@
 
 static void usage(FILE *f)
 {
-    fputs("usage: chute sim [CONFIG] [--sample i] [--out DIR]\n"
+    fputs("usage: chute sim [CONFIG] [--sample i] [--out DIR] [--set KEY=VALUE]...\n"
           "\n"
           "One descent, recorded every outputs.record_interval_s (default 0.05 s).\n"
           "  CONFIG       YAML config (docs/cli.md); default: reference case P, canopy T1.\n"
@@ -21,6 +21,7 @@ static void usage(FILE *f)
           "               uncertain inputs, same landing point to the last bit as row i of landings.csv.\n"
           "               Without it: the nominal descent (mean wind only, no gusts, no uncertain inputs).\n"
           "  --out DIR    output directory (created if missing; default outputs.dir or chute-out)\n"
+          "  --set KEY=VALUE  override a config key after the file (repeatable; as in chute mc)\n"
           "\n"
           "Writes trajectory.csv (every recorded column), track.svg and altitude.svg, and prints the\n"
           "landing (numbers with 17 significant digits). Exit status: 0 landed, 1 the run failed or was\n"

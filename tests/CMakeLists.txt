@@ -51,6 +51,17 @@ if(TARGET chute_config)
               ${PROJECT_SOURCE_DIR}/lib/config/chute_config.map ${PROJECT_SOURCE_DIR}/lib/config/chute_config.h)
     set_tests_properties(abi_config_symbols PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 60 LABELS abi)
   endif()
+  set(chute_config_install_flags "")
+  if(CHUTE_SANITIZE)
+    set(chute_config_install_flags "-fsanitize=address,undefined -fno-sanitize-recover=all")
+  endif()
+  add_test(NAME abi_config_install
+    COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/abi/check_config_install.sh ${CMAKE_COMMAND} ${PROJECT_BINARY_DIR}
+            ${PROJECT_SOURCE_DIR} ${CMAKE_C_COMPILER} ${CMAKE_INSTALL_LIBDIR} ${CMAKE_INSTALL_INCLUDEDIR}
+            ${CMAKE_GENERATOR} "${chute_config_install_flags}")
+  # The install tests share the build directory's install_manifest.txt: never in parallel.
+  set_tests_properties(abi_config_install PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 120 LABELS abi
+    RESOURCE_LOCK chute_install_manifest)
 endif()
 if(CHUTE_BUILD_CLI AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/cli/CMakeLists.txt)
   add_subdirectory(cli)
