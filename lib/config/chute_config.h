@@ -6,7 +6,8 @@
  * and any embedder: a file loaded here builds exactly the simulation and Monte Carlo run
  * that `chute mc FILE` runs, so landings agree to the bit. Errors never print: they go to
  * errbuf (constructors) or chute_config_last_error (setters), naming the key and, for
- * files, file:line:column ("case.yaml:12:5: wind.psi_m_s: must be >= 0, got -1").
+ * files, file:line:column ("case.yaml:12:5: wind.gust.psi_m_s: must be >= 0, got -1"); all the
+ * messages of a failed call are kept (newline-separated, up to 8 KiB), nothing is printed.
  *
  * Conventions are libchute's (chute/common.h): status codes, constructors with errbuf,
  * one thread per handle.
@@ -25,7 +26,8 @@ typedef struct chute_config chute_config;
 /**
  * Loads a config file over the built-in default (reference case P); path NULL gives the
  * default itself. Relative paths inside the file (CSV tables, soundings, GRIB files) are
- * resolved against the file's directory.
+ * resolved against the file's directory. CHUTE_E_IO: the file cannot be read; CHUTE_E_PARSE:
+ * anything wrong in it (errbuf says what and where).
  */
 CHUTE_API int chute_config_load(const char *path, chute_config **out, char *errbuf, size_t errbuf_size);
 CHUTE_API void chute_config_destroy(chute_config *cfg);
@@ -34,10 +36,13 @@ CHUTE_API const char *chute_config_last_error(const chute_config *cfg);
 
 /**
  * Overrides one key after loading, as `chute ... --set key=value` does: key is a dotted path
- * ("wind.psi_m_s", "uncertain.payload_mass.sd"), value is YAML flow text ("4", "[1, 2, 0]",
- * "3d"). The value is checked exactly as if it were in the file; the message names the
- * override ("--set wind.psi_m_s=-1: must be >= 0"). Invalidates handles got from
- * chute_config_get_* before the call.
+ * ("wind.gust.psi_m_s", "release.position_m"; a list such as network.bridles and an uncertain
+ * input such as uncertain.payload_mass_kg are set whole), value is YAML flow text ("4",
+ * "[1, 2, 0]", "3d", "{distribution: normal, mean: 1000, sd: 20}"). The value is checked
+ * exactly as if it were in the file, the rules between keys included; the message names the
+ * override ("--set wind.gust.psi_m_s=-1: wind.gust.psi_m_s: must be >= 0, got -1"), and a
+ * refused value leaves the config as it was (CHUTE_E_INVALID_ARG). Invalidates handles got
+ * from chute_config_get_* before the call.
  */
 CHUTE_API int chute_config_set(chute_config *cfg, const char *key, const char *value);
 
@@ -47,6 +52,8 @@ CHUTE_API int chute_config_set(chute_config *cfg, const char *key, const char *v
  * gusts) and the Monte Carlo run (samples, seed, threads, uncertain inputs, weather hooks
  * set). They belong to cfg: valid until chute_config_set or chute_config_destroy; the caller
  * may change their settings (threads, progress, bound columns) but must not destroy them.
+ * A config the library refuses when they are built fails here (CHUTE_E_INVALID_ARG, the
+ * message in chute_config_last_error).
  */
 CHUTE_API int chute_config_get_sim(chute_config *cfg, chute_sim **sim);
 CHUTE_API int chute_config_get_wind(chute_config *cfg, chute_wind **wind);
