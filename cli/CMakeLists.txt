@@ -13,6 +13,7 @@ add_library(chute_cli_core STATIC
   run_sim.c
   run_study.c
   run_sweep.c
+  weather_columns.c
   run_profile.c
   run_keys.c
   drift.c

@@ -1,8 +1,8 @@
 /*
  * The weather keys into library handles (weather_build.h): the profile read by the
  * library's readers (or the GRIB component), the mean wind and the atmosphere of the day
- * from it, wind uncertainty, the gust-zone rail, the ensemble, and the extra columns of
- * `chute wind` and `chute atmosphere` in the input's units.
+ * from it, wind uncertainty, the gust-zone rail and the ensemble. (The extra columns of
+ * `chute wind` and `chute atmosphere` in the input's units print: weather_columns.c.)
  */
 #include "weather_build.h"
 #include <math.h>
@@ -289,79 +289,4 @@ int weather_mc(const cli_config *cfg, chute_mc *mc)
     free(m);
     free(wts);
     return rc;
-}
-
-/* ---------------------------------------------------------------- printing in the input's units */
-
-/* The units a profile was given in: declared, else the source's own, else SI. */
-static const char *unit_of(const cli_config *cfg, int q)
-{
-    const cfg_weather *wc = &cfg->weather;
-    if (wc->units[q][0]) return wc->units[q];
-    int wy = wc->profile.kind == CFG_SRC_WYOMING, ig = wc->profile.kind == CFG_SRC_IGRA2;
-    switch (q) {
-    case 0: return "m";
-    case 1: return "msl";
-    case 2: return wy ? "kt" : "m/s";
-    case 3: return "from";
-    case 4: return wy || ig ? "C" : "K";
-    case 5: return wy || ig ? "hPa" : "Pa";
-    default: return "";
-    }
-}
-
-static const char *header_name(const char *unit)
-{
-    return strcmp(unit, "m/s") == 0 ? "m_s" : strcmp(unit, "km/h") == 0 ? "km_h" : unit;
-}
-
-static double speed_in(const char *unit, double v)
-{
-    if (strcmp(unit, "kt") == 0) return v / (1852.0 / 3600.0);
-    if (strcmp(unit, "km/h") == 0) return v * 3.6;
-    if (strcmp(unit, "mph") == 0) return v / 0.44704;
-    return v;
-}
-
-int weather_has_columns(const cli_config *cfg) { return cfg->weather.profile.kind != CFG_SRC_NONE; }
-
-void weather_wind_header(const cli_config *cfg)
-{
-    if (!weather_has_columns(cfg)) return;
-    printf(",height_%s_%s,direction_%s_deg,speed_%s", unit_of(cfg, 0), unit_of(cfg, 1), unit_of(cfg, 3),
-           header_name(unit_of(cfg, 2)));
-}
-
-void weather_wind_row(const cli_config *cfg, double z, const double v[3])
-{
-    if (!weather_has_columns(cfg)) return;
-    const cfg_weather *wc = &cfg->weather;
-    double ground = isfinite(wc->ground_altitude_m) ? wc->ground_altitude_m : cfg->release.ground_altitude_m;
-    double h = strcmp(unit_of(cfg, 1), "agl") == 0 ? z - ground : z;
-    if (strcmp(unit_of(cfg, 0), "ft") == 0) h /= 0.3048;
-    double s = hypot(v[0], v[1]);
-    int to = strcmp(unit_of(cfg, 3), "to") == 0;
-    double d = s > 0.0 ? atan2(to ? v[0] : -v[0], to ? v[1] : -v[1]) * (180.0 / 3.14159265358979323846) : 0.0;
-    if (d < 0.0) d += 360.0;
-    printf(",%.10g,%.10g,%.10g", h, d, speed_in(unit_of(cfg, 2), s));
-}
-
-int weather_atm_has_columns(const cli_config *cfg)
-{
-    return weather_has_columns(cfg) && cfg->atmosphere.model == CHUTE_ATMOSPHERE_PROFILE;
-}
-
-void weather_atm_header(const cli_config *cfg)
-{
-    if (!weather_atm_has_columns(cfg)) return;
-    printf(",temperature_%s,pressure_%s", unit_of(cfg, 4), unit_of(cfg, 5));
-}
-
-void weather_atm_row(const cli_config *cfg, double t, double p)
-{
-    if (!weather_atm_has_columns(cfg)) return;
-    const char *tu = unit_of(cfg, 4), *pu = unit_of(cfg, 5);
-    double tv = strcmp(tu, "C") == 0 ? t - 273.15 : strcmp(tu, "F") == 0 ? (t - 273.15) * 1.8 + 32.0 : t;
-    double pv = strcmp(pu, "hPa") == 0 ? p / 100.0 : strcmp(pu, "inHg") == 0 ? p / 3386.389 : p;
-    printf(",%.10g,%.10g", tv, pv);
 }
