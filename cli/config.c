@@ -63,13 +63,10 @@ const char *config_gust_name(int mode)
     }
 }
 
-void config_msg(const cli_config *cfg, const char *fmt, ...)
+void config_vmsg(const cli_config *cfg, const char *fmt, va_list ap)
 {
-    va_list ap;
-    va_start(ap, fmt);
     if (!cfg || !cfg->sink) {
         vfprintf(stderr, fmt, ap);
-        va_end(ap);
         return;
     }
     char small[1024];
@@ -85,6 +82,13 @@ void config_msg(const cli_config *cfg, const char *fmt, ...)
         free(big);
     }
     va_end(again);
+}
+
+void config_msg(const cli_config *cfg, const char *fmt, ...)
+{
+    va_list ap;
+    va_start(ap, fmt);
+    config_vmsg(cfg, fmt, ap);
     va_end(ap);
 }
 
@@ -103,13 +107,14 @@ const struct cfg_mark *config_find_mark(const cli_config *cfg, const char *key)
 static void error_at(const cli_config *cfg, const char *where, const char *key, const char *fmt, va_list ap)
 {
     const struct cfg_mark *m = config_find_mark(cfg, where);
-    char text[2048];
-    vsnprintf(text, sizeof text, fmt, ap);
-    /* A --set names itself as a file would ("--set k=v: k: ..."); --threads says what it overrides. */
-    if (m && m->option && strncmp(m->option, "--set ", 6) == 0) config_msg(cfg, "%s: %s: %s\n", m->option, key, text);
-    else if (m && m->option) config_msg(cfg, "chute: %s (overrides %s): %s\n", m->option, key, text);
-    else if (m) config_msg(cfg, "%s:%d:%d: %s: %s\n", config_name(cfg), m->line, m->column, key, text);
-    else config_msg(cfg, "%s: %s: %s\n", config_name(cfg), key, text);
+    /* A --set (--sweep) names itself as a file would ("--set k=v: k: ..."); --threads says what it overrides. */
+    if (m && m->option && (strncmp(m->option, "--set ", 6) == 0 || strncmp(m->option, "--sweep ", 8) == 0))
+        config_msg(cfg, "%s: %s: ", m->option, key);
+    else if (m && m->option) config_msg(cfg, "chute: %s (overrides %s): ", m->option, key);
+    else if (m) config_msg(cfg, "%s:%d:%d: %s: ", config_name(cfg), m->line, m->column, key);
+    else config_msg(cfg, "%s: %s: ", config_name(cfg), key);
+    config_vmsg(cfg, fmt, ap);
+    config_msg(cfg, "\n");
 }
 
 void config_error(const cli_config *cfg, const char *key, const char *fmt, ...)

@@ -10,6 +10,7 @@
  */
 #ifndef CLI_CONFIG_H
 #define CLI_CONFIG_H
+#include <stdarg.h>
 #include <stddef.h>
 #include <stdint.h>
 #include <chute/chute.h>
@@ -182,6 +183,7 @@ void config_msg(const cli_config *cfg, const char *fmt, ...)
     __attribute__((format(printf, 2, 3)))
 #endif
     ;
+void config_vmsg(const cli_config *cfg, const char *fmt, va_list ap);
 /* The file's name for messages ("(built-in default)" without a file). */
 const char *config_name(const cli_config *cfg);
 

@@ -21,14 +21,14 @@ static int col_of(const node_t *n) { return (int)n->start_mark.column + 1; }
 
 int cv_error(cfg_walk *w, const node_t *n, const char *key, const char *fmt, ...)
 {
-    char text[2048];
+    /* An override (--set, chute_config_set) has no line: its label names it instead. */
+    if (w->no_lines) config_msg(w->cfg, "%s: %s: ", w->file, key);
+    else config_msg(w->cfg, "%s:%d:%d: %s: ", w->file, line_of(n), col_of(n), key);
     va_list ap;
     va_start(ap, fmt);
-    vsnprintf(text, sizeof text, fmt, ap);
+    config_vmsg(w->cfg, fmt, ap);
     va_end(ap);
-    /* An override (--set, chute_config_set) has no line: its label names it instead. */
-    if (w->no_lines) config_msg(w->cfg, "%s: %s: %s\n", w->file, key, text);
-    else config_msg(w->cfg, "%s:%d:%d: %s: %s\n", w->file, line_of(n), col_of(n), key, text);
+    config_msg(w->cfg, "\n");
     return -1;
 }
 
