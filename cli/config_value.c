@@ -85,7 +85,8 @@ void cv_join_key(char *out, const char *prefix, const char *name)
 
 char *cv_resolve_path(cfg_walk *w, const char *p)
 {
-    const char *dir = w->cfg->dir;
+    /* An override (--set) is typed in the shell: its paths start in the current directory. */
+    const char *dir = w->no_lines ? "." : w->cfg->dir;
     int as_is = p[0] == '/' || strcmp(dir, ".") == 0;
     size_t n = (as_is ? 0 : strlen(dir) + 1) + strlen(p) + 1;
     char *out = malloc(n);

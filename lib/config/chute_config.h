@@ -41,7 +41,8 @@ CHUTE_API const char *chute_config_last_error(const chute_config *cfg);
  * "[1, 2, 0]", "3d", "{distribution: normal, mean: 1000, sd: 20}"). The value is checked
  * exactly as if it were in the file, the rules between keys included; the message names the
  * override ("--set wind.gust.psi_m_s=-1: wind.gust.psi_m_s: must be >= 0, got -1"), and a
- * refused value leaves the config as it was (CHUTE_E_INVALID_ARG). Invalidates handles got
+ * refused value leaves the config as it was (CHUTE_E_INVALID_ARG). A relative path in value
+ * starts in the current directory (those in the file, in its directory). Invalidates handles got
  * from chute_config_get_* before the call.
  */
 CHUTE_API int chute_config_set(chute_config *cfg, const char *key, const char *value);

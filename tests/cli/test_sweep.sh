@@ -33,6 +33,14 @@ cmp -s file4/landings.csv set4/landings.csv || fail "--set: landings differ from
 run 0 "$CHUTE" mc "$EX/quick.yaml" --set 'release.position_m=[0, 0, 100]' --set release.altitude_m=140 --out list --quiet
 grep -q '"position_m": \[0, 0, 140\]' list/summary.json || fail "--set release.position_m then altitude_m: $(grep position_m list/summary.json)"
 
+# A relative path in --set starts in the current directory (not the config's): the T2 table
+# copied here is canopy.variant T2, to the bit.
+cp "$SRC/data/canopy-T2.csv" t2.csv
+run 0 "$CHUTE" mc "$EX/quick.yaml" --set canopy.coefficients_csv=t2.csv --out csv2 --quiet
+run 0 "$CHUTE" mc "$EX/quick.yaml" --set canopy.variant=T2 --out var2 --quiet
+cmp -s csv2/landings.csv var2/landings.csv || fail "--set canopy.coefficients_csv=t2.csv is not canopy.variant T2"
+cmp -s csv2/landings.csv set4/landings.csv && fail "T2 lands as T1 at psi 4: the test cannot tell"
+
 # Bad overrides: the file's message shape, naming the option; nothing written.
 run 2 "$CHUTE" mc "$EX/quick.yaml" --set wind.gust.psi_m_s=-1 --out bad1
 [ "$(cat err.txt)" = "--set wind.gust.psi_m_s=-1: wind.gust.psi_m_s: must be >= 0, got -1" ] || fail "bad value message: $(cat err.txt)"
