@@ -5,9 +5,13 @@
 #   - the exports = the functions of lib/config/chute_config.map = the CHUTE_API functions of
 #     lib/config/chute_config.h;
 #   - its SONAME is libchute_config.so.1.
-# Usage: check_config_symbols.sh LIBRARY MAP HEADER. Exit 0 pass, 1 fail, 77 skip.
+#   - with CC and the include directories: the header compiles alone as C11 and, with CXX, as
+#     C++11, -pedantic -Werror (as tests/abi/check_headers.sh does for include/chute).
+# Usage: check_config_symbols.sh LIBRARY MAP HEADER [CC CXX INCLUDE_DIR BUILD_INCLUDE_DIR].
+# Exit 0 pass, 1 fail, 77 skip.
 set -u
 lib=$1 map=$2 header=$3
+cc=${4:-} cxx=${5:-} inc=${6:-} binc=${7:-}
 for tool in nm readelf awk sort grep sed; do
     command -v "$tool" >/dev/null 2>&1 || { echo "SKIP: $tool not found"; exit 77; }
 done
@@ -30,5 +34,14 @@ cmp -s "$tmp/exported.txt" "$tmp/map.txt" || { echo "FAIL: exports differ from $
 cmp -s "$tmp/header.txt" "$tmp/map.txt" || { echo "FAIL: header functions differ from $map:"; diff "$tmp/header.txt" "$tmp/map.txt"; status=1; }
 soname=$(readelf -d "$lib" | sed -n 's/.*(SONAME).*\[\(.*\)\].*/\1/p')
 [ "$soname" = "libchute_config.so.1" ] || { echo "FAIL: SONAME '$soname', expected libchute_config.so.1"; status=1; }
+if [ -n "$cc" ]; then
+    hdir=$(dirname "$header")
+    echo '#include <chute_config.h>' | "$cc" -std=c11 -pedantic -Werror -Wall -Wextra -fsyntax-only -x c \
+        -I"$hdir" -I"$inc" -I"$binc" - 2>"$tmp/cc.log" || { echo "FAIL: chute_config.h alone as C11:"; cat "$tmp/cc.log"; status=1; }
+    if [ -n "$cxx" ]; then
+        echo '#include <chute_config.h>' | "$cxx" -std=c++11 -pedantic -Werror -Wall -Wextra -fsyntax-only -x c++ \
+            -I"$hdir" -I"$inc" -I"$binc" - 2>"$tmp/cxx.log" || { echo "FAIL: chute_config.h alone as C++11:"; cat "$tmp/cxx.log"; status=1; }
+    fi
+fi
 [ $status -eq 0 ] && echo "abi_config_symbols: ok ($(wc -l <"$tmp/exported.txt") functions)"
 exit $status
