@@ -1,6 +1,7 @@
 /*
  * libchute_config (lib/config/chute_config.h): a config loaded through the library runs the
- * Monte Carlo study `chute mc` runs, to the bit; its errors come back in buffers, naming
+ * Monte Carlo study `chute mc` runs, to the bit (on examples with a profile, deployment stages
+ * and an ensemble too); its errors come back in buffers, naming
  * file:line:column and the key, and nothing is printed; overrides are checked as the file's
  * keys are and a refused one leaves the config as it was; no leaks over many cycles.
  * Built only with the component (CHUTE_WITH_CONFIG); linked against the shared libraries.
@@ -58,49 +59,105 @@ static void test_quick_matches_pinned_rows(void **state)
     chute_config_destroy(cfg);
 }
 
-/* Every landing of `chute mc examples/quick.yaml` (landings.csv, round-trip decimals) = the API's run. */
-static void test_quick_matches_cli(void **state)
+#ifdef CHUTE_CLI_PATH
+/* One CSV field as a double: "" is NaN (the tool writes a NaN as nothing). */
+static double field(const char *s, const char **next)
+{
+    const char *comma = strchr(s, ',');
+    double v = s == comma || *s == '\n' ? NAN : strtod(s, NULL);
+    *next = comma ? comma + 1 : s + strlen(s);
+    return v;
+}
+
+static int same_landing(double a, double b) { return (isnan(a) && isnan(b)) || same_bits(a, b); }
+
+/*
+ * Every landing of `chute mc CONFIG --samples N` (its landings.csv: round-trip decimals, so
+ * the text gives the bits back) = the landings of the API's run of CONFIG with samples = N.
+ */
+static void compare_with_cli(const char *config, size_t samples)
+{
+    char dir[] = "/tmp/chute-config-test.XXXXXX";
+    assert_non_null(mkdtemp(dir));
+    char cmd[2048], path[1100];
+    snprintf(cmd, sizeof cmd, "'%s' mc '%s' --samples %zu --out '%s/out' --quiet >/dev/null", CHUTE_CLI_PATH, config,
+             samples, dir);
+    assert_int_equal(system(cmd), 0);
+    snprintf(path, sizeof path, "%s/out/landings.csv", dir);
+
+    chute_config *cfg = NULL;
+    char err[1024] = "";
+    if (chute_config_load(config, &cfg, err, sizeof err) != CHUTE_OK) fail_msg("%s: %s", config, err);
+    char text[32];
+    snprintf(text, sizeof text, "%zu", samples);
+    assert_ok(chute_config_set(cfg, "samples", text));
+    chute_mc *mc = NULL;
+    if (chute_config_get_mc(cfg, &mc) != CHUTE_OK) fail_msg("%s: %s", config, chute_config_last_error(cfg));
+    double *x, *y;
+    size_t n;
+    run_landings(mc, &x, &y, &n);
+    assert_int_equal(n, samples);
+
+    FILE *f = fopen(path, "r");
+    assert_non_null(f);
+    char line[4096];
+    assert_non_null(fgets(line, sizeof line, f)); /* header */
+    size_t rows = 0, landed = 0;
+    while (fgets(line, sizeof line, f)) {
+        const char *p = line;
+        size_t i = (size_t)field(p, &p);
+        assert_true(i < n);
+        double cx = field(p, &p), cy = field(p, &p);
+        if (!same_landing(cx, x[i]) || !same_landing(cy, y[i]))
+            fail_msg("%s, sample %zu: chute mc %.17g %.17g, API %.17g %.17g", config, i, cx, cy, x[i], y[i]);
+        rows++;
+        landed += !isnan(cx);
+    }
+    fclose(f);
+    assert_int_equal(rows, n);
+    assert_true(landed > n / 2); /* a comparison of landings, not of failures */
+    free(x);
+    free(y);
+    chute_config_destroy(cfg);
+    snprintf(cmd, sizeof cmd, "rm -rf '%s'", dir);
+    assert_int_equal(system(cmd), 0);
+}
+#endif
+
+/*
+ * The API's runs = the tool's, on the examples that exercise the config's parts: quick.yaml
+ * (gusts, geographic release), sounding.yaml (a measured profile, atmosphere of the day,
+ * uncertain wind), airdrop.yaml (deployment stages), and a two-member ensemble whose CSV
+ * members are found next to the config (relative paths).
+ */
+static void test_matches_cli(void **state)
 {
     (void)state;
 #ifndef CHUTE_CLI_PATH
     skip();
 #else
-    char dir[] = "/tmp/chute-config-test.XXXXXX";
+    compare_with_cli(QUICK, 40);
+    compare_with_cli(CHUTE_SOURCE_DIR "/examples/sounding.yaml", 12);
+    compare_with_cli(CHUTE_SOURCE_DIR "/examples/airdrop.yaml", 12);
+    char dir[] = "/tmp/chute-config-ens.XXXXXX", path[256];
     assert_non_null(mkdtemp(dir));
-    char cmd[1024], path[1100];
-    snprintf(cmd, sizeof cmd, "'%s' mc '%s' --out '%s/out' --quiet >/dev/null", CHUTE_CLI_PATH, QUICK, dir);
-    assert_int_equal(system(cmd), 0);
-    snprintf(path, sizeof path, "%s/out/landings.csv", dir);
-
-    chute_config *cfg = NULL;
-    char err[512] = "";
-    assert_ok(chute_config_load(QUICK, &cfg, err, sizeof err));
-    chute_mc *mc = NULL;
-    assert_ok(chute_config_get_mc(cfg, &mc));
-    double *x, *y;
-    size_t n;
-    run_landings(mc, &x, &y, &n);
-    assert_int_equal(n, 40);
-
-    FILE *f = fopen(path, "r");
+    snprintf(path, sizeof path, "%s/east.csv", dir);
+    FILE *f = fopen(path, "w");
     assert_non_null(f);
-    char line[1024];
-    assert_non_null(fgets(line, sizeof line, f)); /* header */
-    size_t rows = 0;
-    while (fgets(line, sizeof line, f)) {
-        char *p = line;
-        size_t i = strtoul(p, &p, 10);
-        assert_true(i < n);
-        double cx = strtod(p + 1, &p), cy = strtod(p + 1, &p);
-        if (!same_bits(cx, x[i]) || !same_bits(cy, y[i]))
-            fail_msg("sample %zu: cli %.17g %.17g, api %.17g %.17g", i, cx, cy, x[i], y[i]);
-        rows++;
-    }
-    fclose(f);
-    assert_int_equal(rows, n);
-    free(x);
-    free(y);
-    chute_config_destroy(cfg);
+    fputs("height_m_msl,u_m_s,v_m_s\n0,5,0\n500,5,0\n", f);
+    assert_int_equal(fclose(f), 0);
+    snprintf(path, sizeof path, "%s/north.csv", dir);
+    assert_non_null(f = fopen(path, "w"));
+    fputs("height_m_msl,u_m_s,v_m_s\n0,0,5\n500,0,5\n", f);
+    assert_int_equal(fclose(f), 0);
+    snprintf(path, sizeof path, "%s/ensemble.yaml", dir);
+    assert_non_null(f = fopen(path, "w"));
+    fputs("ensemble:\n  - {csv: east.csv}\n  - {csv: north.csv, weight: 2}\n"
+          "wind: {gust: {mode: 3d, psi_m_s: 4, zone_thickness_m: 50, z_top_m: 200}}\n"
+          "release: {altitude_m: 150}\nseed: 3\n", f);
+    assert_int_equal(fclose(f), 0);
+    compare_with_cli(path, 16);
+    char cmd[300];
     snprintf(cmd, sizeof cmd, "rm -rf '%s'", dir);
     assert_int_equal(system(cmd), 0);
 #endif
@@ -288,7 +345,7 @@ int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_quick_matches_pinned_rows),
-        cmocka_unit_test(test_quick_matches_cli),
+        cmocka_unit_test(test_matches_cli),
         cmocka_unit_test(test_bad_file),
         cmocka_unit_test(test_missing_file),
         cmocka_unit_test(test_set),
