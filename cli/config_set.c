@@ -4,7 +4,8 @@
  * limits, converted by the key's own schema row, and then the rules of every table above
  * the key run again, exactly as when the file is read; so an override is checked as if it
  * were in the file. It has no line and column: its messages, and later ones about the key
- * (a library setter refusing it), name the override instead ("--set k=v: k: ...").
+ * (a library setter refusing it), name the override instead ("--set k=v: k: ..."). One field
+ * of an uncertain input ("uncertain.payload_mass_kg.sd") is merged into the input's mapping.
  */
 #include "config.h"
 #include <stdio.h>
@@ -23,6 +24,51 @@ static int plain_key(const char *key)
     return 1;
 }
 
+/*
+ * One field of an uncertain input ("uncertain.payload_mass_kg.sd"): the input is one value of
+ * the schema (rule_input reads its mapping whole), so the field is merged into the input's
+ * present mapping and that is set, checked as a whole. 1 when key is not such a field.
+ */
+static int input_field(cli_config *cfg, const char *key, const char *value, const char *label, int *rc)
+{
+    static const char *const fields[] = {"distribution", "mean", "sd", "low", "high"};
+    const char *dot = strrchr(key, '.');
+    if (!dot || strncmp(key, "uncertain.", 10) != 0 || dot == key + 9) return 1;
+    int f = 0;
+    while (f < 5 && strcmp(dot + 1, fields[f]) != 0) f++;
+    char parent[CV_KEY_MAX];
+    snprintf(parent, sizeof parent, "%.*s", (int)(dot - key), key);
+    const char *name = parent + 10;
+    int input = -1;
+    if (strchr(name, '.') || chute_mc_input_find(name, &input) != CHUTE_OK || input < 0 ||
+        (size_t)input >= cfg->ninputs)
+        return 1; /* not a field of an input: the walk says what is wrong */
+    const cfg_input *in = &cfg->inputs[input];
+    char text[1024];
+    int normal = in->distribution == CHUTE_DIST_NORMAL, uniform = in->distribution == CHUTE_DIST_UNIFORM;
+    if (f == 5) {
+        snprintf(text, sizeof text, "{%s: %s}", dot + 1, value); /* rule_input lists the fields */
+    } else if (f == 0) {
+        /* A new distribution keeps the parameters only when they are its kind. */
+        int same = (normal && strcmp(value, "normal") == 0) || (uniform && strcmp(value, "uniform") == 0);
+        if (same && normal) snprintf(text, sizeof text, "{distribution: %s, mean: %.17g, sd: %.17g}", value, in->a, in->b);
+        else if (same) snprintf(text, sizeof text, "{distribution: %s, low: %.17g, high: %.17g}", value, in->a, in->b);
+        else snprintf(text, sizeof text, "{distribution: %s}", value);
+    } else if ((f <= 2 && normal) || (f >= 3 && uniform)) {
+        double a = in->a, b = in->b;
+        const char *na = normal ? "mean" : "low", *nb = normal ? "sd" : "high";
+        if (f == 1 || f == 3) snprintf(text, sizeof text, "{distribution: %s, %s: %s, %s: %.17g}",
+                                       normal ? "normal" : "uniform", na, value, nb, b);
+        else snprintf(text, sizeof text, "{distribution: %s, %s: %.17g, %s: %s}", normal ? "normal" : "uniform",
+                      na, a, nb, value);
+    } else {
+        /* The input is not of this field's kind yet: the field alone (rule_input says what is missing). */
+        snprintf(text, sizeof text, "{%s: %s}", fields[f], value);
+    }
+    *rc = config_set(cfg, parent, text, label);
+    return 0;
+}
+
 int config_set(cli_config *cfg, const char *key, const char *value, const char *label)
 {
     if (!plain_key(key)) {
@@ -39,6 +85,8 @@ int config_set(cli_config *cfg, const char *key, const char *value, const char *
         config_msg(cfg, "%s: %s: key too long\n", label, key);
         return -1;
     }
+    int field_rc = 0;
+    if (!strpbrk(value, "{}[],") && input_field(cfg, key, value, label, &field_rc) == 0) return field_rc;
     yaml_document_t doc;
     cv_tagset tags;
     if (config_parse_text(cfg, label, (const unsigned char *)value, strlen(value), &doc, &tags) != 0) return -1;

@@ -286,8 +286,13 @@ static void test_set(void **state)
     double s4 = 0, s8 = 0;
     for (int i = 0; i < 6; i++) s4 += x4[i] * x4[i] + y4[i] * y4[i], s8 += x8[i] * x8[i] + y8[i] * y8[i];
     assert_true(s4 < s8);
-    /* A list value as YAML flow text. */
+    /* A list value as YAML flow text; a mapping; one field of it. */
     assert_ok(chute_config_set(cfg, "outputs.radii_m", "[5, 10]"));
+    assert_ok(chute_config_set(cfg, "uncertain.ct_scale", "{distribution: uniform, low: 1, high: 1}"));
+    assert_ok(chute_config_set(cfg, "uncertain.ct_scale.high", "1"));
+    assert_int_equal(chute_config_set(cfg, "uncertain.ct_scale.low", "2"), CHUTE_E_INVALID_ARG);
+    assert_string_equal(chute_config_last_error(cfg),
+                        "--set uncertain.ct_scale.low=2: uncertain.ct_scale: needs low <= high, got low 2, high 1");
 
     /* Bad: the file's message shape, naming the override; the config stays as it was. */
     assert_int_equal(chute_config_set(cfg, "wind.gust.psi_m_s", "-1"), CHUTE_E_INVALID_ARG);

@@ -36,8 +36,8 @@ CHUTE_API const char *chute_config_last_error(const chute_config *cfg);
 
 /**
  * Overrides one key after loading, as `chute ... --set key=value` does: key is a dotted path
- * ("wind.gust.psi_m_s", "release.position_m"; a list such as network.bridles and an uncertain
- * input such as uncertain.payload_mass_kg are set whole), value is YAML flow text ("4",
+ * ("wind.gust.psi_m_s", "release.position_m", "uncertain.payload_mass_kg.sd"; a list such as
+ * network.bridles is set whole), value is YAML flow text ("4",
  * "[1, 2, 0]", "3d", "{distribution: normal, mean: 1000, sd: 20}"). The value is checked
  * exactly as if it were in the file, the rules between keys included; the message names the
  * override ("--set wind.gust.psi_m_s=-1: wind.gust.psi_m_s: must be >= 0, got -1"), and a

@@ -41,6 +41,17 @@ run 0 "$CHUTE" mc "$EX/quick.yaml" --set canopy.variant=T2 --out var2 --quiet
 cmp -s csv2/landings.csv var2/landings.csv || fail "--set canopy.coefficients_csv=t2.csv is not canopy.variant T2"
 cmp -s csv2/landings.csv set4/landings.csv && fail "T2 lands as T1 at psi 4: the test cannot tell"
 
+# One field of an uncertain input is merged into its mapping: sd 40 over sd 20 = sd 40 given whole.
+run 0 "$CHUTE" mc "$EX/quick.yaml" --set 'uncertain.payload_mass_kg={distribution: normal, mean: 1000, sd: 20}' \
+    --set uncertain.payload_mass_kg.sd=40 --out sd40a --quiet
+run 0 "$CHUTE" mc "$EX/quick.yaml" --set 'uncertain.payload_mass_kg={distribution: normal, mean: 1000, sd: 40}' \
+    --out sd40b --quiet
+cmp -s sd40a/landings.csv sd40b/landings.csv || fail "uncertain.payload_mass_kg.sd=40 is not sd: 40 given whole"
+cmp -s sd40a/landings.csv "$WORK/set4/landings.csv" && fail "the mass spread changed nothing: the test cannot tell"
+run 2 "$CHUTE" mc "$EX/quick.yaml" --set uncertain.payload_mass_kg.sd=20
+[ "$(cat err.txt)" = "--set uncertain.payload_mass_kg.sd=20: uncertain.payload_mass_kg: a normal distribution needs mean and sd" ] \
+    || fail "a field of an input that has none: $(cat err.txt)"
+
 # Bad overrides: the file's message shape, naming the option; nothing written.
 run 2 "$CHUTE" mc "$EX/quick.yaml" --set wind.gust.psi_m_s=-1 --out bad1
 [ "$(cat err.txt)" = "--set wind.gust.psi_m_s=-1: wind.gust.psi_m_s: must be >= 0, got -1" ] || fail "bad value message: $(cat err.txt)"
