@@ -23,8 +23,13 @@ enum {
     OPT_RANGE = 1 << 8,    /* --from M --to M */
     OPT_MEMORY = 1 << 9,   /* --memory-limit SIZE */
     OPT_METHOD = 1 << 10,  /* --method NAME (sensitivity: sobol or src; checked by the command) */
-    OPT_UNTIL = 1 << 11    /* --until EXPR (mc: a convergence target; parsed by until.c) */
+    OPT_UNTIL = 1 << 11,   /* --until EXPR (mc: a convergence target; parsed by until.c) */
+    OPT_SET = 1 << 12,     /* --set key=value, repeatable (allowed wherever CONFIG is) */
+    OPT_SWEEP = 1 << 13    /* --sweep key=v1,v2,... (chute study), up to ARGS_MAX_SWEEPS */
 };
+
+#define ARGS_MAX_SETS 64
+#define ARGS_MAX_SWEEPS 2
 
 /* Exit codes. */
 enum { EXIT_OK = 0, EXIT_RUN_FAILED = 1, EXIT_USAGE = 2 };
@@ -38,6 +43,9 @@ typedef struct cli_opts {
     double step, from, to;
     uint64_t memory_limit;  /* bytes; 0 = the default (limits.h) */
     const char *method, *until;  /* --method, --until as given; NULL without */
+    size_t nsets, nsweeps;
+    const char *sets[ARGS_MAX_SETS];     /* "key=value" as given, in order */
+    const char *sweeps[ARGS_MAX_SWEEPS]; /* "key=v1,v2,..." as given */
 } cli_opts;
 
 typedef void (*usage_fn)(FILE *f);
@@ -50,6 +58,8 @@ int args_parse(const char *cmd, int argc, char **argv, unsigned allowed, usage_f
 
 /* Default config, the file (if any), then the command-line overrides. -1 on error (printed). */
 int args_load_config(const cli_opts *o, cli_config *cfg);
+/* One "key=value" override onto cfg as --set gives it (messages "--set key=value: key: ..."). 0 or -1. */
+int args_apply_set(cli_config *cfg, const char *key_value);
 
 /* Default and range of a config key that is a library setting ("samples"), for --help texts. */
 void args_key_default(const char *key, char *buf, size_t size);

@@ -21,24 +21,29 @@ static int col_of(const node_t *n) { return (int)n->start_mark.column + 1; }
 
 int cv_error(cfg_walk *w, const node_t *n, const char *key, const char *fmt, ...)
 {
-    fprintf(stderr, "%s:%d:%d: %s: ", w->file, line_of(n), col_of(n), key);
+    /* An override (--set, chute_config_set) has no line: its label names it instead. */
+    if (w->no_lines) config_msg(w->cfg, "%s: %s: ", w->file, key);
+    else config_msg(w->cfg, "%s:%d:%d: %s: ", w->file, line_of(n), col_of(n), key);
     va_list ap;
     va_start(ap, fmt);
-    vfprintf(stderr, fmt, ap);
+    config_vmsg(w->cfg, fmt, ap);
     va_end(ap);
-    fputc('\n', stderr);
+    config_msg(w->cfg, "\n");
     return -1;
 }
 
 int cv_no_memory(cfg_walk *w)
 {
-    fprintf(stderr, "chute: out of memory reading %s\n", w->file);
+    config_msg(w->cfg, "chute: out of memory reading %s\n", w->file);
     return -1;
 }
 
 int cv_note(cfg_walk *w, const char *key, const node_t *n)
 {
-    return config_add_mark(w->cfg, key, line_of(n), col_of(n)) == 0 ? 0 : cv_no_memory(w);
+    /* An override's keys are blamed on it (its label) in later messages, as --threads is. */
+    int rc = w->no_lines ? config_add_option_mark(w->cfg, key, w->file)
+                         : config_add_mark(w->cfg, key, line_of(n), col_of(n));
+    return rc == 0 ? 0 : cv_no_memory(w);
 }
 
 node_t *cv_child(cfg_walk *w, yaml_node_item_t item) { return yaml_document_get_node(w->doc, item); }
@@ -80,7 +85,8 @@ void cv_join_key(char *out, const char *prefix, const char *name)
 
 char *cv_resolve_path(cfg_walk *w, const char *p)
 {
-    const char *dir = w->cfg->dir;
+    /* An override (--set) is typed in the shell: its paths start in the current directory. */
+    const char *dir = w->no_lines ? "." : w->cfg->dir;
     int as_is = p[0] == '/' || strcmp(dir, ".") == 0;
     size_t n = (as_is ? 0 : strlen(dir) + 1) + strlen(p) + 1;
     char *out = malloc(n);
