@@ -353,6 +353,42 @@ static void wilson(size_t k, size_t n, double *fraction, double *lo, double *hi)
     if (hi) *hi = h;
 }
 
+/*
+ * Two-sided normal quantile z with P(|Z| <= z) = confidence: Newton's method on
+ * erf(z / sqrt 2) = confidence from z = 2, which is monotone-convergent here (erf is concave
+ * for z > 0) and reaches double precision in a few steps for confidence in (0, 1 - 1e-15).
+ */
+static double two_sided_quantile(double confidence)
+{
+    const double sqrt2 = 1.4142135623730951, c = 0.7978845608028654; /* sqrt(2 / pi) */
+    double z = confidence < 0.5 ? 0.5 : 2.0;
+    for (int it = 0; it < 100; it++) {
+        const double f = erf(z / sqrt2) - confidence, d = c * exp(-0.5 * z * z);
+        if (!(d > 0.0)) break;
+        const double step = f / d;
+        z -= step;
+        if (z < 0.0) z = 0.0;
+        if (fabs(step) <= 1e-15 * (1.0 + z)) break;
+    }
+    return z;
+}
+
+/* The Wilson score interval (docs/model.md, Eq. 40) at any confidence. */
+int chute_stats_proportion_interval(size_t k, size_t n, double confidence, double *lo, double *hi)
+{
+    if (n < 1 || k > n || !(confidence > 0.0) || !(confidence < 1.0)) return CHUTE_E_INVALID_ARG;
+    const double z = two_sided_quantile(confidence), nn = (double)n, p = (double)k / nn, z2n = z * z / nn;
+    const double denom = 1.0 + z2n;
+    const double centre = (p + 0.5 * z2n) / denom;
+    const double half = z * sqrt(p * (1.0 - p) / nn + 0.25 * z2n / nn) / denom;
+    double l = k == 0 ? 0.0 : centre - half, h = k == n ? 1.0 : centre + half;
+    if (l < 0.0) l = 0.0;
+    if (h > 1.0) h = 1.0;
+    if (lo) *lo = l;
+    if (hi) *hi = h;
+    return CHUTE_OK;
+}
+
 /* Points on the circle (distance == radius) count as inside. */
 int chute_stats_fraction_in_circle(size_t n, const double *x, const double *y, double cx, double cy,
                                    double radius, double *fraction, double *lo, double *hi)
@@ -398,5 +434,45 @@ int chute_stats_fraction_in_polygon(size_t n, const double *x, const double *y, 
     for (size_t i = 0; i < n; i++)
         if (in_polygon(x[i], y[i], nv, vx, vy)) k++;
     wilson(k, n, fraction, lo, hi);
+    return CHUTE_OK;
+}
+
+int chute_stats_count_in_polygon(size_t n, const double *x, const double *y, size_t nv, const double *vx,
+                                 const double *vy, double dx, double dy, size_t *count)
+{
+    if (!count || nv < 3) return CHUTE_E_INVALID_ARG;
+    if (n > 0) CH_TRY(check_points(n, x, y));
+    CH_TRY(check_points(nv, vx, vy));
+    if (!isfinite(dx) || !isfinite(dy)) return CHUTE_E_INVALID_ARG;
+    size_t k = 0;
+    for (size_t i = 0; i < n; i++)
+        if (in_polygon(x[i] + dx, y[i] + dy, nv, vx, vy)) k++;
+    *count = k;
+    return CHUTE_OK;
+}
+
+/*
+ * Shoelace formula: A = 1/2 sum (x_j y_i - x_i y_j), centroid = sum (x_j + x_i)(x_j y_i - x_i y_j) / 6A,
+ * about the first vertex so that far-away coordinates do not cancel.
+ */
+int chute_stats_polygon_area(size_t nv, const double *vx, const double *vy, double *area, double centroid[2])
+{
+    if (nv < 3) return CHUTE_E_INVALID_ARG;
+    CH_TRY(check_points(nv, vx, vy));
+    double a = 0.0, cx = 0.0, cy = 0.0;
+    for (size_t i = 0, j = nv - 1; i < nv; j = i++) {
+        const double xi = vx[i] - vx[0], yi = vy[i] - vy[0], xj = vx[j] - vx[0], yj = vy[j] - vy[0];
+        const double c = xj * yi - xi * yj;
+        a += c;
+        cx += (xj + xi) * c;
+        cy += (yj + yi) * c;
+    }
+    a *= 0.5;
+    if (area) *area = a;
+    if (centroid) {
+        if (a == 0.0) return CHUTE_E_INVALID_ARG;
+        centroid[0] = vx[0] + cx / (6.0 * a);
+        centroid[1] = vy[0] + cy / (6.0 * a);
+    }
     return CHUTE_OK;
 }

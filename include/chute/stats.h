@@ -71,6 +71,28 @@ CHUTE_API int chute_stats_fraction_in_polygon(size_t n, const double *x, const d
                                               const double *vx, const double *vy, double *fraction,
                                               double *lo, double *hi);
 
+/**
+ * Wilson score interval [lo, hi] of a binomial proportion k / n (k <= n, n >= 1) at a
+ * two-sided confidence in (0, 1), e.g. 0.95 (docs/model.md, Eq. 40). Either output may be
+ * NULL. Since 1.2.
+ */
+CHUTE_API int chute_stats_proportion_interval(size_t k, size_t n, double confidence, double *lo, double *hi);
+/**
+ * Number of points (x_i + dx, y_i + dy) inside the polygon, by the even-odd rule of
+ * chute_stats_fraction_in_polygon: the count for a point set shifted by (dx, dy) without
+ * copying it (a release point moved along the track). n may be 0. Since 1.2.
+ */
+CHUTE_API int chute_stats_count_in_polygon(size_t n, const double *x, const double *y, size_t nv,
+                                           const double *vx, const double *vy, double dx, double dy,
+                                           size_t *count);
+/**
+ * Signed area of a polygon (positive when the vertices run counter-clockwise, x east, y
+ * north) and, unless centroid is NULL, its centroid (CHUTE_E_INVALID_ARG for zero area).
+ * Either output may be NULL. Since 1.2.
+ */
+CHUTE_API int chute_stats_polygon_area(size_t nv, const double *vx, const double *vy, double *area,
+                                       double centroid[2]);
+
 #ifdef __cplusplus
 }
 #endif
