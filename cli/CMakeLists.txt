@@ -55,7 +55,9 @@ add_library(chute_cli_core STATIC
   deploy_cfg.c
   deploy_build.c
   weather_build.c
-  weather_grib.c)
+  weather_grib.c
+  plan_cfg.c
+  zone.c)
 # POSIX for fsync, isatty, sigaction, clock_gettime, mkdir. CHUTE_EXPERIMENTAL: the case-P
 # fixtures (the defaults and `chute study` are reference case P).
 target_compile_definitions(chute_cli_core PUBLIC _POSIX_C_SOURCE=200809L CHUTE_EXPERIMENTAL)

@@ -221,6 +221,7 @@ int config_default(cli_config *cfg)
         goto done;
     weather_cfg_default(&cfg->weather);
     deploy_cfg_default(&cfg->deploy);
+    plan_cfg_default(&cfg->plan);
     cfg->dir = xstrdup(".");
     if (!cfg->dir || case_p_defaults(cfg, canopy, payload, net, wind, sim) != 0) goto done;
 
@@ -272,6 +273,7 @@ void config_free(cli_config *cfg)
     free(cfg->wind.mean_csv);
     free(cfg->outputs.dir);
     weather_cfg_free(&cfg->weather);
+    plan_cfg_free(&cfg->plan);
     for (size_t i = 0; i < cfg->nmarks; i++) free(cfg->marks[i].key);
     free(cfg->marks);
     memset(cfg, 0, sizeof *cfg);

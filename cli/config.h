@@ -40,6 +40,7 @@ typedef struct cfg_table {
 
 #include "weather_cfg.h" /* cfg_weather (needs cfg_table, above) */
 #include "deploy_cfg.h"  /* cfg_deploy (needs cfg_numbers, above) */
+#include "plan_cfg.h"    /* cfg_plan: drop zones, release point (needs cfg_table) */
 
 typedef enum cfg_coef_source { CFG_COEF_VARIANT, CFG_COEF_INLINE, CFG_COEF_CSV } cfg_coef_source;
 
@@ -135,6 +136,7 @@ typedef struct cli_config {
 
     cfg_weather weather;      /* profile, ensemble, wind uncertainty, atmosphere of the day (weather_cfg.h) */
     cfg_deploy deploy;        /* stages, inflation, reefing, drogue, step control (deploy_cfg.h) */
+    cfg_plan plan;            /* drop zones and the release-point solver (plan_cfg.h) */
 
     /* Where each key was read: "payload.mass_kg" -> line, column (1-based); option: the
      * command-line option that set it instead ("--threads"), or NULL. */

@@ -11,6 +11,7 @@
 #include "config_value.h"
 #include "csvtable.h"
 #include "geo.h"
+#include "plan_rules.h"
 
 static int given(const cfg_walk *w, const char *key) { return config_find_mark(w->cfg, key) != NULL; }
 
@@ -394,5 +395,5 @@ int rule_check_file(cfg_walk *w, const char *key)
                      cfg->release.position_m[2], cfg->release.ground_altitude_m);
         return -1;
     }
-    return 0;
+    return plan_resolve(cfg); /* the zones in x/y, now that the release's position is known */
 }

@@ -2,6 +2,7 @@
 #include "figures.h"
 #include <math.h>
 #include <stdlib.h>
+#include "plan_rules.h"
 #include "plot.h"
 
 /* Bounding half-widths of an ellipse with semi-axes a, b at angle t. */
@@ -12,9 +13,20 @@ static void ellipse_extent(double a, double b, double t, double *hx, double *hy)
     *hy = sqrt(a * a * s * s + b * b * c * c);
 }
 
-void figure_scatter(FILE *f, const mc_results *r, const char *title)
+void figure_scatter(FILE *f, const mc_results *r, const char *title) { figure_scatter_zones(f, r, NULL, title); }
+
+/* The zones' colours: after the palette entries the scatter uses. */
+static const char *zone_color(size_t i) { return plot_color(3 + i % 6); }
+
+void figure_scatter_zones(FILE *f, const mc_results *r, const cli_config *cfg, const char *title)
 {
     double x0 = INFINITY, x1 = -INFINITY, y0 = INFINITY, y1 = -INFINITY;
+    size_t nz = cfg ? cfg->plan.nzones : 0;
+    for (size_t i = 0; i < nz; i++)
+        for (size_t j = 0; j < cfg->plan.zones[i].n; j++) {
+            plot_extend(&x0, &x1, cfg->plan.zones[i].x[j]);
+            plot_extend(&y0, &y1, cfg->plan.zones[i].y[j]);
+        }
     for (size_t i = 0; i < r->nok; i++) {
         plot_extend(&x0, &x1, r->okx[i]);
         plot_extend(&y0, &y1, r->oky[i]);
@@ -33,10 +45,21 @@ void figure_scatter(FILE *f, const mc_results *r, const char *title)
     plot p;
     plot_spec spec = {title, "x (east), m", "y (north), m", x0, x1, y0, y1, 1, 0, 760, 760};
     plot_begin(&p, f, &spec);
+    char label[96];
+    for (size_t i = 0; i < nz; i++) {
+        /* Under the points, filled lightly: the landings inside stay visible. */
+        const cfg_zone *z = &cfg->plan.zones[i];
+        plot_polygon(&p, z->n, z->x, z->y, zone_color(i), 1.6, 0.15);
+        char name[64];
+        plan_zone_name(cfg, i, name, sizeof name);
+        if (i < 4) {
+            snprintf(label, sizeof label, "%s", name);
+            plot_legend(&p, label, zone_color(i), LEG_AREA);
+        }
+    }
     plot_points(&p, r->nok, r->okx, r->oky, plot_color(0), 2.2);
     static const char *const dash[RES_NELLIPSES] = {"2,3", NULL, "8,4", "3,3"};
     static const char *const col[RES_NELLIPSES] = {"#9467bd", NULL, "#ff7f0e", "#8c564b"};
-    char label[96];
     for (int k = 0; k < RES_NELLIPSES; k++) {
         if (!col[k]) continue; /* the 90 % ellipse is in summary.json, not drawn: the plot stays readable */
         const res_ellipse *e = &r->ell[k];

@@ -8,6 +8,8 @@
 
 /* Landing points, mean, CEP circle about the mean, 50/95/99 % ellipses, target; equal aspect. */
 void figure_scatter(FILE *f, const mc_results *r, const char *title);
+/* The same with the config's drop zones drawn under the points (cfg may be NULL). */
+void figure_scatter_zones(FILE *f, const mc_results *r, const cli_config *cfg, const char *title);
 /* Running mean and std of x and y against the sample count, log x. */
 void figure_convergence(FILE *f, const mc_results *r, const char *title);
 /* Ground track (x-y) of payload and canopy. */

@@ -1,6 +1,7 @@
 /* Streaming JSON writer: see json.h. */
 #include "json.h"
 #include <math.h>
+#include <string.h>
 
 void json_init(json_w *w, FILE *f)
 {
@@ -82,6 +83,26 @@ void json_number(json_w *w, const char *key, double v)
     item(w, key);
     if (isfinite(v)) fprintf(w->f, "%.17g", v);
     else fputs("null", w->f);
+}
+
+void json_number_fixed(json_w *w, const char *key, double v, int decimals)
+{
+    item(w, key);
+    if (isfinite(v)) {
+        /* "%.7f" then trailing zeros off: 47.1234567, 8.5, -0.0000001 stays as it is. */
+        char buf[64];
+        snprintf(buf, sizeof buf, "%.*f", decimals, v);
+        char *dot = strchr(buf, '.');
+        if (dot) {
+            char *end = buf + strlen(buf) - 1;
+            while (end > dot && *end == '0') *end-- = '\0';
+            if (end == dot) *end = '\0';
+        }
+        if (strcmp(buf, "-0") == 0) snprintf(buf, sizeof buf, "0");
+        fputs(buf, w->f);
+    } else {
+        fputs("null", w->f);
+    }
 }
 
 void json_int(json_w *w, const char *key, long long v)

@@ -26,6 +26,8 @@ void json_array(json_w *w, const char *key);
 void json_array_compact(json_w *w, const char *key);
 void json_end(json_w *w);          /* closes the innermost object or array */
 void json_number(json_w *w, const char *key, double v);
+/* A number with at most `decimals` decimals, trailing zeros dropped (coordinates: 7 = 1e-7 deg). */
+void json_number_fixed(json_w *w, const char *key, double v, int decimals);
 void json_int(json_w *w, const char *key, long long v);
 void json_uint(json_w *w, const char *key, unsigned long long v);
 void json_string(json_w *w, const char *key, const char *s); /* NULL is written as null */

@@ -182,6 +182,21 @@ void plot_line(plot *p, size_t n, const double *x, const double *y, const char *
     fputs("\"/>\n", p->f);
 }
 
+void plot_polygon(plot *p, size_t n, const double *x, const double *y, const char *color, double width,
+                  double fill_opacity)
+{
+    fprintf(p->f, "<polygon fill=\"%s\" fill-opacity=\"%.2f\" stroke=\"%s\" stroke-width=\"%.2f\" "
+                  "stroke-linejoin=\"round\" points=\"",
+            color, fill_opacity, color, width);
+    int first = 1;
+    for (size_t i = 0; i < n; i++) {
+        if (!isfinite(x[i]) || !isfinite(y[i])) continue;
+        fprintf(p->f, "%s%.2f,%.2f", first ? "" : " ", map_x(p, x[i]), map_y(p, y[i]));
+        first = 0;
+    }
+    fputs("\"/>\n", p->f);
+}
+
 void plot_ellipse(plot *p, double cx, double cy, double a, double b, double angle_rad, const char *color,
                   double width, const char *dash)
 {
@@ -232,6 +247,10 @@ void plot_end(plot *p)
             case LEG_RING: svg_circle(f, x + 16, yy - 4, 4, "none", c, 1); break;
             case LEG_LINE: svg_line(f, x + 6, yy - 4, x + 28, yy - 4, c, 2, NULL); break;
             case LEG_DASH: svg_line(f, x + 6, yy - 4, x + 28, yy - 4, c, 2, "6,4"); break;
+            case LEG_AREA:
+                fprintf(f, "<rect x=\"%.2f\" y=\"%.2f\" width=\"22\" height=\"10\" fill=\"%s\" fill-opacity=\"0.15\" "
+                           "stroke=\"%s\" stroke-width=\"1.5\"/>\n", x + 6, yy - 9, c, c);
+                break;
             default:
                 svg_line(f, x + 11, yy - 9, x + 21, yy + 1, c, 2.5, NULL);
                 svg_line(f, x + 11, yy + 1, x + 21, yy - 9, c, 2.5, NULL);

@@ -11,7 +11,7 @@
 
 #define PLOT_MAX_LEGEND 12
 
-enum plot_legend_kind { LEG_POINT, LEG_RING, LEG_LINE, LEG_DASH, LEG_CROSS };
+enum plot_legend_kind { LEG_POINT, LEG_RING, LEG_LINE, LEG_DASH, LEG_CROSS, LEG_AREA };
 
 typedef struct plot_spec {
     const char *title, *xlabel, *ylabel;
@@ -39,6 +39,9 @@ void plot_points(plot *p, size_t n, const double *x, const double *y, const char
 void plot_rings(plot *p, size_t n, const double *x, const double *y, const char *color, double radius_px);
 void plot_line(plot *p, size_t n, const double *x, const double *y, const char *color, double width,
                const char *dash);
+/* Closed polygon, outlined and filled with the same colour at fill_opacity (0: no fill). */
+void plot_polygon(plot *p, size_t n, const double *x, const double *y, const char *color, double width,
+                  double fill_opacity);
 /* Ellipse centred at (cx, cy), semi-axes a, b (data units), major axis at angle_rad from +x. */
 void plot_ellipse(plot *p, double cx, double cy, double a, double b, double angle_rad, const char *color,
                   double width, const char *dash);

@@ -4,6 +4,7 @@
 #include <string.h>
 #include "configjson.h"
 #include "json.h"
+#include "zone.h"
 
 #define RAD2DEG (180.0 / 3.14159265358979323846)
 
@@ -192,6 +193,7 @@ void report_summary_json(FILE *f, const mc_results *r, const cli_config *cfg, co
         json_null(&w, "ellipses");
         json_null(&w, "within_target");
     }
+    zone_json(&w, r, cfg); /* drop zones (issue 11), when the config has any */
 
     if (geo) {
         json_object(&w, "geo");
@@ -255,6 +257,7 @@ void report_text(FILE *f, const mc_results *r, const cli_config *cfg, const run_
                 fprintf(f, "%s%g m: %.1f%%", k ? ", " : "", r->within[k].radius_m, 100 * r->within[k].fraction);
             fputc('\n', f);
         }
+        zone_text(f, r, cfg);
     } else {
         fprintf(f, "  statistics    none: fewer than 2 samples landed\n");
     }

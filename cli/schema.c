@@ -9,6 +9,7 @@
 #include "config_rules.h"
 #include "weather_rules.h"
 #include "deploy_rules.h"
+#include "plan_rules.h"
 
 /* Shorthands for the rows. */
 #define AT(f) .has_offset = 1, .base = CFG_IN_CONFIG, .offset = offsetof(cli_config, f)
@@ -19,6 +20,7 @@
 #define OPEN(lo, hi) .bounds = {CFG_GT | CFG_LT, (lo), (hi)}
 #define LIB(name) .setting = (name)
 #define MEMBER(f) .has_offset = 1, .base = CFG_IN_ITEM, .offset = offsetof(cfg_source, f)
+#define ZONE(f) .has_offset = 1, .base = CFG_IN_ITEM, .offset = offsetof(cfg_zone, f)
 
 static const cfg_choice variants[] = {{"T1", 1}, {"T2", 2}, {"T3", 3}, {NULL, 0}};
 static const cfg_choice models[] = {{"us1976", CHUTE_ATMOSPHERE_US1976},
@@ -30,6 +32,9 @@ static const cfg_choice row_columns[] = {{"direction_speed", CFG_ROWS_DIRECTION_
                                          {NULL, 0}};
 static const cfg_choice gust_modes[] = {{"2d", CHUTE_GUST_2D}, {"3d", CHUTE_GUST_3D}, {"none", CHUTE_GUST_NONE},
                                         {NULL, 0}};
+
+static const cfg_choice carp_aims[] = {{"mean", CARP_AIM_MEAN}, {"max_p", CARP_AIM_MAX_P}, {NULL, 0}};
+static const cfg_choice carp_points[] = {{"target", CARP_POINT_TARGET}, {"zone", CARP_POINT_ZONE}, {NULL, 0}};
 
 static const cfg_key rows[] = {
     {.path = "", .type = CFG_TABLE, .check = rule_check_file, .doc = "the whole file"},
@@ -236,6 +241,36 @@ static const cfg_key rows[] = {
      .doc = "instead of x_m, y_m, with a geographic release"},
     {.path = "target.longitude_deg", .type = CFG_NUMBER, .def = "", IN(-180, 180), AT(target.longitude_deg),
      .doc = "instead of x_m, y_m, with a geographic release"},
+
+    /* Mission planning (issue 11): plan_cfg.c. */
+    {.path = "zones", .type = CFG_LIST, .apply = rule_zones, .def = "none",
+     .doc = "drop zones: polygons (concave allowed); P(landing inside) with its 95 % Wilson interval"},
+    {.path = "zones[i].name", .type = CFG_STRING, ZONE(name), .def = "zone i", .doc = "name for the outputs"},
+    {.path = "zones[i].points_m", .type = CFG_ROWS, .len = 2, .len_max = 2, .shape = "[x_m, y_m]", ZONE(points_m),
+     .group = "points", .doc = "vertices east, north in metres (at least 3, any orientation)"},
+    {.path = "zones[i].points_deg", .type = CFG_ROWS, .len = 2, .len_max = 2, .shape = "[latitude_deg, longitude_deg]",
+     ZONE(points_deg), .group = "points", .doc = "vertices as WGS84 latitude, longitude (needs a geographic release)"},
+    {.path = "carp", .type = CFG_TABLE, .check = rule_check_carp,
+     .doc = "chute carp: the computed air release point and the release window along the aircraft's track"},
+    {.path = "carp.heading_deg", .type = CFG_NUMBER, IN(-360, 360), AT(plan.carp.heading_deg),
+     .def = "release velocity's", .doc = "aircraft track, clockwise from north"},
+    {.path = "carp.ground_speed_m_s", .type = CFG_NUMBER, OPEN(0, 1000), AT(plan.carp.ground_speed_m_s),
+     .def = "release velocity's", .doc = "aircraft ground speed: the release velocity's horizontal part along the track"},
+    {.path = "carp.threshold", .type = CFG_NUMBER, OPEN(0, 1), AT(plan.carp.threshold),
+     .doc = "the release window is where P(in zone) >= threshold"},
+    {.path = "carp.aim", .type = CFG_ENUM, .choices = carp_aims, AT(plan.carp.aim),
+     .doc = "mean: the mean landing on the aim point; max_p: the along-track point of highest P(in zone)"},
+    {.path = "carp.aim_point", .type = CFG_ENUM, .choices = carp_points, AT(plan.carp.aim_point),
+     .def = "target if given, else zone", .doc = "target: the target key; zone: the centroid of carp.zone"},
+    {.path = "carp.zone", .type = CFG_SIZE, IN(0, 1000000), AT(plan.carp.zone),
+     .doc = "the zone (index into zones) of P and the window"},
+    {.path = "carp.half_length_m", .type = CFG_NUMBER, OPEN(0, 1e6), AT(plan.carp.half_length_m),
+     .doc = "the along-track grid reaches this far before and after the CARP"},
+    {.path = "carp.step_m", .type = CFG_NUMBER, OPEN(0, 1e5), AT(plan.carp.step_m), .doc = "along-track grid step"},
+    {.path = "carp.max_iterations", .type = CFG_INT, IN(1, 100), AT(plan.carp.max_iterations),
+     .doc = "most Monte Carlo runs of the fixed-point iteration when the wind varies in space"},
+    {.path = "carp.tolerance_m", .type = CFG_NUMBER, GT(0), AT(plan.carp.tolerance_m),
+     .doc = "the iteration stops when the mean landing is this close to the aim point"},
 
     {.path = "gravity_m_s2", .type = CFG_NUMBER, LIB("sim.gravity_m_s2"), AT(gravity_m_s2), .doc = "gravity"},
     {.path = "step_s", .type = CFG_NUMBER, LIB("sim.step_s"), AT(step_s), .apply = rule_step, .def = "auto",

@@ -1,0 +1,31 @@
+/*
+ * P(landing in a drop zone): the landed samples inside each zone of the config (even-odd
+ * rule, chute_stats_count_in_polygon) with the 95 % Wilson score interval
+ * (chute_stats_proportion_interval, docs/model.md Eq. 40), for summary.json and the printed
+ * summary. Failed samples are not in n, as for the other statistics.
+ */
+#ifndef CLI_ZONE_H
+#define CLI_ZONE_H
+#include <stdio.h>
+#include "config.h"
+#include "json.h"
+#include "results.h"
+
+#define ZONE_CONFIDENCE 0.95
+
+typedef struct zone_p {
+    size_t k, n;       /* inside, of n landed */
+    double p, lo, hi;  /* k / n and its Wilson interval */
+} zone_p;
+
+/* P(in zone i) of the n points shifted by (dx, dy) (the release moved: rigid shift). 0 or -1. */
+int zone_probability(const cli_config *cfg, size_t i, size_t n, const double *x, const double *y, double dx,
+                     double dy, zone_p *out);
+/* P(in any zone) (several zones: their union). 0 or -1. */
+int zone_probability_any(const cli_config *cfg, size_t n, const double *x, const double *y, zone_p *out);
+/* "zones": [{name, vertices, area_m2, centroid, inside, n, p, lo, hi, confidence}], and "in_any_zone". */
+void zone_json(json_w *w, const mc_results *r, const cli_config *cfg);
+/* "  P(in zone)    DZ: 83.2 % (95 % interval 80.1 - 85.9 %)" lines. */
+void zone_text(FILE *f, const mc_results *r, const cli_config *cfg);
+
+#endif
