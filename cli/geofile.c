@@ -2,7 +2,9 @@
 #include "geofile.h"
 #include <math.h>
 #include "json.h"
+#include "plan_rules.h"
 #include "svg.h"
+#include "zone.h"
 
 #define PI 3.14159265358979323846
 #define RING 72   /* polygon vertices (the ring repeats the first one at the end) */
@@ -39,7 +41,23 @@ static int outlines(const mc_results *r, outline out[1 + RES_NELLIPSES])
     return 1 + RES_NELLIPSES;
 }
 
-static void gj_point(json_w *w, const geo_origin *g, double x, double y, const char *kind)
+void geofile_gj_lonlat(json_w *w, double lon, double lat)
+{
+    json_array_compact(w, NULL);
+    json_number_fixed(w, NULL, lon, GEO_DECIMALS);
+    json_number_fixed(w, NULL, lat, GEO_DECIMALS);
+    json_end(w);
+}
+
+static void gj_coordinates(json_w *w, double lon, double lat)
+{
+    json_array_compact(w, "coordinates");
+    json_number_fixed(w, NULL, lon, GEO_DECIMALS);
+    json_number_fixed(w, NULL, lat, GEO_DECIMALS);
+    json_end(w);
+}
+
+void geofile_gj_begin_point(json_w *w, const geo_origin *g, double x, double y)
 {
     double lat, lon;
     geo_to_latlon(g, x, y, &lat, &lon);
@@ -47,9 +65,50 @@ static void gj_point(json_w *w, const geo_origin *g, double x, double y, const c
     json_string(w, "type", "Feature");
     json_object(w, "geometry");
     json_string(w, "type", "Point");
-    double c[2] = {lon, lat};
-    json_numbers(w, "coordinates", 2, c);
+    gj_coordinates(w, lon, lat);
     json_end(w);
+}
+
+void geofile_gj_zones(json_w *w, const cli_config *cfg, const geo_origin *g, const mc_results *r)
+{
+    for (size_t i = 0; i < cfg->plan.nzones; i++) {
+        const cfg_zone *z = &cfg->plan.zones[i];
+        json_object(w, NULL);
+        json_string(w, "type", "Feature");
+        json_object(w, "geometry");
+        json_string(w, "type", "Polygon");
+        json_array(w, "coordinates");
+        json_array(w, NULL);
+        /* RFC 7946 section 3.1.6: exterior rings counter-clockwise, closed. */
+        for (size_t k = 0; k <= z->n; k++) {
+            size_t j = k % z->n;
+            if (!z->ccw) j = (z->n - j) % z->n;
+            double lat, lon;
+            geo_to_latlon(g, z->x[j], z->y[j], &lat, &lon);
+            geofile_gj_lonlat(w, lon, lat);
+        }
+        json_end(w);
+        json_end(w);
+        json_end(w);
+        json_object(w, "properties");
+        char name[96];
+        json_string(w, "kind", "zone");
+        json_string(w, "name", plan_zone_name(cfg, i, name, sizeof name));
+        json_number(w, "area_m2", z->area_m2);
+        zone_p q;
+        if (r && r->have_stats && zone_probability(cfg, i, r->nok, r->okx, r->oky, 0, 0, &q) == 0) {
+            json_number(w, "p_in_zone", q.p);
+            json_number(w, "p_lo", q.lo);
+            json_number(w, "p_hi", q.hi);
+        }
+        json_end(w);
+        json_end(w);
+    }
+}
+
+static void gj_point(json_w *w, const geo_origin *g, double x, double y, const char *kind)
+{
+    geofile_gj_begin_point(w, g, x, y);
     json_object(w, "properties");
     json_string(w, "kind", kind);
     json_number(w, "x_m", x);
@@ -73,8 +132,7 @@ void geofile_geojson(FILE *f, const mc_results *r, const cli_config *cfg, const 
         json_string(&w, "type", "Feature");
         json_object(&w, "geometry");
         json_string(&w, "type", "Point");
-        double c[2] = {lon, lat};
-        json_numbers(&w, "coordinates", 2, c);
+        gj_coordinates(&w, lon, lat);
         json_end(&w);
         json_object(&w, "properties");
         json_string(&w, "kind", "landing");
@@ -101,10 +159,7 @@ void geofile_geojson(FILE *f, const mc_results *r, const cli_config *cfg, const 
         json_string(&w, "type", "Polygon");
         json_array(&w, "coordinates");
         json_array(&w, NULL);
-        for (int i = 0; i <= RING; i++) {
-            double c[2] = {lon[i], lat[i]};
-            json_numbers(&w, NULL, 2, c);
-        }
+        for (int i = 0; i <= RING; i++) geofile_gj_lonlat(&w, lon[i], lat[i]);
         json_end(&w);
         json_end(&w);
         json_end(&w);
@@ -117,30 +172,83 @@ void geofile_geojson(FILE *f, const mc_results *r, const cli_config *cfg, const 
         json_end(&w);
         json_end(&w);
     }
+    geofile_gj_zones(&w, cfg, g, r);
     json_end(&w);
     json_end(&w);
     json_finish(&w);
 }
 
-static void kml_point(FILE *f, const geo_origin *g, double x, double y, const char *name, const char *style)
+void geofile_kml_point(FILE *f, const geo_origin *g, double x, double y, const char *name, const char *style,
+                       const char *description)
 {
     double lat, lon;
     geo_to_latlon(g, x, y, &lat, &lon);
     fputs("<Placemark><name>", f);
     xml_write_escaped(f, name);
-    fprintf(f, "</name><styleUrl>#%s</styleUrl><Point><coordinates>%.17g,%.17g,0</coordinates></Point></Placemark>\n",
-            style, lon, lat);
+    fputs("</name>", f);
+    if (description) {
+        fputs("<description>", f);
+        xml_write_escaped(f, description);
+        fputs("</description>", f);
+    }
+    fprintf(f, "<styleUrl>#%s</styleUrl><Point><coordinates>%.7f,%.7f,0</coordinates></Point></Placemark>\n", style,
+            lon, lat);
+}
+
+static void kml_point(FILE *f, const geo_origin *g, double x, double y, const char *name, const char *style)
+{
+    geofile_kml_point(f, g, x, y, name, style, NULL);
+}
+
+void geofile_kml_styles(FILE *f)
+{
+    /* KML colours are aabbggrr: the outlines' fill 25 % opaque (40 hex), the zones' 30 % (4c). */
+    fputs("<Style id=\"landing\"><IconStyle><color>ffb4771f</color><scale>0.4</scale></IconStyle>"
+          "<LabelStyle><scale>0</scale></LabelStyle></Style>\n"
+          "<Style id=\"mark\"><IconStyle><color>ff2827d6</color><scale>1.0</scale></IconStyle></Style>\n"
+          "<Style id=\"outline\"><LineStyle><color>ff0e7fff</color><width>2</width></LineStyle>"
+          "<PolyStyle><color>400e7fff</color><fill>1</fill><outline>1</outline></PolyStyle></Style>\n"
+          "<Style id=\"zone\"><LineStyle><color>ff2ca02c</color><width>2.5</width></LineStyle>"
+          "<PolyStyle><color>4c2ca02c</color><fill>1</fill><outline>1</outline></PolyStyle></Style>\n"
+          "<Style id=\"track\"><LineStyle><color>ff7f7f7f</color><width>2</width></LineStyle></Style>\n"
+          "<Style id=\"window\"><LineStyle><color>ff2827d6</color><width>6</width></LineStyle></Style>\n", f);
+}
+
+void geofile_kml_zones(FILE *f, const cli_config *cfg, const geo_origin *g, const mc_results *r)
+{
+    for (size_t i = 0; i < cfg->plan.nzones; i++) {
+        const cfg_zone *z = &cfg->plan.zones[i];
+        char name[96], desc[256];
+        plan_zone_name(cfg, i, name, sizeof name);
+        zone_p q;
+        if (r && r->have_stats && zone_probability(cfg, i, r->nok, r->okx, r->oky, 0, 0, &q) == 0)
+            snprintf(desc, sizeof desc, "drop zone, %.0f m^2; P(in zone) %.1f %% (%zu of %zu landings; 95 %% Wilson "
+                     "interval %.1f - %.1f %%)", z->area_m2, 100 * q.p, q.k, q.n, 100 * q.lo, 100 * q.hi);
+        else
+            snprintf(desc, sizeof desc, "drop zone, %.0f m^2", z->area_m2);
+        fputs("<Placemark><name>", f);
+        xml_write_escaped(f, name);
+        fputs("</name><description>", f);
+        xml_write_escaped(f, desc);
+        fputs("</description><styleUrl>#zone</styleUrl><Polygon><tessellate>1</tessellate><outerBoundaryIs><LinearRing>"
+              "<coordinates>\n", f);
+        /* KML wants counter-clockwise outer rings too (OGC 07-147r2, 10.8.3.5). */
+        for (size_t k = 0; k <= z->n; k++) {
+            size_t j = k % z->n;
+            if (!z->ccw) j = (z->n - j) % z->n;
+            double lat, lon;
+            geo_to_latlon(g, z->x[j], z->y[j], &lat, &lon);
+            fprintf(f, "%.7f,%.7f,0\n", lon, lat);
+        }
+        fputs("</coordinates></LinearRing></outerBoundaryIs></Polygon></Placemark>\n", f);
+    }
 }
 
 void geofile_kml(FILE *f, const mc_results *r, const cli_config *cfg, const geo_origin *g)
 {
     fputs("<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n"
-          "<kml xmlns=\"http://www.opengis.net/kml/2.2\">\n<Document>\n<name>chute landings</name>\n"
-          "<Style id=\"landing\"><IconStyle><color>ffb4771f</color><scale>0.4</scale></IconStyle>"
-          "<LabelStyle><scale>0</scale></LabelStyle></Style>\n", f);
-    fputs("<Style id=\"mark\"><IconStyle><color>ff2827d6</color><scale>1.0</scale></IconStyle></Style>\n"
-          "<Style id=\"outline\"><LineStyle><color>ff0e7fff</color><width>2</width></LineStyle>"
-          "<PolyStyle><fill>0</fill></PolyStyle></Style>\n", f);
+          "<kml xmlns=\"http://www.opengis.net/kml/2.2\">\n<Document>\n<name>chute landings</name>\n", f);
+    geofile_kml_styles(f);
     fputs("<Folder><name>landing points</name>\n", f);
     for (size_t i = 0; i < r->n; i++) {
         if (r->status[i] == CHUTE_SAMPLE_NOT_RUN || !isfinite(r->x[i]) || !isfinite(r->y[i])) continue;
@@ -151,7 +259,16 @@ void geofile_kml(FILE *f, const mc_results *r, const cli_config *cfg, const geo_
     fputs("</Folder>\n", f);
     kml_point(f, g, cfg->release.position_m[0], cfg->release.position_m[1], "release", "mark");
     kml_point(f, g, cfg->target.x_m, cfg->target.y_m, "target", "mark");
-    if (r->have_stats) kml_point(f, g, r->sum.mean[0], r->sum.mean[1], "mean landing point", "mark");
+    if (r->have_stats) {
+        /* The statistics in the mean's description: what a map user clicks on. */
+        const chute_stats_summary *s = &r->sum;
+        char desc[512];
+        snprintf(desc, sizeof desc, "%zu landings: mean x %.1f m, y %.1f m (standard error %.1f, %.1f); std x %.1f m, "
+                 "y %.1f m; CEP %.1f m about the mean, %.1f m about the target; 95 %% ellipse %.1f x %.1f m",
+                 s->n, s->mean[0], s->mean[1], s->se_mean[0], s->se_mean[1], s->std[0], s->std[1], s->cep_mean,
+                 s->cep_target, r->ell[2].semi_major_m, r->ell[2].semi_minor_m);
+        geofile_kml_point(f, g, s->mean[0], s->mean[1], "mean landing point", "mark", desc);
+    }
     outline ol[1 + RES_NELLIPSES];
     int no = outlines(r, ol);
     for (int k = 0; k < no; k++) {
@@ -160,8 +277,9 @@ void geofile_kml(FILE *f, const mc_results *r, const cli_config *cfg, const geo_
         fputs("<Placemark><name>", f);
         xml_write_escaped(f, ol[k].name);
         fputs("</name><styleUrl>#outline</styleUrl><Polygon><outerBoundaryIs><LinearRing><coordinates>\n", f);
-        for (int i = 0; i <= RING; i++) fprintf(f, "%.17g,%.17g,0\n", lon[i], lat[i]);
+        for (int i = 0; i <= RING; i++) fprintf(f, "%.7f,%.7f,0\n", lon[i], lat[i]);
         fputs("</coordinates></LinearRing></outerBoundaryIs></Polygon></Placemark>\n", f);
     }
+    geofile_kml_zones(f, cfg, g, r);
     fputs("</Document>\n</kml>\n", f);
 }
