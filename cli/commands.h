@@ -8,5 +8,6 @@ int cmd_study(int argc, char **argv);
 int cmd_atmosphere(int argc, char **argv);
 int cmd_wind(int argc, char **argv);
 int cmd_config_keys(int argc, char **argv);
+int cmd_carp(int argc, char **argv);
 
 #endif

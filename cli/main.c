@@ -17,6 +17,7 @@ static void usage(FILE *f)
           "commands:\n"
           "  mc [CONFIG]          Monte Carlo dispersion study (default: case P, T1, 3-D gust psi 8)\n"
           "  sim [CONFIG]         one trajectory (nominal, or Monte Carlo sample i with --sample i)\n"
+          "  carp CONFIG          release point (CARP) and release window for a drop zone\n"
           "  study                the paper's Table 3 grid (T1-T3, psi 4..12) beside the paper's numbers\n"
           "  atmosphere [CONFIG]  the atmosphere table as CSV\n"
           "  wind [CONFIG]        the wind profile as CSV (mean, or sample i with --sample i)\n"
@@ -46,10 +47,10 @@ int main(int argc, char **argv)
     }
     static const struct { const char *name; int (*fn)(int, char **); } commands[] = {
         {"mc", cmd_mc}, {"sim", cmd_sim}, {"study", cmd_study}, {"atmosphere", cmd_atmosphere}, {"wind", cmd_wind},
-        {"config-keys", cmd_config_keys},
+        {"config-keys", cmd_config_keys}, {"carp", cmd_carp},
     };
     for (size_t i = 0; i < sizeof commands / sizeof commands[0]; i++)
         if (strcmp(cmd, commands[i].name) == 0) return commands[i].fn(argc - 1, argv + 1);
-    fprintf(stderr, "chute: unknown command '%s' (commands: mc, sim, study, atmosphere, wind, config-keys; see chute --help)\n", cmd);
+    fprintf(stderr, "chute: unknown command '%s' (commands: mc, sim, carp, study, atmosphere, wind, config-keys; see chute --help)\n", cmd);
     return EXIT_USAGE;
 }
