@@ -374,12 +374,16 @@ void carp_write_text(FILE *f, const carp_solution *s, const cli_config *cfg)
         plan_zone_name(cfg, s->zone, name, sizeof name);
         fprintf(f, "  best          P(in %s) %.1f %% (95 %% interval %.1f - %.1f %%) at offset %.0f m\n", name,
                 100 * c->p[c->best].p, 100 * c->p[c->best].lo, 100 * c->p[c->best].hi, off(s, c->best));
-        if (c->have_window)
-            fprintf(f, "  window        P >= %.2f from %.0f to %.0f m about the CARP: %.0f m, %.1f s (%.1f to %.1f s)%s\n",
-                    s->threshold, off(s, c->lo), off(s, c->hi), c->s[c->hi] - c->s[c->lo],
-                    time_of(s, off(s, c->hi)) - time_of(s, off(s, c->lo)), time_of(s, off(s, c->lo)), time_of(s, off(s, c->hi)),
-                    c->clipped ? "  [reaches the grid's end: widen carp.half_length_m]" : "");
-        else
+        if (c->have_window) {
+            fprintf(f, "  window        P >= %.2f from %.0f to %.0f m about the CARP: %.0f m", s->threshold,
+                    off(s, c->lo), off(s, c->hi), c->s[c->hi] - c->s[c->lo]);
+            if (s->speed_m_s > 0)
+                fprintf(f, ", %.1f s (%.1f to %.1f s from abeam the aim point)",
+                        time_of(s, off(s, c->hi)) - time_of(s, off(s, c->lo)), time_of(s, off(s, c->lo)),
+                        time_of(s, off(s, c->hi)));
+            fprintf(f, "%s\n", c->clipped ? "  [reaches the grid's end: widen carp.half_length_m]" : "");
+        } else {
             fprintf(f, "  window        none: P(in %s) stays below %.2f along the track\n", name, s->threshold);
+        }
     }
 }
