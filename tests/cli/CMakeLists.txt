@@ -9,7 +9,7 @@ add_executable(cli_check_summary check_summary.c)
 target_link_libraries(cli_check_summary PRIVATE chute_static m)
 
 set(CLI_TESTS usage mc examples bad_configs unwritable wellformed profiles interrupt valgrind status golden limits
-    dockeys weather deployment symlinks outdir diskfull signals inputs carp)
+    dockeys weather deployment symlinks outdir diskfull signals inputs carp zone)
 if(CHUTE_CLI_SLOW_TESTS)
   list(APPEND CLI_TESTS noarg)
 endif()
@@ -28,7 +28,7 @@ endif()
 
 # cmocka unit tests of the tool's parts (tests/CMakeLists.txt found cmocka).
 if(CMOCKA_LIBRARY AND CMOCKA_INCLUDE_DIR)
-  foreach(t cli_schema cli_drift cli_values)
+  foreach(t cli_schema cli_drift cli_values cli_utm)
     add_executable(test_${t} test_${t}.c ${CMAKE_CURRENT_SOURCE_DIR}/../test_util.c)
     target_include_directories(test_${t} PRIVATE ${CMOCKA_INCLUDE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/..)
     target_link_libraries(test_${t} PRIVATE chute_cli_core ${CMOCKA_LIBRARY} m)
