@@ -61,7 +61,8 @@ add_library(chute_cli_core STATIC
   utm.c
   carp.c
   carp_out.c
-  run_carp.c)
+  run_carp.c
+  geotrack.c)
 # POSIX for fsync, isatty, sigaction, clock_gettime, mkdir. CHUTE_EXPERIMENTAL: the case-P
 # fixtures (the defaults and `chute study` are reference case P).
 target_compile_definitions(chute_cli_core PUBLIC _POSIX_C_SOURCE=200809L CHUTE_EXPERIMENTAL)

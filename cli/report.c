@@ -4,6 +4,7 @@
 #include <string.h>
 #include "configjson.h"
 #include "json.h"
+#include "utm.h"
 #include "zone.h"
 
 #define RAD2DEG (180.0 / 3.14159265358979323846)
@@ -248,6 +249,23 @@ void report_text(FILE *f, const mc_results *r, const cli_config *cfg, const run_
                 s->se_std[0], s->se_std[1]);
         fprintf(f, "  CEP           %.2f m about the mean, %.2f m about the target (%.1f, %.1f)\n", s->cep_mean,
                 s->cep_target, s->target[0], s->target[1]);
+        if (cfg->release.has_geo) {
+            /* The mean on the map: latitude/longitude and the grid (issue 11). */
+            geo_origin g;
+            geo_origin_init(&g, cfg->release.latitude_deg, cfg->release.longitude_deg, cfg->release.position_m[0],
+                            cfg->release.position_m[1], cfg->release.ground_altitude_m);
+            double lat, lon;
+            geo_to_latlon(&g, s->mean[0], s->mean[1], &lat, &lon);
+            utm_coord u;
+            char ub[64], mb[64];
+            fprintf(f, "  mean (map)    %.7f, %.7f", lat, lon);
+            if (utm_from_latlon(lat, lon, &u) == 0) {
+                utm_text(&u, ub, sizeof ub);
+                fprintf(f, "; UTM %s", ub);
+                if (utm_mgrs(&u, mb, sizeof mb) == 0) fprintf(f, "; MGRS %s", mb);
+            }
+            fputc('\n', f);
+        }
         const res_ellipse *e = &r->ell[2];
         fprintf(f, "  95%% ellipse   semi-axes %.2f x %.2f m, major axis %.1f deg from east toward north\n",
                 e->semi_major_m, e->semi_minor_m, e->angle_rad * RAD2DEG);

@@ -6,6 +6,8 @@
 #include "build.h"
 #include "commands.h"
 #include "figures.h"
+#include "geotrack.h"
+#include "utm.h"
 #include "interrupt.h"
 #include "outfile.h"
 #include "report.h"
@@ -22,8 +24,10 @@ static void usage(FILE *f)
           "               Without it: the nominal descent (mean wind only, no gusts, no uncertain inputs).\n"
           "  --out DIR    output directory (created if missing; default outputs.dir or chute-out)\n"
           "\n"
-          "Writes trajectory.csv (every recorded column), track.svg and altitude.svg, and prints the\n"
-          "landing (numbers with 17 significant digits). Exit status: 0 landed, 1 the run failed or was\n"
+          "Writes trajectory.csv (every recorded column), track.svg and altitude.svg and, with a\n"
+          "geographic release, latitude/longitude columns, trajectory.kml and trajectory.geojson (3-D\n"
+          "track), and prints the landing (numbers with 17 significant digits; UTM/MGRS with a\n"
+          "geographic release). Exit status: 0 landed, 1 the run failed or was\n"
           "interrupted, 2 bad usage or config.\n",
           f);
 }
@@ -34,6 +38,7 @@ typedef struct recording {
     size_t n, cap;
     double *t, *px, *py, *pz, *cx, *cy, *cz;
     int out_of_memory;
+    const geo_origin *geo;    /* a geographic release: latitude, longitude columns too */
 } recording;
 
 /*
@@ -74,6 +79,11 @@ static int on_row(void *user, const double *row, size_t ncolumns)
         if (c) fputc(',', rec->f);
         report_csv_number(rec->f, row[c]);
     }
+    if (rec->geo) {
+        double lat, lon;
+        geo_to_latlon(rec->geo, row[CHUTE_REC_PAYLOAD_X], row[CHUTE_REC_PAYLOAD_Y], &lat, &lon);
+        fprintf(rec->f, ",%.9f,%.9f", lat, lon);
+    }
     fputc('\n', rec->f);
     if (!rec->out_of_memory && keep(rec, row) != 0) rec->out_of_memory = 1; /* plots only; the CSV goes on */
     return interrupt_requested(); /* non-zero stops the run */
@@ -112,7 +122,23 @@ static void print_number(const char *name, double v)
 }
 
 /* The files `chute sim` writes: its set in an output directory (outfile.h). */
-static const char *const sim_set[] = {"trajectory.csv", "track.svg", "altitude.svg", NULL};
+static const char *const sim_set[] = {"trajectory.csv", "track.svg", "altitude.svg", "trajectory.kml",
+                                      "trajectory.geojson", NULL};
+
+/* trajectory.kml and trajectory.geojson (geotrack.h). 0, or -1 (a write failed, printed). */
+static int write_geo(out_dir *d, const recording *rec, const geo_origin *geo, const char *title, const char *desc)
+{
+    geotrack g = {rec->n, rec->t, rec->px, rec->py, rec->pz, geo, title, desc};
+    out_file of;
+    FILE *f = out_begin(d, &of, "trajectory.kml");
+    if (!f) return -1;
+    geotrack_kml(f, &g);
+    if (out_end(d, &of) != 0) return -1;
+    f = out_begin(d, &of, "trajectory.geojson");
+    if (!f) return -1;
+    geotrack_geojson(f, &g);
+    return out_end(d, &of);
+}
 
 int cmd_sim(int argc, char **argv)
 {
@@ -156,9 +182,16 @@ int cmd_sim(int argc, char **argv)
 
     rec.f = out_begin(&d, &traj, "trajectory.csv");
     if (!rec.f) goto done;
+    geo_origin geo;
+    if (cfg.release.has_geo) {
+        geo_origin_init(&geo, cfg.release.latitude_deg, cfg.release.longitude_deg, cfg.release.position_m[0],
+                        cfg.release.position_m[1], cfg.release.ground_altitude_m);
+        rec.geo = &geo;
+    }
     /* Every record column of the library linked, however many it has. */
     for (int c = 0; c < chute_record_column_count(); c++)
         fprintf(rec.f, "%s%s", c ? "," : "", chute_record_column_name(c));
+    if (rec.geo) fputs(",latitude_deg,longitude_deg", rec.f);
     fputc('\n', rec.f);
     if (chute_sim_set_recorder(sim, cfg.outputs.record_interval_s, on_row, &rec) != CHUTE_OK) {
         config_error(&cfg, "outputs.record_interval_s", "%s", chute_sim_last_error(sim));
@@ -196,7 +229,14 @@ int cmd_sim(int argc, char **argv)
         } else write_failed = 1;
     }
 
-    /* The three files replace the previous run's together, or not at all. */
+    if (rec.geo && rec.n > 0 && !write_failed) {
+        if (rec.out_of_memory)
+            fprintf(stderr, "chute sim: no trajectory.kml/geojson: the rows were not all kept (trajectory.csv has them)\n");
+        else if (write_geo(&d, &rec, rec.geo, title, desc) != 0)
+            write_failed = 1;
+    }
+
+    /* The files replace the previous run's together, or not at all. */
     if (out_commit(&d) != 0) write_failed = 1;
 
     double t_land = NAN, pos[3] = {NAN, NAN, NAN}, vel[3] = {NAN, NAN, NAN}, t_now = NAN, max_alpha = NAN;
@@ -210,6 +250,18 @@ int cmd_sim(int argc, char **argv)
     printf("  %-18s %s\n", "status", status_word(run_rc));
     print_number("x_m", pos[0]);
     print_number("y_m", pos[1]);
+    if (rec.geo && run_rc == CHUTE_OK) {
+        double lat, lon;
+        geo_to_latlon(rec.geo, pos[0], pos[1], &lat, &lon);
+        printf("  %-18s %.7f\n  %-18s %.7f\n", "latitude_deg", lat, "longitude_deg", lon);
+        utm_coord u;
+        char buf[64];
+        if (utm_from_latlon(lat, lon, &u) == 0) {
+            utm_text(&u, buf, sizeof buf);
+            printf("  %-18s %s\n", "utm", buf);
+            if (utm_mgrs(&u, buf, sizeof buf) == 0) printf("  %-18s %s\n", "mgrs", buf);
+        }
+    }
     print_number("t_land_s", t_land);
     print_number("impact_speed_m_s", sqrt(vel[0] * vel[0] + vel[1] * vel[1] + vel[2] * vel[2]));
     print_number("max_alpha_deg", max_alpha);

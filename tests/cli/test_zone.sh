@@ -56,4 +56,21 @@ if command -v xmllint > /dev/null 2>&1; then
     xmllint --noout o/landings.kml o/scatter.svg || fail "landings.kml or scatter.svg is not well-formed"
 fi
 grep -q "<description>" o/landings.kml || fail "no description with statistics in landings.kml"
+grep -q "mean (map)    .*UTM 31U .*MGRS 31U " out.txt || fail "no UTM/MGRS of the mean in the summary"
+
+# chute sim with a geographic release: lat/lon columns, a 3-D KML track and a GeoJSON LineString
+# whose first point is the release point (52 N, 5 E, 1000 m).
+run 0 "$CHUTE" sim z.yaml --out s
+need_file s/trajectory.csv s/trajectory.kml s/trajectory.geojson
+head -1 s/trajectory.csv | grep -q ",latitude_deg,longitude_deg$" || fail "trajectory.csv has no lat/lon columns"
+awk -F, 'NR == 2 { if ($(NF - 1) != "52.000000000" || $NF != "5.000000000") exit 1 }' s/trajectory.csv ||
+    fail "trajectory.csv's first row is not at the release point"
+grep -q "<altitudeMode>absolute</altitudeMode>" s/trajectory.kml || fail "the KML track is not absolute altitude"
+awk '/"coordinates": \[/ { getline; gsub(/ /, ""); print; exit }' s/trajectory.geojson | grep -q '^\[5,52,1000\],$' ||
+    fail "the GeoJSON track does not start at the release point [5, 52, 1000]"
+grep -q "^  utm  *31U " out.txt || fail "chute sim prints no UTM landing"
+if command -v xmllint > /dev/null 2>&1; then
+    xmllint --noout s/trajectory.kml || fail "trajectory.kml is not well-formed"
+fi
+"$CHECK" --json s/trajectory.geojson || fail "trajectory.geojson is not well-formed JSON"
 echo "cli_zone: ok"
