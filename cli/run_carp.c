@@ -64,6 +64,8 @@ static int setup(cli_config *cfg, carp_solution *s)
         s->heading_deg = atan2(v[0], v[1]) / DEG;
     }
     if (isnan(s->speed_m_s)) s->speed_m_s = vh; /* 0 is allowed: a hovering release, no times */
+    s->heading_deg = fmod(s->heading_deg, 360.0);
+    if (s->heading_deg < 0) s->heading_deg += 360.0;
     s->u[0] = sin(s->heading_deg * DEG);
     s->u[1] = cos(s->heading_deg * DEG);
     v[0] = s->speed_m_s * s->u[0];
