@@ -1,5 +1,6 @@
 /* Resolved configuration as JSON: see configjson.h. Keys mirror the YAML schema. */
 #include "configjson.h"
+#include "plan_rules.h"
 
 const char *config_distribution_name(int d)
 {
@@ -163,5 +164,6 @@ void config_write_json(json_w *w, const char *key, const cli_config *cfg)
     json_uint(w, "convergence_points", cfg->outputs.convergence_points);
     json_numbers(w, "radii_m", cfg->outputs.radii_m.n, cfg->outputs.radii_m.v);
     json_end(w);
+    plan_write_json(w, cfg); /* zones and carp, when the config has them (plan_cfg.c) */
     json_end(w);
 }

@@ -7,6 +7,7 @@
 #include "config.h"
 #include "config_value.h"
 #include "geo.h"
+#include "json.h"
 #include "plan_rules.h"
 
 typedef yaml_node_t node_t;
@@ -76,15 +77,11 @@ int rule_zones(cfg_walk *w, const cfg_key *k, const node_t *n, const char *key, 
     return 0;
 }
 
+/* The zone index is checked in plan_resolve: the zones may come after the carp table. */
 int rule_check_carp(cfg_walk *w, const char *key)
 {
+    (void)w;
     (void)key;
-    cli_config *cfg = w->cfg;
-    if (config_find_mark(cfg, "carp.zone") && cfg->plan.carp.zone >= cfg->plan.nzones) {
-        config_error(cfg, "carp.zone", "zone %zu does not exist (the config has %zu zone%s, numbered from 0)",
-                     cfg->plan.carp.zone, cfg->plan.nzones, cfg->plan.nzones == 1 ? "" : "s");
-        return -1;
-    }
     return 0;
 }
 
@@ -171,5 +168,47 @@ int plan_resolve(cli_config *cfg)
 {
     for (size_t i = 0; i < cfg->plan.nzones; i++)
         if (resolve_zone(cfg, i) != 0) return -1;
+    if (config_find_mark(cfg, "carp.zone") && cfg->plan.carp.zone >= cfg->plan.nzones) {
+        config_error(cfg, "carp.zone", "zone %zu does not exist (the config has %zu zone%s, numbered from 0)",
+                     cfg->plan.carp.zone, cfg->plan.nzones, cfg->plan.nzones == 1 ? "" : "s");
+        return -1;
+    }
     return 0;
+}
+
+void plan_write_json(json_w *w, const cli_config *cfg)
+{
+    const cfg_plan *p = &cfg->plan;
+    if (p->nzones) {
+        json_array(w, "zones");
+        for (size_t i = 0; i < p->nzones; i++) {
+            const cfg_zone *z = &p->zones[i];
+            char name[96];
+            json_object(w, NULL);
+            json_string(w, "name", plan_zone_name(cfg, i, name, sizeof name));
+            json_string(w, "given_as", z->points_deg.n ? "points_deg" : "points_m");
+            json_array(w, "points_m");
+            for (size_t j = 0; j < z->n; j++) {
+                const double v[2] = {z->x[j], z->y[j]};
+                json_numbers(w, NULL, 2, v);
+            }
+            json_end(w);
+            json_end(w);
+        }
+        json_end(w);
+    }
+    if (config_find_mark(cfg, "carp")) {
+        json_object(w, "carp");
+        json_number(w, "heading_deg", p->carp.heading_deg);          /* null: the release velocity's */
+        json_number(w, "ground_speed_m_s", p->carp.ground_speed_m_s);
+        json_number(w, "threshold", p->carp.threshold);
+        json_string(w, "aim", p->carp.aim == CARP_AIM_MAX_P ? "max_p" : "mean");
+        json_string(w, "aim_point", p->carp.aim_point < 0 ? NULL : p->carp.aim_point == CARP_POINT_ZONE ? "zone" : "target");
+        json_uint(w, "zone", p->carp.zone);
+        json_number(w, "half_length_m", p->carp.half_length_m);
+        json_number(w, "step_m", p->carp.step_m);
+        json_int(w, "max_iterations", p->carp.max_iterations);
+        json_number(w, "tolerance_m", p->carp.tolerance_m);
+        json_end(w);
+    }
 }

@@ -77,11 +77,12 @@ done
 p0=$(awk -F, 'NR > 1 && $1 == 0 { print $7 }' c1/carp.csv); r0=$(count 0)
 awk -v a="$p0" -v b="$r0" 'BEGIN { d = a - b; exit !(d < 1e-12 && d > -1e-12) }' || fail "carp.csv P at 0 = $p0, recount $r0"
 
-# A wind that varies with height, forward speed 30 m/s toward the north-east.
+# A wind that varies with height, forward speed 30 m/s toward the north-east (from 300 m: quicker).
 cat > shear.yaml <<'Y'
 samples: 120
+release: {altitude_m: 300}
 wind:
-  mean: [[0, 2, -1], [500, 6, 1], [1200, 9, 3]]
+  mean: [[0, 2, -1], [150, 6, 1], [400, 9, 3]]
 zones:
   - points_m: [[-60, -60], [60, -60], [60, 60], [-60, 60]]
 carp:
@@ -99,9 +100,9 @@ awk -v t="$t" 'BEGIN { exit !(t < 0) }' || fail "the release should come before 
 cat > at2.yaml <<Y
 samples: 120
 wind:
-  mean: [[0, 2, -1], [500, 6, 1], [1200, 9, 3]]
+  mean: [[0, 2, -1], [150, 6, 1], [400, 9, 3]]
 release:
-  position_m: [$cx, $cy, 1000]
+  position_m: [$cx, $cy, 300]
   velocity_m_s: [21.213203435596427, 21.213203435596423, -19.2]
 target: {x_m: 0, y_m: 0}
 Y
@@ -113,7 +114,7 @@ cat > geo.yaml <<'Y'
 samples: 60
 wind:
   mean: [5, 0, 0]
-release: {latitude_deg: 47.5, longitude_deg: 8.25}
+release: {altitude_m: 300, latitude_deg: 47.5, longitude_deg: 8.25}
 zones:
   - points_deg: [[47.4995, 8.2490], [47.4995, 8.2510], [47.5005, 8.2510], [47.5005, 8.2490]]
 carp: {heading_deg: 270, ground_speed_m_s: 20, half_length_m: 200, step_m: 5}
@@ -135,7 +136,7 @@ bad() { # NAME EXPECTED-TEXT, config on stdin
     grep -q "^$1.yaml:[0-9]*:[0-9]*: $2" err.txt || { cat err.txt >&2; fail "$1: expected '$1.yaml:L:C: $2'"; }
     [ ! -e bad ] || fail "$1: a bad config left an output directory"
 }
-printf 'zones:\n  - points_m: [[0, 0], [1, 0], [0, 1]]\ncarp:\n  heading_deg: 90\n  zone: 3\n' | bad badzone "carp.zone: zone 3 does not exist"
+printf 'carp:\n  heading_deg: 90\n  zone: 3\nzones:\n  - points_m: [[0, 0], [1, 0], [0, 1]]\n' | bad badzone "carp.zone: zone 3 does not exist (the config has 1 zone,"
 printf 'zones:\n  - points_m: [[0, 0], [1, 0]]\ncarp: {heading_deg: 90}\n' | bad twovert "zones\[0\].points_m: a zone needs at least 3"
 printf 'zones:\n  - points_m: [[0, 0], [1, 1], [2, 2], [0, 0]]\ncarp: {heading_deg: 90}\n' | bad flat "zones\[0\].points_m: the zone has no area"
 printf 'zones:\n  - points_deg: [[47, 8], [47, 8.1], [47.1, 8]]\ncarp: {heading_deg: 90}\n' | bad nogeo "zones\[0\].points_deg: a zone in latitude/longitude needs"

@@ -35,7 +35,7 @@ head -c 200000 /dev/zero > disk/filler 2> /dev/null
 run 1 "$CHUTE" sim "$EX/quick.yaml" --sample 3 --out disk/sim
 sums disk/sim > after.txt
 cmp -s before.txt after.txt || { diff before.txt after.txt >&2; fail "a failed sim changed the previous files"; }
-[ "$(ls -A disk/sim | wc -l)" -eq 3 ] || fail "left in disk/sim: $(ls -A disk/sim)"
+[ "$(ls -A disk/sim | wc -l)" -eq 5 ] || fail "left in disk/sim: $(ls -A disk/sim)" # quick.yaml is geographic: + trajectory.kml, .geojson
 rm -f disk/filler
 
 # A full disk on a first run: no file and no directory are left.
