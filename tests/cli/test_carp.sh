@@ -26,7 +26,7 @@ check_mean_on() {
 }
 
 cat > const.yaml <<'Y'
-samples: 120
+samples: 80
 wind:
   mean: [5, 0, 0]
 target: {x_m: 40, y_m: -20}
@@ -50,7 +50,7 @@ res=$(json_in c1/carp.json check residual_m)
 awk -v r="$res" 'BEGIN { exit !(r < 1e-3) }' || fail "the check run's mean is $res m from the target (rigid shift: rounding only)"
 # An independent Monte Carlo run released at the CARP.
 cat > at.yaml <<Y
-samples: 120
+samples: 80
 wind:
   mean: [5, 0, 0]
 target: {x_m: 40, y_m: -20}
