@@ -99,11 +99,18 @@ static int setup(cli_config *cfg, carp_solution *s)
     return 0;
 }
 
-/* One Monte Carlo run released at p; r gets the results. 0, or an exit code. */
-static int run_at(cli_config *cfg, const double p[2], const cli_opts *o, mc_results *r, size_t k)
+/*
+ * One Monte Carlo run released at p; r gets the results. 0, or an exit code. A 3-D wind field
+ * is anchored at (release latitude/longitude, release x/y): the release's geographic point moves
+ * with it (through geo, the config's own origin), else the field would move with the release.
+ */
+static int run_at(cli_config *cfg, const double p[2], const geo_origin *geo, const cli_opts *o, mc_results *r,
+                  size_t k)
 {
     cfg->release.position_m[0] = p[0];
     cfg->release.position_m[1] = p[1];
+    if (cfg->weather.grib_3d && geo)
+        geo_to_latlon(geo, p[0], p[1], &cfg->release.latitude_deg, &cfg->release.longitude_deg);
     cli_model m;
     if (build_model(cfg, 1, &m) != 0) return EXIT_USAGE;
     int rc = EXIT_RUN_FAILED;
@@ -188,7 +195,7 @@ int cmd_carp(int argc, char **argv)
     for (int k = 0; k < max_runs; k++) {
         mc_results *r = &runs[k % 2];
         results_free(r);
-        int rr = run_at(&cfg, p, &o, r, (size_t)k);
+        int rr = run_at(&cfg, p, s.geo, &o, r, (size_t)k);
         if (rr != EXIT_OK) {
             exit_code = rr;
             goto done;
@@ -250,6 +257,7 @@ int cmd_carp(int argc, char **argv)
     /* The outputs describe the config as given: its release point back. */
     cfg.release.position_m[0] = release0[0];
     cfg.release.position_m[1] = release0[1];
+    if (s.geo) cfg.release.latitude_deg = geo.lat0_deg, cfg.release.longitude_deg = geo.lon0_deg;
     struct { const char *name; void (*write)(FILE *, const carp_solution *, const cli_config *); int wanted; } files[] = {
         {"carp.json", carp_write_json, 1},        {"carp.csv", w_csv, s.have_zone},
         {"carp.svg", carp_write_svg, s.have_zone && cfg.outputs.plots}, {"landings.csv", w_landings, 1},

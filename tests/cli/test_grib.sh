@@ -49,6 +49,41 @@ paste -d, point.csv field.csv | awk -F, '{ n = NF / 2; if (($3 - $(n + 3))^2 > 1
     fail "3-D field at the release point differs from the profile there: $(cat point.csv) / $(cat field.csv)"
 run 0 "$CHUTE" mc grib3d.yaml --out out-grib3d --quiet
 need_file out-grib3d/landings.csv
+# chute carp on the 3-D field (issue 11): the wind varies in space, so the release point is
+# iterated (Eq. 41) until the mean lands within carp.tolerance_m; the residuals shrink, and an
+# independent chute mc released at the CARP (its x/y and latitude/longitude) lands on the target.
+cat > carp3d.yaml <<'YAML'
+profile:
+  grib: f000.grib2
+  grib_3d: true
+atmosphere: {model: profile}
+wind: {gust: {mode: 3d, psi_m_s: 4}}
+release: {altitude_m: 400, latitude_deg: 52.0, longitude_deg: 5.25}
+samples: 30
+carp: {heading_deg: 270, ground_speed_m_s: 30, tolerance_m: 0.001}
+YAML
+run 0 "$CHUTE" carp carp3d.yaml --out out-carp --quiet
+grep -q "fixed-point iteration" out.txt || fail "carp on a 3-D field does not say it iterates"
+awk '/"residual_m":/ { v = $2; sub(/,/, "", v); r[++n] = v + 0 }
+     END { if (n < 4 || !(r[2] > 0.001) || !(r[n - 1] < 0.001) || !(r[2] < r[1])) exit 1 }' out-carp/carp.json ||
+    fail "carp 3-D: residuals do not iterate down to the tolerance: $(grep residual_m out-carp/carp.json)"
+cx=$(awk '/"carp": \{/ { f = 1 } f && /"x_m":/ { v = $2; sub(/,/, "", v); print v; exit }' out-carp/carp.json)
+cy=$(awk '/"carp": \{/ { f = 1 } f && /"y_m":/ { v = $2; sub(/,/, "", v); print v; exit }' out-carp/carp.json)
+la=$(awk '/"carp": \{/ { f = 1 } f && /"latitude_deg":/ { v = $2; sub(/,/, "", v); print v; exit }' out-carp/carp.json)
+lo=$(awk '/"carp": \{/ { f = 1 } f && /"longitude_deg":/ { v = $2; sub(/,/, "", v); print v; exit }' out-carp/carp.json)
+cat > at3d.yaml <<YAML
+profile: {grib: f000.grib2, grib_3d: true}
+atmosphere: {model: profile}
+wind: {gust: {mode: 3d, psi_m_s: 4}}
+release: {position_m: [$cx, $cy, 400], velocity_m_s: [-30, 0, -19.2], latitude_deg: $la, longitude_deg: $lo}
+target: {x_m: 0, y_m: 0}
+samples: 30
+YAML
+run 0 "$CHUTE" mc at3d.yaml --out out-at3d --quiet
+awk '/"mean": \[/ && !m { s = $0; sub(/.*\[/, "", s); split(s, a, ","); mx = a[1] + 0; my = a[2] + 0; m = 1 }
+     /"se_mean": \[/ && !e { s = $0; sub(/.*\[/, "", s); split(s, a, ","); sx = a[1] + 0; sy = a[2] + 0; e = 1 }
+     END { if (!(m && e) || mx * mx > 9 * sx * sx || my * my > 9 * sy * sy) exit 1 }' out-at3d/summary.json ||
+    fail "carp 3-D: chute mc released at the CARP misses the target by more than 3 se"
 sed 's/f000.grib2/no-u.grib2/' grib.yaml > no-u.yaml
 run 2 "$CHUTE" mc no-u.yaml --out out-nou
 grep -q 'no-u.yaml:2:.*profile.grib: .*no-u.grib2: no UGRD (shortName u) on isobaric levels' err.txt ||
