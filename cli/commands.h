@@ -9,5 +9,6 @@ int cmd_atmosphere(int argc, char **argv);
 int cmd_wind(int argc, char **argv);
 int cmd_config_keys(int argc, char **argv);
 int cmd_sensitivity(int argc, char **argv);
+int cmd_carp(int argc, char **argv);
 
 #endif

@@ -1,5 +1,6 @@
 /* Resolved configuration as JSON: see configjson.h. Keys mirror the YAML schema. */
 #include "configjson.h"
+#include "plan_rules.h"
 
 const char *config_distribution_name(int d)
 {
@@ -163,5 +164,45 @@ void config_write_json(json_w *w, const char *key, const cli_config *cfg)
     json_uint(w, "convergence_points", cfg->outputs.convergence_points);
     json_numbers(w, "radii_m", cfg->outputs.radii_m.n, cfg->outputs.radii_m.v);
     json_end(w);
+    plan_write_json(w, cfg); /* zones and carp, when the config has them (plan_cfg.c) */
     json_end(w);
+}
+
+/* The zones and carp sections of the resolved config (their reader is plan_cfg.c, in the config
+ * library, which writes no JSON). */
+void plan_write_json(json_w *w, const cli_config *cfg)
+{
+    const cfg_plan *p = &cfg->plan;
+    if (p->nzones) {
+        json_array(w, "zones");
+        for (size_t i = 0; i < p->nzones; i++) {
+            const cfg_zone *z = &p->zones[i];
+            char name[96];
+            json_object(w, NULL);
+            json_string(w, "name", plan_zone_name(cfg, i, name, sizeof name));
+            json_string(w, "given_as", z->points_deg.n ? "points_deg" : "points_m");
+            json_array(w, "points_m");
+            for (size_t j = 0; j < z->n; j++) {
+                const double v[2] = {z->x[j], z->y[j]};
+                json_numbers(w, NULL, 2, v);
+            }
+            json_end(w);
+            json_end(w);
+        }
+        json_end(w);
+    }
+    if (config_find_mark(cfg, "carp")) {
+        json_object(w, "carp");
+        json_number(w, "heading_deg", p->carp.heading_deg);          /* null: the release velocity's */
+        json_number(w, "ground_speed_m_s", p->carp.ground_speed_m_s);
+        json_number(w, "threshold", p->carp.threshold);
+        json_string(w, "aim", p->carp.aim == CARP_AIM_MAX_P ? "max_p" : "mean");
+        json_string(w, "aim_point", p->carp.aim_point < 0 ? NULL : p->carp.aim_point == CARP_POINT_ZONE ? "zone" : "target");
+        json_uint(w, "zone", p->carp.zone);
+        json_number(w, "half_length_m", p->carp.half_length_m);
+        json_number(w, "step_m", p->carp.step_m);
+        json_int(w, "max_iterations", p->carp.max_iterations);
+        json_number(w, "tolerance_m", p->carp.tolerance_m);
+        json_end(w);
+    }
 }
