@@ -17,6 +17,7 @@ set(CHUTE_SOURCES
   sim_step.c
   sim_events.c
   sim_run.c
+  pointmass.c
   stages.c
   inflation.c
   stable_step.c

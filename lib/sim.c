@@ -118,6 +118,9 @@ int chute_sim_create(const chute_canopy *canopy, const chute_payload *payload, c
     s->max_steps = (uint64_t)chute_i_param_default(CHUTE_PARAM_SIM_MAX_STEPS);
     s->split_zones = 1;
     s->fill_kind = CHUTE_FILL_INSTANT;
+    s->model = CHUTE_MODEL_6DOF;
+    s->pm_rtol = CH_PM_RTOL;
+    s->pm_atol = CH_PM_ATOL;
     s->fill_exponent = 1.0;
     s->massive_node = s->net->confluence_mass > 0.0;
     s->oc = CH_BODY;
@@ -370,6 +373,39 @@ int chute_sim_get_zone_splitting(const chute_sim *s, int *on)
 {
     if (!s || !on) return CHUTE_E_INVALID_ARG;
     *on = s->split_zones;
+    return CHUTE_OK;
+}
+
+/* ---------------------------------------------------------------- model (1.2) */
+
+static const char *const model_names[] = {"6dof", "3dof"};
+#define CH_MODELS ((int)(sizeof model_names / sizeof model_names[0]))
+_Static_assert(CHUTE_MODEL_3DOF + 1 == (int)(sizeof model_names / sizeof model_names[0]),
+               "model_names follows chute_model");
+
+int chute_model_count(void) { return CH_MODELS; }
+
+const char *chute_model_name(int m) { return m >= 0 && m < CH_MODELS ? model_names[m] : NULL; }
+
+int chute_model_find(const char *name, int *model) { return chute_i_find_name(model_names, CH_MODELS, name, model); }
+
+int chute_sim_set_model(chute_sim *s, int model)
+{
+    SIM_CHECK(s);
+    if (model < 0 || model >= CH_MODELS)
+        return chute_i_fail(&s->err, CHUTE_E_INVALID_ARG, "model must be 0 .. %d (chute_model), got %d",
+                            CH_MODELS - 1, model);
+    if (model == CHUTE_MODEL_3DOF && !s->canopy)
+        return chute_i_fail(&s->err, CHUTE_E_INVALID_ARG,
+                            "model 3dof needs a canopy: this simulation's riser ends at a fixed anchor");
+    s->model = model;
+    return CHUTE_OK;
+}
+
+int chute_sim_get_model(const chute_sim *s, int *model)
+{
+    if (!s || !model) return CHUTE_E_INVALID_ARG;
+    *model = s->model;
     return CHUTE_OK;
 }
 

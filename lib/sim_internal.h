@@ -153,6 +153,9 @@ struct chute_sim {
     int ctl_valid;
     double ctl_dt, ctl_mass, ctl_tcrit;
     double ctl_table[CH_CTL_TABLE];
+    /* The model of a run (chute_model) and the 3-DOF integrator's tolerances (pointmass.c). */
+    int model;
+    double pm_rtol, pm_atol;
 };
 
 /* sim_state.c: what setting any part of the state invalidates. */
@@ -255,6 +258,19 @@ void chute_i_fill_start(chute_sim *s, double t, double v_air);
 /* Earliest instant after t where a drag-area schedule has a kink: the end of a fill, of the
  * drogue's fill. HUGE_VAL if none. */
 double chute_i_fill_next_kink(const chute_sim *s, double t);
+
+/* sim_run.c: what watches a run, shared with the 3-DOF run. A row of the current state to the
+ * buffer and/or the recorder (each when set and asked); the progress callback; the interrupt. */
+int chute_i_sim_record(chute_sim *s, int to_buf, int to_fn);
+int chute_i_sim_progress(chute_sim *s);
+int chute_i_sim_interrupted(chute_sim *s);
+
+/* pointmass.c: chute_sim_run_to_landing of the 3-DOF model (the checks of the run done). */
+int chute_i_pm_run(chute_sim *s, double dt, double t_max);
+/* The 3-DOF integrator's tolerances: relative, absolute (m, m/s); defaults below. */
+#define CH_PM_RTOL 1e-4
+#define CH_PM_ATOL 1e-3
+int chute_i_pm_set_tolerance(chute_sim *s, double rtol, double atol);
 
 /* stable_step.c: 2 sqrt(2) / omega_max of the stiffest line mode (all lines taut). */
 int chute_i_stable_step(const chute_sim *s, double *dt);

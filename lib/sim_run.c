@@ -103,7 +103,7 @@ static void fill_row(const chute_sim *s, double *row)
 }
 
 /* A row of the current state to the buffer and/or the callback (each when set and due). */
-static int record(chute_sim *s, int to_buf, int to_fn)
+int chute_i_sim_record(chute_sim *s, int to_buf, int to_fn)
 {
     to_buf = to_buf && s->buf;
     to_fn = to_fn && s->rec_fn;
@@ -146,14 +146,14 @@ static int due(schedule *c)
     return 1;
 }
 
-static int interrupted(chute_sim *s)
+int chute_i_sim_interrupted(chute_sim *s)
 {
     if (!atomic_load_explicit(&s->interrupt, memory_order_relaxed)) return 0;
     chute_i_fail(&s->err, CHUTE_E_CANCELLED, "interrupted (chute_sim_interrupt) at t = %.6g s", s->t);
     return 1;
 }
 
-static int progress(chute_sim *s)
+int chute_i_sim_progress(chute_sim *s)
 {
     if (s->prog_fn && s->prog_fn(s->prog_user, s->t, s->y[2] - s->ground) != 0)
         return chute_i_fail(&s->err, CHUTE_E_CANCELLED, "the progress callback asked to stop at t = %.6g s", s->t);
@@ -181,10 +181,16 @@ static int check_run(chute_sim *s, double dt, double t_max)
 static int run(chute_sim *s, double dt, double t_max)
 {
     CH_TRY(check_run(s, dt, t_max));
+    if (s->model == CHUTE_MODEL_3DOF) {
+        s->landed = 0;
+        s->buf_rows = s->fn_rows = s->rec_rows = 0;
+        if (chute_i_sim_interrupted(s)) return CHUTE_E_CANCELLED;
+        return chute_i_pm_run(s, dt, t_max);
+    }
     CH_TRY(chute_i_stages_check(s, t_max));
     s->landed = 0;
     s->buf_rows = s->fn_rows = s->rec_rows = 0;
-    if (interrupted(s)) return CHUTE_E_CANCELLED;
+    if (chute_i_sim_interrupted(s)) return CHUTE_E_CANCELLED;
     chute_i_sim_save(s);
     int rc = chute_i_stages_begin(s);
     if (rc == CHUTE_OK) rc = chute_i_sim_ensure_k1(s);
@@ -193,14 +199,14 @@ static int run(chute_sim *s, double dt, double t_max)
         return rc;
     }
     if (s->alpha_deg > s->max_alpha_deg) s->max_alpha_deg = s->alpha_deg;
-    CH_TRY(record(s, 1, 1));
+    CH_TRY(chute_i_sim_record(s, 1, 1));
     schedule rec = every_interval(s->rec_interval, dt), buf = every_interval(s->buf_interval, dt);
     schedule prog = every_interval(s->prog_interval, dt);
     const chute_i_event *land = &chute_i_landing_event;
     while (s->y[2] > s->ground) {
-        if (interrupted(s)) return CHUTE_E_CANCELLED;
+        if (chute_i_sim_interrupted(s)) return CHUTE_E_CANCELLED;
         if (s->t + dt > t_max * (1.0 + 1e-15) + 1e-12) {
-            progress(s); /* the end of the run: its answer no longer matters */
+            chute_i_sim_progress(s); /* the end of the run: its answer no longer matters */
             return chute_i_fail(&s->err, CHUTE_E_TIME_LIMIT,
                                 "the payload had not landed at t_max = %g s (altitude %.6g m above ground)", t_max,
                                 s->y[2] - s->ground);
@@ -217,15 +223,15 @@ static int run(chute_sim *s, double dt, double t_max)
             return chute_i_sim_step_failed(s, rc, dt);
         }
         int rec_due = due(&rec), buf_due = due(&buf);
-        CH_TRY(record(s, buf_due, rec_due));
-        if (due(&prog)) CH_TRY(progress(s));
+        CH_TRY(chute_i_sim_record(s, buf_due, rec_due));
+        if (due(&prog)) CH_TRY(chute_i_sim_progress(s));
     }
     s->landed = 1;
     s->land_t = s->t;
     v3_copy(s->land_pos, s->y);
     v3_copy(s->land_vel, s->y + 3);
-    rc = record(s, 1, 1);
-    if (rc == CHUTE_OK) progress(s); /* the end of the run: its answer no longer matters */
+    rc = chute_i_sim_record(s, 1, 1);
+    if (rc == CHUTE_OK) chute_i_sim_progress(s); /* the end of the run: its answer no longer matters */
     return rc;
 }
 
@@ -253,6 +259,13 @@ int chute_sim_run_to_landing_retry(chute_sim *s, double dt, double t_max, int ma
             return chute_i_fail(&s->err, rc, "step auto: no stable step could be estimated for this system");
     } else {
         CH_TRY(chute_i_check_positive(&s->err, "dt_s", dt));
+    }
+    if (s->model == CHUTE_MODEL_3DOF) {
+        /* One attempt: the point-mass integrator sets its own step by accuracy (dt is the
+         * grid of the record rows), so halving dt would change nothing. */
+        int rc = chute_sim_run_to_landing(s, dt, t_max);
+        if (dt_used) *dt_used = dt;
+        return rc;
     }
     /* The start of the run, exactly (the solver's warm start included), so that every attempt
      * begins from the same state as the first. */

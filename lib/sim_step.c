@@ -203,6 +203,10 @@ int chute_sim_step(chute_sim *s, double dt)
     if (!s) return CHUTE_E_INVALID_ARG;
     chute_i_clear(&s->err);
     CH_TRY(chute_i_check_positive(&s->err, "dt_s", dt));
+    if (s->model == CHUTE_MODEL_3DOF)
+        return chute_i_fail(&s->err, CHUTE_E_STATE,
+                            "chute_sim_step integrates the 6-DOF model: this simulation's model is 3dof "
+                            "(chute_sim_run_to_landing runs it)");
     if (s->staged) {
         CH_TRY(chute_i_stages_check(s, HUGE_VAL));
         int rc = chute_i_stages_begin(s);

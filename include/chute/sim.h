@@ -382,6 +382,32 @@ CHUTE_API int chute_sim_get_auto_step(const chute_sim *sim, double *dt_s);
 CHUTE_API int chute_sim_run_to_landing_retry(chute_sim *sim, double dt_s, double t_max_s, int max_retries,
                                              double *dt_used_s);
 
+
+/* ================================================================ 1.2: the 3-DOF point-mass model (issue 12)
+ *
+ * The same system as one point mass (docs/model.md, "3-DOF point-mass model", Eqs. 3D.1-3D.4):
+ * mass m_p + m_c (+ a massive confluence point), the canopy's enclosed air added laterally
+ * and axially with the canopy's factors (its axis taken vertical), drag C_T(0) S0 (scaled)
+ * at the canopy's height above the payload plus the payload's C_D A at the payload, in the
+ * same atmosphere and wind. Integrated by an adaptive Dormand-Prince 5(4) pair whose step is
+ * set by accuracy; gust-zone boundaries and the landing are located exactly. Used by
+ * chute_sim_run_to_landing (and _retry, and so the Monte Carlo run, which copies it from its
+ * base); the landing and record rows have the layout of the 6-DOF model. Deployment stages
+ * are not supported in 3-DOF (CHUTE_E_UNSUPPORTED when a run starts); chute_sim_step always
+ * integrates the 6-DOF equations and is refused (CHUTE_E_STATE) in 3-DOF.
+ */
+typedef enum chute_model {
+    CHUTE_MODEL_6DOF = 0,   /**< the two rigid bodies and the line network (default) */
+    CHUTE_MODEL_3DOF        /**< one point mass (needs a canopy) */
+} chute_model;
+CHUTE_API int chute_model_count(void);
+/** "6dof", "3dof"; NULL for an invalid value. */
+CHUTE_API const char *chute_model_name(int model);
+CHUTE_API int chute_model_find(const char *name, int *model);
+/** Selects the model of chute_sim_run_to_landing. CHUTE_E_INVALID_ARG for 3-DOF without a canopy. */
+CHUTE_API int chute_sim_set_model(chute_sim *sim, int model);
+CHUTE_API int chute_sim_get_model(const chute_sim *sim, int *model);
+
 #ifdef __cplusplus
 }
 #endif
