@@ -276,7 +276,18 @@ static int set_sim_settings(const cli_config *cfg, chute_sim *sim)
           chute_sim_last_error, sim);
     CHECK(chute_sim_set_max_stretch(sim, cfg->network.max_stretch), "network.max_stretch", chute_sim_last_error, sim);
     CHECK(chute_sim_set_max_steps(sim, cfg->max_steps), "max_steps", chute_sim_last_error, sim);
+    CHECK(chute_sim_set_model(sim, cfg->model), "model", chute_sim_last_error, sim);
     return 0;
+}
+
+/* The 3-DOF model has no stages (the library refuses them when a run starts): said before. */
+static int check_model(const cli_config *cfg, const chute_sim *sim)
+{
+    size_t n = 0;
+    if (cfg->model != CHUTE_MODEL_3DOF || chute_sim_get_stage_count(sim, &n) != CHUTE_OK || n == 0) return 0;
+    config_error(cfg, "model", "model 3dof does not support the deployment stages (%zu set): use model 6dof, or "
+                               "leave out deployment", n);
+    return -1;
 }
 
 static int build_mc(const cli_config *cfg, cli_model *m)
@@ -333,6 +344,7 @@ int build_model(const cli_config *cfg, int with_mc, cli_model *out)
     /* The deployment keys (deploy_build.c): stages after the initial state; the step budget at the auto step. */
     double dt_run;
     if (deploy_build_sim(cfg, out->sim) != 0 || deploy_step(cfg, out->sim, &dt_run) != 0) goto done;
+    if (check_model(cfg, out->sim) != 0) goto done;
     if (with_mc && weather_gust_cover(cfg, out->sim, out->wind) != 0) goto done;
     if (with_mc && build_mc(cfg, out) != 0) goto done;
     if (with_mc && deploy_build_mc(cfg, out->mc) != 0) goto done;

@@ -31,6 +31,8 @@ static const cfg_choice row_columns[] = {{"direction_speed", CFG_ROWS_DIRECTION_
 static const cfg_choice gust_modes[] = {{"2d", CHUTE_GUST_2D}, {"3d", CHUTE_GUST_3D}, {"none", CHUTE_GUST_NONE},
                                         {NULL, 0}};
 
+static const cfg_choice sim_models[] = {{"6dof", CHUTE_MODEL_6DOF}, {"3dof", CHUTE_MODEL_3DOF}, {NULL, 0}};
+
 static const cfg_key rows[] = {
     {.path = "", .type = CFG_TABLE, .check = rule_check_file, .doc = "the whole file"},
 
@@ -238,6 +240,8 @@ static const cfg_key rows[] = {
      .doc = "instead of x_m, y_m, with a geographic release"},
 
     {.path = "gravity_m_s2", .type = CFG_NUMBER, LIB("sim.gravity_m_s2"), AT(gravity_m_s2), .doc = "gravity"},
+    {.path = "model", .type = CFG_ENUM, .choices = sim_models, AT(model), .def = "6dof",
+     .doc = "6dof: two rigid bodies and the lines; 3dof: one point mass, adaptive step (docs/model.md)"},
     {.path = "step_s", .type = CFG_NUMBER, LIB("sim.step_s"), AT(step_s), .apply = rule_step, .def = "auto",
      .doc = "RK4 step, s, or auto: the stable step of the stiffest line mode, capped at the library's default "
             "(docs/model.md, Step control)"},

@@ -363,10 +363,7 @@ int chute_i_pm_run(chute_sim *s, double dt, double t_max)
         pm_event ev = {-1, -1, 0.0};
         double tau = predict(&p, y, k1, hs, &ev);
         int has_ev = tau <= hs;
-        if (has_ev) {
-            hs = tau;
-            cut = 0;
-        }
+        if (has_ev) hs = tau;
         double err;
         rc = dp5(&p, t, y, k1, hs, y1, k7, &err);
         if (rc != CHUTE_OK) {
@@ -385,8 +382,31 @@ int chute_i_pm_run(chute_sim *s, double dt, double t_max)
             }
             continue;
         }
-        /* The event's point is to be within PM_EVENT_TOL of its target: if the prediction
-         * missed, Newton on re-integrated steps from this step's start puts it there. */
+        /* Events at the step's end: any crossed (its point past the target by more than
+         * PM_EVENT_TOL: the predictor missed it) and the predicted one; the earliest by a
+         * linear estimate is the step's end, within PM_EVENT_TOL of its target: where it is
+         * not, Newton on re-integrated steps from this step's start puts it there. */
+        pm_event cand[4];
+        int nc = 0;
+        if (has_ev) cand[nc++] = ev;
+        if (y1[2] < s->ground - PM_EVENT_TOL) cand[nc++] = (pm_event){-1, -1, s->ground};
+        for (int b = 0; p.zoned && b < 2; b++) {
+            double z1 = y1[2] + (b ? p.h : 0.0), below, above;
+            chute_i_wind_zone_bounds(s->wind, p.zone[b], &below, &above);
+            if (z1 < below - PM_EVENT_TOL) cand[nc++] = (pm_event){b, -1, below};
+            else if (z1 > above + PM_EVENT_TOL) cand[nc++] = (pm_event){b, 1, above};
+        }
+        double best = HUGE_VAL;
+        has_ev = 0;
+        for (int i = 0; i < nc; i++) {
+            double zoff = cand[i].b == 1 ? p.h : 0.0, z0 = y[2] + zoff, z1 = y1[2] + zoff;
+            double est = z0 != z1 ? (z0 - cand[i].zb) / (z0 - z1) : 1.0;
+            if (est < best) {
+                best = est;
+                ev = cand[i];
+                has_ev = 1;
+            }
+        }
         double hstep = hs;
         if (has_ev && fabs(past(&p, &ev, y1)) > PM_EVENT_TOL) {
             rc = locate(&p, t, y, k1, hs, ev.b == 1 ? p.h : 0.0, ev.zb, ev.dir, PM_EVENT_TOL, y1, k7, &hstep);
@@ -395,6 +415,7 @@ int chute_i_pm_run(chute_sim *s, double dt, double t_max)
                 return rc;
             }
         }
+        if (has_ev) cut = 0; /* the record instant was not reached */
         s->counter[CHUTE_COUNTER_STEPS]++;
         t += hstep;
         memcpy(y, y1, sizeof y);
