@@ -17,6 +17,7 @@
 #include "internal.h"
 #include "table.h"
 #include "atmosphere_day.h"
+#include "atmosphere_density.h"
 #include "profile.h"
 #include "chute/weather.h"
 
@@ -116,6 +117,32 @@ static void us76_eval(double z, double *rho, double *p, double *t, double *a)
     if (p) *p = pressure;
     if (t) *t = tm;
     if (a) *a = sound_speed(tm); /* eq. 50 */
+}
+
+/*
+ * Density alone, for the 3-DOF model's hot path (pointmass.c): US1976 without a temperature
+ * offset as us76_eval but with eq. 33a as exp(e log(T_b / T_M)) instead of pow (the same
+ * value to a few ulp, at a third of the cost); every other case as chute_atmosphere_at.
+ * The 6-DOF model keeps chute_atmosphere_at: its landings are pinned to the bit.
+ */
+int chute_i_atmosphere_density(const chute_atmosphere *atm, double z, double *rho)
+{
+    if (atm->model != CHUTE_ATMOSPHERE_US1976 || atm->t_offset != 0.0)
+        return chute_atmosphere_at(atm, z, rho, NULL, NULL, NULL);
+    if (!(z >= US76_ZMIN && z <= US76_ZMAX)) return CHUTE_E_INVALID_ARG;
+    const double h = US76_R0 * z / (US76_R0 + z);
+    int b = 0;
+    while (b < 6 && h >= US76_LAYERS[b + 1].h_base) b++;
+    const us76_layer *ly = &US76_LAYERS[b];
+    const double dh = h - ly->h_base;
+    const double tm = ly->t_base + ly->lapse * dh;
+    double pressure;
+    if (ly->lapse == 0.0)
+        pressure = ly->p_base * exp(-US76_G0 * US76_M0 * dh / (US76_RSTAR * ly->t_base));
+    else
+        pressure = ly->p_base * exp(US76_G0 * US76_M0 / (US76_RSTAR * ly->lapse) * log(ly->t_base / tm));
+    *rho = pressure * US76_M0 / (US76_RSTAR * tm);
+    return CHUTE_OK;
 }
 
 /* ------------------------------------------------------------------------------------------ */

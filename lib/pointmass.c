@@ -16,15 +16,17 @@
  * steps are cut at those instants.
  */
 #include <string.h>
+#include "atmosphere_density.h"
 #include "sim_internal.h"
 #include "vec3.h"
 
-/* A step that ends on an event (a zone boundary, the ground) puts its point within
- * PM_EVENT_TOL of it: the zone's wind then starts within ~2e-6 s of the instant at 6 m/s, a
- * shift of ~1e-5 m of drift per crossing. A point is moved to the zone of its altitude
- * only when it is past its locked zone by more than PM_ZONE_SLACK (the predictor missed). */
-#define PM_EVENT_TOL 1e-5
-#define PM_ZONE_SLACK 1e-3
+/* A step that ends on an event (a zone boundary, the ground) puts its point within the
+ * position tolerance (the absolute one, pm_atol) of it: at the default 1 mm the zone's wind
+ * starts within ~6e-5 s of the instant at 18 m/s, ~1e-4 m of drift per crossing, random in
+ * sign. A point is moved to the zone of its altitude only when it is past its locked zone by
+ * more than PM_ZONE_SLACK times that (the predictor and the check at the step's end missed). */
+#define PM_EVENT_TOL (s->pm_atol)
+#define PM_ZONE_SLACK 10.0
 #define PM_H0 0.01 /* first trial step, s: the controller adapts it within a few steps */
 
 typedef struct pm {
@@ -41,7 +43,7 @@ typedef struct pm {
 
 static int density(pm *p, double z, double *rho)
 {
-    if (chute_atmosphere_at(p->s->atm, z, rho, NULL, NULL, NULL) != CHUTE_OK)
+    if (chute_i_atmosphere_density(p->s->atm, z, rho) != CHUTE_OK)
         return chute_i_fail(&p->s->err, CHUTE_E_DIVERGED, "altitude %g m is outside the atmosphere model", z);
     return CHUTE_OK;
 }
@@ -293,8 +295,9 @@ static int resync_zones(pm *p, const double *y)
         double z = y[2] + (b ? p->h : 0.0), below, above;
         for (;;) {
             chute_i_wind_zone_bounds(w, p->zone[b], &below, &above);
-            if (z < below - PM_ZONE_SLACK && p->zone[b] + 1 < w->nzones) p->zone[b]++;
-            else if (z > above + PM_ZONE_SLACK && p->zone[b] > 0) p->zone[b]--;
+            double slack = PM_ZONE_SLACK * p->s->pm_atol;
+            if (z < below - slack && p->zone[b] + 1 < w->nzones) p->zone[b]++;
+            else if (z > above + slack && p->zone[b] > 0) p->zone[b]--;
             else break;
             changed = 1;
         }
