@@ -145,6 +145,48 @@ int chute_i_atmosphere_density(const chute_atmosphere *atm, double z, double *rh
     return CHUTE_OK;
 }
 
+int chute_i_atmosphere_density_near(const chute_atmosphere *atm, double z, chute_i_rho_anchor *a, double *rho)
+{
+    if (atm->model != CHUTE_ATMOSPHERE_US1976 || atm->t_offset != 0.0)
+        return chute_atmosphere_at(atm, z, rho, NULL, NULL, NULL);
+    if (!(z >= US76_ZMIN && z <= US76_ZMAX)) return CHUTE_E_INVALID_ARG;
+    const double h = US76_R0 * z / (US76_R0 + z);
+    if (a->valid && h >= a->lo && h < a->hi) {
+        const double u = a->u_per_h * (h - a->h0), *k = a->k;
+        *rho = a->rho0 * (1.0 + u * (k[0] + u * (k[1] + u * (k[2] + u * (k[3] + u * k[4])))));
+        return CHUTE_OK;
+    }
+    /* A new anchor here: the full evaluation. */
+    int b = 0;
+    while (b < 6 && h >= US76_LAYERS[b + 1].h_base) b++;
+    const us76_layer *ly = &US76_LAYERS[b];
+    const double dh = h - ly->h_base;
+    const double tm = ly->t_base + ly->lapse * dh;
+    double pressure;
+    if (ly->lapse == 0.0)
+        pressure = ly->p_base * exp(-US76_G0 * US76_M0 * dh / (US76_RSTAR * ly->t_base));
+    else
+        pressure = ly->p_base * exp(US76_G0 * US76_M0 / (US76_RSTAR * ly->lapse) * log(ly->t_base / tm));
+    *rho = pressure * US76_M0 / (US76_RSTAR * tm);
+    a->valid = 1;
+    a->h0 = h;
+    a->rho0 = *rho;
+    double base = ly->h_base, top = b < 6 ? US76_LAYERS[b + 1].h_base : HUGE_VAL;
+    a->lo = h - CH_RHO_REACH > base ? h - CH_RHO_REACH : base;
+    a->hi = h + CH_RHO_REACH < top ? h + CH_RHO_REACH : top;
+    if (ly->lapse != 0.0) {
+        const double n = -(1.0 + US76_G0 * US76_M0 / (US76_RSTAR * ly->lapse));
+        a->u_per_h = ly->lapse / tm;
+        a->k[0] = n;
+        for (int i = 1; i < 5; i++) a->k[i] = a->k[i - 1] * (n - i) / (i + 1);
+    } else {
+        a->u_per_h = -US76_G0 * US76_M0 / (US76_RSTAR * ly->t_base);
+        a->k[0] = 1.0;
+        for (int i = 1; i < 5; i++) a->k[i] = a->k[i - 1] / (i + 1);
+    }
+    return CHUTE_OK;
+}
+
 /* ------------------------------------------------------------------------------------------ */
 /* Handle                                                                                      */
 /* ------------------------------------------------------------------------------------------ */

@@ -20,12 +20,14 @@
 #include "sim_internal.h"
 #include "vec3.h"
 
-/* A step that ends on an event (a zone boundary, the ground) puts its point within the
- * position tolerance (the absolute one, pm_atol) of it: at the default 1 mm the zone's wind
- * starts within ~6e-5 s of the instant at 18 m/s, ~1e-4 m of drift per crossing, random in
- * sign. A point is moved to the zone of its altitude only when it is past its locked zone by
+/* A step that ends on an event (a zone boundary, the ground) is cut where the event is
+ * predicted (quadratic in time from the step's start). If its point then ends within
+ * PM_TAYLOR_REACH (100 position tolerances, 10 cm at the default) of the target, a Taylor
+ * step puts it there; farther, Newton on re-integrated steps first. A point past a boundary
+ * by more than PM_EVENT_TOL at a step's end crossed it unpredicted. A point is moved to the zone of its altitude only when it is past its locked zone by
  * more than PM_ZONE_SLACK times that (the predictor and the check at the step's end missed). */
 #define PM_EVENT_TOL (s->pm_atol)
+#define PM_TAYLOR_REACH (100.0 * s->pm_atol)
 #define PM_ZONE_SLACK 10.0
 #define PM_H0 0.01 /* first trial step, s: the controller adapts it within a few steps */
 
@@ -39,11 +41,12 @@ typedef struct pm {
     int zoned;
     size_t zone[2];       /* gust zone each drag point (payload, canopy) is locked in */
     double drag_c, wind_p[3]; /* diagnostics of the last evaluation */
+    chute_i_rho_anchor rho_anchor[2]; /* density near each drag point (atmosphere_density.h) */
 } pm;
 
-static int density(pm *p, double z, double *rho)
+static int density(pm *p, int b, double z, double *rho)
 {
-    if (chute_i_atmosphere_density(p->s->atm, z, rho) != CHUTE_OK)
+    if (chute_i_atmosphere_density_near(p->s->atm, z, &p->rho_anchor[b], rho) != CHUTE_OK)
         return chute_i_fail(&p->s->err, CHUTE_E_DIVERGED, "altitude %g m is outside the atmosphere model", z);
     return CHUTE_OK;
 }
@@ -69,8 +72,8 @@ static int rhs(pm *p, double t, const double *y, double *dy)
     s->counter[CHUTE_COUNTER_RHS_EVALUATIONS]++;
     double pc[3] = {y[0], y[1], y[2] + p->h};
     double rho_p, rho_c, wp[3], wc[3];
-    CH_TRY(density(p, y[2], &rho_p));
-    if (p->h > 0.0) CH_TRY(density(p, pc[2], &rho_c));
+    CH_TRY(density(p, 0, y[2], &rho_p));
+    if (p->h > 0.0) CH_TRY(density(p, 1, pc[2], &rho_c));
     else rho_c = rho_p;
     CH_TRY(wind(p, 0, y, t, wp));
     CH_TRY(wind(p, 1, pc, t, wc));
@@ -411,8 +414,8 @@ int chute_i_pm_run(chute_sim *s, double dt, double t_max)
             }
         }
         double hstep = hs;
-        if (has_ev && fabs(past(&p, &ev, y1)) > PM_EVENT_TOL) {
-            rc = locate(&p, t, y, k1, hs, ev.b == 1 ? p.h : 0.0, ev.zb, ev.dir, PM_EVENT_TOL, y1, k7, &hstep);
+        if (has_ev && fabs(past(&p, &ev, y1)) > PM_TAYLOR_REACH) {
+            rc = locate(&p, t, y, k1, hs, ev.b == 1 ? p.h : 0.0, ev.zb, ev.dir, PM_TAYLOR_REACH, y1, k7, &hstep);
             if (rc != CHUTE_OK) {
                 put_state(&p, t, y);
                 return rc;
@@ -430,12 +433,20 @@ int chute_i_pm_run(chute_sim *s, double dt, double t_max)
         /* Next step: the controller's answer to this step's error (a cut step keeps h). */
         double f = err > 0.0 ? 0.9 * pow(err, -0.2) : 5.0;
         if (!cut && !has_ev) h = hs * (f > 5.0 ? 5.0 : f);
-        if (has_ev && ev.b < 0) {
-            /* Landing: the last PM_EVENT_TOL by the velocity (a Taylor step of ~1e-7 s). */
-            double dtc = (y[2] - s->ground) / -y[5];
+        if (has_ev) {
+            /* The last PM_TAYLOR_REACH or less to the event, forward or back, by a Taylor step
+             * of the locked zone's motion (k1 = f at the step's end): its point ends on the
+             * target. The step is ~1e-3 s, its error j dt^3 / 6 in position ~1e-10 m. */
+            double g = y[2] + (ev.b == 1 ? p.h : 0.0) - ev.zb, dtc = -g / y[5];
+            dtc = -g / (y[5] + 0.5 * k1[5] * dtc);
             t += dtc;
-            y[0] += y[3] * dtc;
-            y[1] += y[4] * dtc;
+            for (int k = 0; k < 3; k++) {
+                y[k] += (y[3 + k] + 0.5 * k1[3 + k] * dtc) * dtc;
+                y[3 + k] += k1[3 + k] * dtc;
+            }
+            y[2] = ev.zb - (ev.b == 1 ? p.h : 0.0);
+        }
+        if (has_ev && ev.b < 0) {
             y[2] = s->ground;
             landed = 1;
             break;
