@@ -119,6 +119,17 @@ static void us76_eval(double z, double *rho, double *p, double *t, double *a)
     if (a) *a = sound_speed(tm); /* eq. 50 */
 }
 
+/* Density alone with the arithmetic of chute_atmosphere_at (the same value to the bit),
+ * without its other outputs and dispatch: the 6-DOF equations of motion's. */
+int chute_i_atmosphere_density_exact(const chute_atmosphere *atm, double z, double *rho)
+{
+    if (atm->model != CHUTE_ATMOSPHERE_US1976 || atm->t_offset != 0.0)
+        return chute_atmosphere_at(atm, z, rho, NULL, NULL, NULL);
+    if (!(z >= US76_ZMIN && z <= US76_ZMAX)) return CHUTE_E_INVALID_ARG; /* NaN too */
+    us76_eval(z, rho, NULL, NULL, NULL);
+    return CHUTE_OK;
+}
+
 /*
  * Density alone, for the 3-DOF model's hot path (pointmass.c): US1976 without a temperature
  * offset as us76_eval but with eq. 33a as exp(e log(T_b / T_M)) instead of pow (the same

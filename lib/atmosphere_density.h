@@ -28,5 +28,7 @@ typedef struct chute_i_rho_anchor {
 } chute_i_rho_anchor;
 
 int chute_i_atmosphere_density(const chute_atmosphere *atm, double z, double *rho);
+/* The density of chute_atmosphere_at to the bit, without its other outputs (sim_rhs.c). */
+int chute_i_atmosphere_density_exact(const chute_atmosphere *atm, double z, double *rho);
 int chute_i_atmosphere_density_near(const chute_atmosphere *atm, double z, chute_i_rho_anchor *a, double *rho);
 #endif

@@ -5,13 +5,14 @@
  * This is the hot path: the order of every floating-point operation is part of the results.
  */
 #include <stdio.h>
+#include "atmosphere_density.h"
 #include "sim_internal.h"
 #include "vec3.h"
 
 /* Density at altitude z; an altitude outside the atmosphere model is a failure. */
 static int density(chute_sim *s, double z, double *rho)
 {
-    int rc = chute_atmosphere_at(s->atm, z, rho, NULL, NULL, NULL);
+    int rc = chute_i_atmosphere_density_exact(s->atm, z, rho);
     if (rc != CHUTE_OK)
         return chute_i_fail(&s->err, CHUTE_E_DIVERGED, "altitude %g m is outside the atmosphere model", z);
     return CHUTE_OK;
