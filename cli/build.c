@@ -280,16 +280,6 @@ static int set_sim_settings(const cli_config *cfg, chute_sim *sim)
     return 0;
 }
 
-/* The 3-DOF model has no stages (the library refuses them when a run starts): said before. */
-static int check_model(const cli_config *cfg, const chute_sim *sim)
-{
-    size_t n = 0;
-    if (cfg->model != CHUTE_MODEL_3DOF || chute_sim_get_stage_count(sim, &n) != CHUTE_OK || n == 0) return 0;
-    config_error(cfg, "model", "model 3dof does not support the deployment stages (%zu set): use model 6dof, or "
-                               "leave out deployment", n);
-    return -1;
-}
-
 static int build_mc(const cli_config *cfg, cli_model *m)
 {
     char err[512] = "";
@@ -344,7 +334,6 @@ int build_model(const cli_config *cfg, int with_mc, cli_model *out)
     /* The deployment keys (deploy_build.c): stages after the initial state; the step budget at the auto step. */
     double dt_run;
     if (deploy_build_sim(cfg, out->sim) != 0 || deploy_step(cfg, out->sim, &dt_run) != 0) goto done;
-    if (check_model(cfg, out->sim) != 0) goto done;
     if (with_mc && weather_gust_cover(cfg, out->sim, out->wind) != 0) goto done;
     if (with_mc && build_mc(cfg, out) != 0) goto done;
     if (with_mc && deploy_build_mc(cfg, out->mc) != 0) goto done;

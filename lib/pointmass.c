@@ -1,5 +1,5 @@
 /*
- * The 3-DOF point-mass model (docs/model.md, "3-DOF point-mass model", Eqs. 3D.1-3D.4) and
+ * The 3-DOF point-mass model (docs/model.md, "3-DOF point-mass model", Eqs. 3D.1-3D.5) and
  * its integrator, for chute_sim_run_to_landing when the simulation's model is
  * CHUTE_MODEL_3DOF.
  *
@@ -13,7 +13,10 @@
  * cut to the crossing, located by Newton on re-integrated steps from the step's start; the
  * point then moves to the next zone. The landing (payload at the ground altitude) is located
  * the same way. Record rows fall on the 6-DOF model's grid (intervals rounded to whole dt):
- * steps are cut at those instants.
+ * steps are cut at those instants. A stage sequence (Eq. 3D.5) runs on the 6-DOF model's
+ * stage state (s->st) and fill schedule (inflation.c): time triggers and fill ends cut the
+ * step, altitude triggers are events like zone boundaries, speed and dynamic-pressure
+ * triggers are located inside the step that crosses them.
  */
 #include <string.h>
 #include "atmosphere_density.h"
@@ -42,6 +45,7 @@ typedef struct pm {
     size_t zone[2];       /* gust zone each drag point (payload, canopy) is locked in */
     double drag_c, wind_p[3]; /* diagnostics of the last evaluation */
     chute_i_rho_anchor rho_anchor[2]; /* density near each drag point (atmosphere_density.h) */
+    int staged;           /* a stage sequence runs (s->st is its state, as in 6-DOF) */
 } pm;
 
 static int density(pm *p, int b, double z, double *rho)
@@ -65,26 +69,38 @@ static int wind(pm *p, int b, const double pos[3], double t, double w[3])
     return CHUTE_OK;
 }
 
-/* Eqs. 3D.1-3D.3: y = (r, v) of the payload's mass centre. */
+/* Eqs. 3D.1-3D.3: y = (r, v) of the payload's mass centre. With stages (Eq. 3D.5) the
+ * canopy's drag area and enclosed air follow its fill, f and f^1.5 (0 while packed), and a
+ * deployed drogue adds its drag at the payload. */
 static int rhs(pm *p, double t, const double *y, double *dy)
 {
     chute_sim *s = p->s;
     s->counter[CHUTE_COUNTER_RHS_EVALUATIONS]++;
+    double f = p->staged ? chute_i_area_fraction(s, t) : 1.0;
+    double cdd = p->staged ? chute_i_drogue_area(s, t) : 0.0;
     double pc[3] = {y[0], y[1], y[2] + p->h};
     double rho_p, rho_c, wp[3], wc[3];
     CH_TRY(density(p, 0, y[2], &rho_p));
-    if (p->h > 0.0) CH_TRY(density(p, 1, pc[2], &rho_c));
-    else rho_c = rho_p;
     CH_TRY(wind(p, 0, y, t, wp));
-    CH_TRY(wind(p, 1, pc, t, wc));
-    double vp[3], vc[3];
+    double vp[3], vc[3] = {0, 0, 0};
     v3_sub(vp, y + 3, wp);
-    v3_sub(vc, y + 3, wc);
-    double fc = 0.5 * rho_c * p->cda_c * v3_norm(vc), fp = 0.5 * rho_p * p->cda_p * v3_norm(vp);
-    double F[3];
+    double fc = 0.0, F[3];
+    if (f > 0.0) {
+        if (p->h > 0.0) CH_TRY(density(p, 1, pc[2], &rho_c));
+        else rho_c = rho_p;
+        CH_TRY(wind(p, 1, pc, t, wc));
+        v3_sub(vc, y + 3, wc);
+        fc = 0.5 * rho_c * f * p->cda_c * v3_norm(vc);
+    } else {
+        rho_c = rho_p;
+    }
+    double fp = 0.5 * rho_p * (p->cda_p + cdd) * v3_norm(vp);
     for (int k = 0; k < 3; k++) F[k] = -fc * vc[k] - fp * vp[k];
     F[2] -= p->m * s->g;
     double ma = p->ma_geo * rho_c;
+    if (f != 1.0) ma *= f * sqrt(f);
+    /* Eq. 3D.4: the enclosed air laterally on the horizontal motion, axially on the vertical
+     * (the canopy's axis vertical, as in a settled descent). */
     v3_copy(dy, y + 3);
     dy[3] = F[0] / (p->m + p->k_lat * ma);
     dy[4] = F[1] / (p->m + p->k_lat * ma);
@@ -210,12 +226,191 @@ static int setup(pm *p, chute_sim *s)
     p->cda_c = ct * cp->S0;
     p->cda_p = pl->coef.n ? chute_i_table_eval_hold(&pl->coef, 0, 0.0) * pl->area : pl->c_d * pl->area;
     double h = s->y[s->oc + 2] - s->y[2];
+    p->staged = s->staged;
+    if (p->staged) {
+        /* The packed canopy sits on the payload: its drag point, once open, is where a level
+         * release of this system hangs it (the lines' length above the payload). */
+        chute_sim *c = NULL;
+        static const double o[3] = {0.0, 0.0, 0.0};
+        h = 0.0;
+        if (chute_sim_clone(s, &c, NULL, 0) == CHUTE_OK && chute_sim_set_level_release(c, o, o) == CHUTE_OK)
+            h = c->y[c->oc + 2] - c->y[2];
+        chute_sim_destroy(c);
+    }
     p->h = h > 0.0 ? h : 0.0;
     p->zoned = s->wind && chute_i_wind_has_zones(s->wind);
     if (p->zoned) {
         p->zone[0] = chute_i_wind_zone_of(s->wind, s->y[2]);
         p->zone[1] = chute_i_wind_zone_of(s->wind, s->y[2] + p->h);
     }
+    return CHUTE_OK;
+}
+
+/* ---------------------------------------------------------------- stages (Eq. 3D.5) */
+
+static int is_time_trigger(int trigger) { return trigger == CHUTE_TRIGGER_TIME || trigger == CHUTE_TRIGGER_AFTER_PREVIOUS; }
+static int is_z_trigger(int trigger) { return trigger == CHUTE_TRIGGER_ALTITUDE || trigger == CHUTE_TRIGGER_HEIGHT; }
+
+/* The next stage, or NULL when none is left. */
+static const chute_i_stage *next_stage(const pm *p)
+{
+    const chute_sim *s = p->s;
+    return p->staged && s->st.next < s->nstages ? &s->stages[s->st.next] : NULL;
+}
+
+/* Instant of the next stage's time trigger (stages.c's rule). */
+static double trigger_time(const pm *p, const chute_i_stage *g)
+{
+    const chute_i_stage_state *st = &p->s->st;
+    size_t i = st->next;
+    double prev = i == 0 ? st->t_release : st->t_fired[i - 1];
+    return (g->trigger == CHUTE_TRIGGER_TIME ? st->t_release : prev) + g->value;
+}
+
+/* Altitude of the next stage's altitude or height trigger. */
+static double trigger_z(const pm *p, const chute_i_stage *g)
+{
+    return g->trigger == CHUTE_TRIGGER_HEIGHT ? p->s->ground + g->value : g->value;
+}
+
+/* g of a dynamic-pressure or speed trigger at (t, y): > 0 before it holds. */
+static int trigger_g(pm *p, const chute_i_stage *g, double t, const double *y, double *out)
+{
+    double w[3], va[3], rho;
+    CH_TRY(wind(p, 0, y, t, w));
+    v3_sub(va, y + 3, w);
+    double V = v3_norm(va);
+    if (g->trigger == CHUTE_TRIGGER_SPEED) {
+        *out = V - g->value;
+        return CHUTE_OK;
+    }
+    CH_TRY(density(p, 0, y[2], &rho));
+    *out = 0.5 * rho * V * V - g->value;
+    return CHUTE_OK;
+}
+
+/* Does the next stage's trigger hold at (t, y)? A time within 1e-9 s, an altitude met by a
+ * located event (the point is put on it) hold. */
+static int trigger_holds(pm *p, const chute_i_stage *g, double t, const double *y, int *holds)
+{
+    if (is_time_trigger(g->trigger)) *holds = t >= trigger_time(p, g) - 1e-9;
+    else if (is_z_trigger(g->trigger)) *holds = y[2] <= trigger_z(p, g);
+    else {
+        double v;
+        CH_TRY(trigger_g(p, g, t, y, &v));
+        *holds = v <= 0.0;
+    }
+    return CHUTE_OK;
+}
+
+/* Fires the next stage at (t, y): what stages.c's fire does, for the point mass (at line
+ * stretch the canopy's drag point is the lines' length above the payload). */
+static void fire(pm *p, double t, const double *y)
+{
+    chute_sim *s = p->s;
+    chute_i_stage_state *st = &s->st;
+    size_t i = st->next;
+    double w[3] = {0, 0, 0}, va[3];
+    if (wind(p, 0, y, t, w) != CHUTE_OK) v3_set(w, 0, 0, 0); /* it was just evaluated here */
+    v3_sub(va, y + 3, w);
+    double V = v3_norm(va);
+    put_state(p, t, y); /* the fill reads the state (an instant fill's altitude) */
+    st->t_fired[i] = t;
+    st->z_fired[i] = y[2];
+    st->next = i + 1;
+    switch (s->stages[i].kind) {
+    case CHUTE_STAGE_DROGUE:
+        st->drogue_on = 1;
+        st->drogue_t0 = t;
+        break;
+    case CHUTE_STAGE_DEPLOY:
+        st->drogue_on = 0;
+        break;
+    case CHUTE_STAGE_LINE_STRETCH:
+        st->drogue_on = 0;
+        st->phase = CH_PHASE_OPEN;
+        chute_i_fill_start(s, t, V);
+        if (p->zoned) p->zone[1] = chute_i_wind_zone_of(s->wind, y[2] + p->h);
+        break;
+    default: /* CHUTE_STAGE_DISREEF */
+        chute_i_fill_start(s, t, V);
+        break;
+    }
+}
+
+/* Fires every stage in turn whose trigger holds at (t, y); k1 = f(t, y) afterwards. */
+static int fire_ready(pm *p, double t, const double *y, double *k1, int *fired)
+{
+    *fired = 0;
+    const chute_i_stage *g;
+    while ((g = next_stage(p)) != NULL) {
+        int holds;
+        CH_TRY(trigger_holds(p, g, t, y, &holds));
+        if (!holds) break;
+        fire(p, t, y);
+        *fired = 1;
+    }
+    return *fired ? rhs(p, t, y, k1) : CHUTE_OK;
+}
+
+/* Begins the sequence at the run's start (chute_i_stages_begin for the point mass). */
+static int stages_begin(pm *p, double t, const double *y, double *k1)
+{
+    chute_i_stage_state *st = &p->s->st;
+    memset(st, 0, sizeof *st);
+    st->started = 1;
+    st->phase = CH_PHASE_PACKED;
+    st->t_release = t;
+    st->t_full = st->z_full = NAN;
+    for (size_t i = 0; i < CH_MAX_STAGES; i++) st->t_fired[i] = st->z_fired[i] = NAN;
+    int fired;
+    return fire_ready(p, t, y, k1, &fired);
+}
+
+/* The full area reached (the end of the last fill): its altitude, as stages.c records it. */
+static void fill_end_reached(pm *p, double t, const double *y)
+{
+    chute_sim *s = p->s;
+    chute_i_stage_state *st = &s->st;
+    if (p->staged && st->phase == CH_PHASE_OPEN && st->fills == s->nreef + 1 && t >= st->t_full &&
+        !isfinite(st->z_full))
+        st->z_full = y[2];
+}
+
+/*
+ * A dynamic-pressure or speed trigger went from g0 > 0 at the step's start to g1 <= 0 at
+ * its end (y1 after h): the sub-step tau where g = 0 within tol, by the Illinois variant of
+ * regula falsi on re-integrated steps from the start. y1, k7, *tau get that sub-step.
+ */
+static int locate_g(pm *p, const chute_i_stage *g, double t, const double *y, const double *k1, double h, double g0,
+                    double g1, double tol, double *y1, double *k7, double *tau_out)
+{
+    double lo = 0.0, hi = h, glo = g0, ghi = g1, tau = h;
+    int side = 0;
+    for (int it = 0; it < 60 && ghi < -tol; it++) {
+        tau = (lo * ghi - hi * glo) / (ghi - glo);
+        if (!(tau > lo && tau < hi)) tau = 0.5 * (lo + hi);
+        double err, gv;
+        CH_TRY(dp5(p, t, y, k1, tau, y1, k7, &err));
+        CH_TRY(trigger_g(p, g, t + tau, y1, &gv));
+        if (gv <= 0.0 && gv >= -tol) break;
+        if (gv > 0.0) {
+            lo = tau, glo = gv;
+            if (side > 0) ghi *= 0.5;
+            side = 1;
+        } else {
+            hi = tau, ghi = gv;
+            if (side < 0) glo *= 0.5;
+            side = -1;
+        }
+        if (hi - lo <= 1e-15 * (1.0 + fabs(t))) {
+            /* the bracket closed: its far end has crossed */
+            if (tau != hi) CH_TRY(dp5(p, t, y, k1, hi, y1, k7, &err));
+            tau = hi;
+            break;
+        }
+    }
+    *tau_out = tau;
     return CHUTE_OK;
 }
 
@@ -244,8 +439,9 @@ static double crossing_time(double z0, double v, double a, double zb, int dir, d
     return best;
 }
 
-/* An event a step may end on: the landing (b = -1) or drag point b reaching its zone's
- * boundary zb in direction dir. */
+/* An event a step may end on: the landing (b = -1), drag point b (0, 1) reaching its zone's
+ * boundary zb in direction dir, or the payload reaching the next stage's trigger altitude
+ * (b = 2). */
 typedef struct pm_event {
     int b, dir;
     double zb;
@@ -269,7 +465,17 @@ static double predict(const pm *p, const double *y, const double *k1, double h, 
         best = tau;
         *ev = e;
     }
+    const chute_i_stage *g = next_stage(p);
+    if (g && is_z_trigger(g->trigger)) {
+        double zb = trigger_z(p, g);
+        tau = crossing_time(y[2], y[5], k1[5], zb, -1, h);
+        if (tau < best) {
+            best = tau;
+            *ev = (pm_event){2, -1, zb};
+        }
+    }
     for (int b = 0; p->zoned && b < 2; b++) {
+        if (b == 1 && p->staged && s->st.phase == CH_PHASE_PACKED) continue; /* no canopy drag yet */
         double z = y[2] + (b ? p->h : 0.0), below, above;
         chute_i_wind_zone_bounds(s->wind, p->zone[b], &below, &above);
         int dir = y[5] < 0.0 ? -1 : 1;
@@ -310,17 +516,14 @@ static int resync_zones(pm *p, const double *y)
 
 int chute_i_pm_run(chute_sim *s, double dt, double t_max)
 {
-    if (s->staged)
-        return chute_i_fail(&s->err, CHUTE_E_UNSUPPORTED,
-                            "model 3dof does not support deployment stages (%zu set): use model 6dof, or clear the "
-                            "stages",
-                            s->nstages);
+    CH_TRY(chute_i_stages_check(s, t_max));
     pm p;
     setup(&p, s);
     double t = s->t, y[6], k1[6], y1[6], k7[6];
     memcpy(y, s->y, sizeof y);
     s->max_alpha_deg = 0.0;
-    int rc = rhs(&p, t, y, k1);
+    int rc = p.staged ? stages_begin(&p, t, y, k1) : CHUTE_OK;
+    if (rc == CHUTE_OK) rc = rhs(&p, t, y, k1);
     if (rc != CHUTE_OK) return rc;
     put_state(&p, t, y);
     CH_TRY(chute_i_sim_record(s, 1, 1));
@@ -356,10 +559,22 @@ int chute_i_pm_run(chute_sim *s, double dt, double t_max)
                 return rc;
             }
         }
-        /* Cut at the time limit, the next record instant and the predicted event. */
+        /* Cut at the time limit, the next record instant, the next stage's time trigger, the
+         * end of a fill and the predicted event. */
         double t_rec = s->rec_fn ? t0 + k_rec * rec_dt : HUGE_VAL, t_buf = s->buf ? t0 + k_buf * buf_dt : HUGE_VAL;
+        const chute_i_stage *stg = next_stage(&p);
+        double t_trig = stg && is_time_trigger(stg->trigger) ? trigger_time(&p, stg) : HUGE_VAL;
+        double t_kink = p.staged ? chute_i_fill_next_kink(s, t) : HUGE_VAL;
         double t_cut = t_max < t_rec ? t_max : t_rec;
         if (t_buf < t_cut) t_cut = t_buf;
+        if (t_trig < t_cut) t_cut = t_trig;
+        if (t_kink < t_cut) t_cut = t_kink;
+        double g0 = 0.0;
+        int state_trigger = stg && !is_time_trigger(stg->trigger) && !is_z_trigger(stg->trigger);
+        if (state_trigger && (rc = trigger_g(&p, stg, t, y, &g0)) != CHUTE_OK) {
+            put_state(&p, t, y);
+            return rc;
+        }
         double hs = h;
         int cut = 0;
         if (t + hs >= t_cut) {
@@ -402,6 +617,23 @@ int chute_i_pm_run(chute_sim *s, double dt, double t_max)
             if (z1 < below - PM_EVENT_TOL) cand[nc++] = (pm_event){b, -1, below};
             else if (z1 > above + PM_EVENT_TOL) cand[nc++] = (pm_event){b, 1, above};
         }
+        /* A dynamic-pressure or speed trigger crossed inside the step: the step ends there. */
+        int fire_now = 0;
+        double hstep = hs;
+        if (state_trigger) {
+            double g1;
+            rc = trigger_g(&p, stg, t + hs, y1, &g1);
+            if (rc == CHUTE_OK && g0 > 0.0 && g1 <= 0.0) {
+                rc = locate_g(&p, stg, t, y, k1, hs, g0, g1, 1e-9 * (1.0 + fabs(stg->value)), y1, k7, &hstep);
+                fire_now = 1;
+                nc = 0;
+                cut = 0;
+            }
+            if (rc != CHUTE_OK) {
+                put_state(&p, t, y);
+                return rc;
+            }
+        }
         double best = HUGE_VAL;
         has_ev = 0;
         for (int i = 0; i < nc; i++) {
@@ -413,7 +645,6 @@ int chute_i_pm_run(chute_sim *s, double dt, double t_max)
                 has_ev = 1;
             }
         }
-        double hstep = hs;
         if (has_ev && fabs(past(&p, &ev, y1)) > PM_TAYLOR_REACH) {
             rc = locate(&p, t, y, k1, hs, ev.b == 1 ? p.h : 0.0, ev.zb, ev.dir, PM_TAYLOR_REACH, y1, k7, &hstep);
             if (rc != CHUTE_OK) {
@@ -423,7 +654,7 @@ int chute_i_pm_run(chute_sim *s, double dt, double t_max)
         }
         if (has_ev) cut = 0; /* the record instant was not reached */
         s->counter[CHUTE_COUNTER_STEPS]++;
-        t += hstep;
+        t = cut ? t_cut : t + hstep; /* a cut instant exactly (t + h may miss it by an ulp) */
         memcpy(y, y1, sizeof y);
         memcpy(k1, k7, sizeof k1);
         if (p.drag_c > s->max_riser) {
@@ -451,7 +682,7 @@ int chute_i_pm_run(chute_sim *s, double dt, double t_max)
             landed = 1;
             break;
         }
-        if (has_ev) {
+        if (has_ev && ev.b < 2) {
             /* The point moves to the next zone: the wind jumps, f(t, y) with it. */
             p.zone[ev.b] = ev.dir < 0 ? p.zone[ev.b] + 1 : p.zone[ev.b] - 1;
             rc = rhs(&p, t, y, k1);
@@ -459,6 +690,17 @@ int chute_i_pm_run(chute_sim *s, double dt, double t_max)
                 put_state(&p, t, y);
                 return rc;
             }
+        }
+        if (p.staged) {
+            /* A stage whose instant this is fires (and any after it that holds at once). */
+            fill_end_reached(&p, t, y);
+            int fired = 0;
+            if (fire_now || (has_ev && ev.b == 2) || (cut && t >= t_trig - 1e-9)) rc = fire_ready(&p, t, y, k1, &fired);
+            if (rc != CHUTE_OK) {
+                put_state(&p, t, y);
+                return rc;
+            }
+            if (fired) fill_end_reached(&p, t, y);
         }
         if (cut || s->prog_fn) {
             put_state(&p, t, y);

@@ -103,10 +103,11 @@ static void test_model_api(void **state)
     /* chute_sim_step is the 6-DOF stepper: refused rather than silently 6-DOF. */
     assert_status(chute_sim_step(s, 0.01), CHUTE_E_STATE);
     assert_contains(chute_sim_last_error(s), "3dof");
-    /* Stages are not modelled in 3-DOF: refused, not ignored. */
+    /* A stage sequence that cannot run is refused as in 6-DOF (no disreef for the reefing). */
     assert_ok(chute_sim_add_stage(s, CHUTE_STAGE_LINE_STRETCH, CHUTE_TRIGGER_TIME, 1.0));
-    assert_status(chute_sim_run_to_landing(s, 0.01, 100.0), CHUTE_E_UNSUPPORTED);
-    assert_contains(chute_sim_last_error(s), "stages");
+    assert_ok(chute_sim_set_reefing(s, 1, (const double[1]){0.3}, (const double[1]){1.0}));
+    assert_status(chute_sim_run_to_landing(s, 0.01, 100.0), CHUTE_E_INVALID_ARG);
+    assert_contains(chute_sim_last_error(s), "disreef");
     chute_sim_destroy(s);
 
     /* The time limit stops the run there, with the state at it. */
@@ -386,6 +387,177 @@ static void test_against_6dof(void **state)
     }
 }
 
+/* ---------------------------------------------------------------- stages (Eq. 3D.5) */
+
+static const double D0 = 8.43, CD = 0.83, RHO = 1.2, V0 = 50.0, TF = 2.0, MP = 1000.0, MC = 1.0;
+
+/* test_inflation's closed-form system: a 1 kg pure-drag canopy without added mass, a
+ * 1000 kg payload without drag, no gravity, constant air, line stretch at release. */
+static chute_sim *closed_form_system(void)
+{
+    chute_canopy *c;
+    chute_payload *p;
+    chute_network *n;
+    chute_atmosphere *a;
+    assert_ok(chute_canopy_create(&c, NULL, 0)); /* pure drag, C_D = 0.83 (T2's curve) */
+    assert_ok(chute_canopy_set_mass(c, MC));
+    assert_ok(chute_canopy_set_inertia(c, (const double[9]){1, 0, 0, 0, 1, 0, 0, 0, 1}));
+    assert_ok(chute_canopy_set_diameter(c, D0));
+    assert_ok(chute_canopy_set_cp_offset(c, 0.0));
+    assert_ok(chute_canopy_set_riser_attach(c, (const double[3]){0, 0, -1.0}));
+    assert_ok(chute_canopy_set_added_mass_factors(c, 0.0, 0.0));
+    assert_ok(chute_case_p_payload_create(&p, NULL, 0));
+    assert_ok(chute_payload_set_mass(p, MP));
+    assert_ok(chute_payload_set_drag(p, 0.0, 0.0));
+    assert_ok(chute_network_create(&n, NULL, 0));
+    for (size_t i = 0; i < 4; i++) assert_ok(chute_network_add_bridle(n, i, 2.06155, 1e8, 0.0, NULL));
+    assert_ok(chute_network_set_riser(n, 2.0, 1e8, 0.0));
+    assert_ok(chute_atmosphere_create(&a, NULL, 0));
+    assert_ok(chute_atmosphere_set_constant(a, RHO, 288.15, 101325.0));
+    chute_sim *s;
+    assert_ok(chute_sim_create(c, p, n, a, NULL, &s, NULL, 0));
+    chute_canopy_destroy(c);
+    chute_payload_destroy(p);
+    chute_network_destroy(n);
+    chute_atmosphere_destroy(a);
+    assert_ok(chute_sim_set_gravity(s, 0.0));
+    assert_ok(chute_sim_set_level_release(s, (const double[3]){0, 0, 1000}, (const double[3]){V0, 0, 0}));
+    assert_ok(chute_sim_add_stage(s, CHUTE_STAGE_LINE_STRETCH, CHUTE_TRIGGER_TIME, 0.0));
+    assert_ok(chute_sim_set_inflation(s, CHUTE_FILL_TIME, TF, 1.0));
+    assert_ok(chute_sim_set_model(s, CHUTE_MODEL_3DOF));
+    return s;
+}
+
+/*
+ * The drag area follows the fill S = S0 t / t_f: the point mass of m_p + m_c decelerates as
+ * 1/v = 1/v0 + rho C S0 t^2 / (4 (m_p + m_c) t_f) exactly (the 6-DOF system matches it to
+ * 5e-5, its lines' stretch). Rows every 0.5 s up to t_f, where the time limit stops it:
+ * the growth of 1/v within 1e-9 at tight tolerances, 1e-4 at the default (1e-4 m/s of v).
+ */
+static void test_stages_inflation_closed_form(void **state)
+{
+    (void)state;
+    const double S0 = PI * D0 * D0 / 4.0;
+    size_t ncol = (size_t)chute_record_column_count();
+    double rows[8 * 32];
+    assert_true(ncol <= 32);
+    for (int tight = 0; tight < 2; tight++) {
+        chute_sim *s = closed_form_system();
+        if (tight) assert_ok(chute_i_pm_set_tolerance(s, CH_PM_RTOL * 1e-6, CH_PM_ATOL * 1e-6));
+        assert_ok(chute_sim_record_into(s, 0.5, rows, 8, 32));
+        assert_status(chute_sim_run_to_landing(s, 0.01, TF), CHUTE_E_TIME_LIMIT);
+        size_t n;
+        assert_ok(chute_sim_get_recorded_rows(s, &n));
+        assert_int_equal(n, 5); /* 0, 0.5, ..., 2 s */
+        double worst = 0.0;
+        for (size_t r = 1; r < n; r++) {
+            const double *row = rows + 32 * r, t = row[CHUTE_REC_TIME];
+            assert_near(t, 0.5 * (double)r, 1e-12);
+            double v = hypot(row[CHUTE_REC_PAYLOAD_VX], row[CHUTE_REC_PAYLOAD_VZ]);
+            double want = RHO * CD * S0 * t * t / (4.0 * (MP + MC) * TF), got = 1.0 / v - 1.0 / V0;
+            if (fabs(got / want - 1.0) > worst) worst = fabs(got / want - 1.0);
+            assert_near(row[CHUTE_REC_AREA_FRACTION], t / TF, 1e-12);
+            assert_true(row[CHUTE_REC_STAGE] == 1.0);
+        }
+        print_message("3-DOF inflation S0 t/t_f%s: growth of 1/v against the closed form %.2e\n",
+                      tight ? " (tight)" : "", worst);
+        assert_true(worst < (tight ? 1e-9 : 1e-4));
+        double t_full, f;
+        assert_ok(chute_sim_get_full_inflation_time(s, &t_full, NULL));
+        assert_near(t_full, TF, 1e-12);
+        assert_ok(chute_sim_get_stage_state(s, NULL, &f));
+        assert_true(f == 1.0);
+        chute_sim_destroy(s);
+    }
+}
+
+/*
+ * Triggers located as in 6-DOF: a drogue (12 m^2) at release slows case P's payload from
+ * 60 m/s; the deployment fires where its air speed has fallen to 45 m/s (a run stopped at
+ * that instant by its time limit has 45 m/s to 1e-6), the line stretch 1 s later to 1e-9 s,
+ * a disreef at 1234.5678 m to 1e-6 m; the full area at the end of the last fill.
+ */
+static void test_stage_triggers(void **state)
+{
+    (void)state;
+    chute_sim *s = case_p_3dof(NULL);
+    assert_ok(chute_sim_set_level_release(s, (const double[3]){0, 0, 1500}, (const double[3]){60, 0, 0}));
+    assert_ok(chute_sim_set_drogue(s, 12.0, 0.0, (const double[3]){0, 0, 0.5}));
+    assert_ok(chute_sim_add_stage(s, CHUTE_STAGE_DROGUE, CHUTE_TRIGGER_TIME, 0.0));
+    assert_ok(chute_sim_add_stage(s, CHUTE_STAGE_DEPLOY, CHUTE_TRIGGER_SPEED, 45.0));
+    assert_ok(chute_sim_add_stage(s, CHUTE_STAGE_LINE_STRETCH, CHUTE_TRIGGER_AFTER_PREVIOUS, 1.0));
+    assert_ok(chute_sim_add_stage(s, CHUTE_STAGE_DISREEF, CHUTE_TRIGGER_ALTITUDE, 1234.5678));
+    assert_ok(chute_sim_set_reefing(s, 1, (const double[1]){0.2}, (const double[1]){1.5}));
+    assert_ok(chute_sim_set_inflation(s, CHUTE_FILL_TIME, 0.8, 2.0));
+    chute_sim *c;
+    assert_ok(chute_sim_clone(s, &c, NULL, 0));
+    double t, p[3], v[3];
+    land(s, &t, p, v);
+    double tt[4], zz[4];
+    for (size_t i = 0; i < 4; i++) assert_ok(chute_sim_get_stage_time(s, i, &tt[i], &zz[i]));
+    print_message("3-DOF stages: drogue %.3f s, deploy %.6f s, line stretch %.6f s, disreef %.6f s at %.7f m; "
+                  "lands at %.3f s, (%.2f, %.2f) m\n", tt[0], tt[1], tt[2], tt[3], zz[3], t, p[0], p[1]);
+    assert_true(tt[0] == 0.0);
+    assert_near(tt[2] - tt[1], 1.0, 1e-9);
+    assert_near(zz[3], 1234.5678, 1e-6);
+    double t_full, z_full;
+    assert_ok(chute_sim_get_full_inflation_time(s, &t_full, &z_full));
+    assert_near(t_full, tt[3] + 1.5, 1e-9);
+    assert_true(z_full < zz[3]);
+    /* The speed at the deployment instant. */
+    assert_status(chute_sim_run_to_landing(c, 0.01, tt[1]), CHUTE_E_TIME_LIMIT);
+    double vd[3];
+    assert_ok(chute_sim_get_payload_state(c, NULL, NULL, vd, NULL));
+    assert_near(sqrt(vd[0] * vd[0] + vd[1] * vd[1] + vd[2] * vd[2]), 45.0, 1e-6);
+    chute_sim_destroy(c);
+    chute_sim_destroy(s);
+}
+
+/*
+ * Staged drops of case P from 1500 m in both models (line stretch at 1 s, Knacke fill over
+ * 8 D0 / v, quadratic): until line stretch both fly the payload alone with the canopy's
+ * mass, so the fill times agree; dropped straight down the two land at the same instant
+ * (measured: the same to 1 ms; asserted 0.05 s). Thrown at 60 m/s the 6-DOF system carries
+ * less far: after the opening its canopy swings behind the payload, and the drag of the
+ * swinging canopy (|v| v averaged over the swing) exceeds the point mass's. Measured: 155 m
+ * against 185 m (the point mass 19 % farther); asserted within 25 % of the 6-DOF throw, a
+ * limit of the model docs/validation.md states.
+ */
+static void staged_drop(int model, double vx, double *t, double p[3], double *t_full)
+{
+    chute_sim *s;
+    double v[3], dt_used;
+    assert_ok(chute_case_p_create(1, NULL, &s, NULL, 0));
+    assert_ok(chute_sim_set_level_release(s, (const double[3]){0, 0, 1500}, (const double[3]){vx, 0, 0}));
+    assert_ok(chute_sim_add_stage(s, CHUTE_STAGE_LINE_STRETCH, CHUTE_TRIGGER_TIME, 1.0));
+    assert_ok(chute_sim_set_inflation(s, CHUTE_FILL_DISTANCE, 8.0, 2.0));
+    assert_ok(chute_sim_set_model(s, model));
+    int rc = chute_sim_run_to_landing_retry(s, CHUTE_STEP_AUTO, 1000.0, 3, &dt_used);
+    if (rc) print_error("%s\n", chute_sim_last_error(s));
+    assert_ok(rc);
+    assert_ok(chute_sim_get_landing(s, t, p, v));
+    assert_ok(chute_sim_get_full_inflation_time(s, t_full, NULL));
+    chute_sim_destroy(s);
+}
+
+static void test_stages_against_6dof(void **state)
+{
+    (void)state;
+    double t[2], p[2][3], tf[2];
+    for (int m = 0; m < 2; m++) staged_drop(m, 0.0, &t[m], p[m], &tf[m]);
+    print_message("staged drop straight down: 6-DOF lands at %.4f s, 3-DOF at %.4f s; full open %.4f / %.4f s\n",
+                  t[0], t[1], tf[0], tf[1]);
+    assert_near(t[1], t[0], 0.05);
+    assert_near(tf[1], tf[0], 1e-4);
+    for (int m = 0; m < 2; m++) staged_drop(m, 60.0, &t[m], p[m], &tf[m]);
+    print_message("airdrop at 60 m/s: 6-DOF lands at %.3f s, %.2f m downrange; 3-DOF at %.3f s, %.2f m\n", t[0],
+                  p[0][0], t[1], p[1][0]);
+    assert_near(tf[1], tf[0], 1e-4);
+    assert_near(t[1], t[0], 2.0);
+    assert_near(p[1][0], p[0][0], 0.25 * p[0][0]);
+    assert_near(p[1][1], 0.0, 1e-9);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -396,6 +568,9 @@ int main(void)
         cmocka_unit_test(test_converged),
         cmocka_unit_test(test_gust_std_below_perfect_drift),
         cmocka_unit_test(test_against_6dof),
+        cmocka_unit_test(test_stages_inflation_closed_form),
+        cmocka_unit_test(test_stage_triggers),
+        cmocka_unit_test(test_stages_against_6dof),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

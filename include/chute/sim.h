@@ -385,15 +385,16 @@ CHUTE_API int chute_sim_run_to_landing_retry(chute_sim *sim, double dt_s, double
 
 /* ================================================================ 1.2: the 3-DOF point-mass model (issue 12)
  *
- * The same system as one point mass (docs/model.md, "3-DOF point-mass model", Eqs. 3D.1-3D.4):
+ * The same system as one point mass (docs/model.md, "3-DOF point-mass model", Eqs. 3D.1-3D.5):
  * mass m_p + m_c (+ a massive confluence point), the canopy's enclosed air added laterally
  * and axially with the canopy's factors (its axis taken vertical), drag C_T(0) S0 (scaled)
  * at the canopy's height above the payload plus the payload's C_D A at the payload, in the
- * same atmosphere and wind. Integrated by an adaptive Dormand-Prince 5(4) pair whose step is
- * set by accuracy; gust-zone boundaries and the landing are located exactly. Used by
- * chute_sim_run_to_landing (and _retry, and so the Monte Carlo run, which copies it from its
- * base); the landing and record rows have the layout of the 6-DOF model. Deployment stages
- * are not supported in 3-DOF (CHUTE_E_UNSUPPORTED when a run starts); chute_sim_step always
+ * same atmosphere and wind; with stages the canopy's drag area and enclosed air follow the
+ * inflation schedule and a drogue pulls at the payload (Eq. 3D.5), triggers as in 6-DOF.
+ * Integrated by an adaptive Dormand-Prince 5(4) pair whose step is set by accuracy; gust-zone
+ * boundaries, stage triggers and the landing are located. Used by chute_sim_run_to_landing
+ * (and _retry, and so the Monte Carlo run, which copies it from its base); the landing, the
+ * stage results and the record rows have the layout of the 6-DOF model. chute_sim_step
  * integrates the 6-DOF equations and is refused (CHUTE_E_STATE) in 3-DOF.
  */
 typedef enum chute_model {

@@ -1,6 +1,6 @@
 # `model: 3dof` (issue 12): the point mass runs every command on the same config with the
 # same outputs as the 6-DOF model (same files, same CSV headers, the landings within a few
-# metres of the 6-DOF's sample by sample), and a config it cannot run is refused under its key.
+# metres of the 6-DOF's sample by sample, stages included), and an unknown model is refused.
 . "$(dirname "$0")/lib.sh"
 
 { cat "$EX/quick.yaml"; echo "model: 3dof"; } > q3.yaml
@@ -24,11 +24,13 @@ run 0 "$CHUTE" sim "$EX/quick.yaml" --sample 3 --out s6
 [ "$(head -1 s3/trajectory.csv)" = "$(head -1 s6/trajectory.csv)" ] || fail "trajectory.csv headers differ"
 [ "$(tail -1 s3/trajectory.csv | cut -d, -f4)" = "0" ] || fail "3dof trajectory does not end at the ground"
 
-# Stages are refused, named under the key, before anything runs.
+# A staged drop (examples/airdrop.yaml) runs in 3-DOF with the same columns (stage times).
 { cat "$EX/airdrop.yaml"; echo "model: 3dof"; } > a3.yaml
-run 2 "$CHUTE" mc a3.yaml --samples 5 --out a3 --quiet
-grep -q "model: model 3dof does not support the deployment stages" err.txt || fail "no refusal of stages: $(cat err.txt)"
-[ ! -e a3/landings.csv ] || fail "a refused run wrote landings"
+run 0 "$CHUTE" mc a3.yaml --samples 10 --out a3 --quiet
+run 0 "$CHUTE" mc "$EX/airdrop.yaml" --samples 10 --out a6 --quiet
+[ "$(head -1 a3/landings.csv)" = "$(head -1 a6/landings.csv)" ] || fail "airdrop landings.csv headers differ"
+awk -F, 'NR > 1 && $7 != "ok"' a3/landings.csv | grep -q . && fail "a 3dof airdrop sample failed"
+"$CHECK" a3 > /dev/null || fail "3dof airdrop: summary.json does not match landings.csv"
 { cat "$EX/quick.yaml"; echo "model: 2dof"; } > bad.yaml
 run 2 "$CHUTE" mc bad.yaml --samples 5 --out bad --quiet
 grep -q "expected 6dof or 3dof" err.txt || fail "bad model value: $(cat err.txt)"
