@@ -82,7 +82,7 @@ static int rhs(pm *p, double t, const double *y, double *dy)
     double rho_p, rho_c, wp[3], wc[3];
     CH_TRY(density(p, 0, y[2], &rho_p));
     CH_TRY(wind(p, 0, y, t, wp));
-    double vp[3], vc[3] = {0, 0, 0};
+    double vp[3], vc[3] = {0, 0, 0}, Vc = 0.0;
     v3_sub(vp, y + 3, wp);
     double fc = 0.0, F[3];
     if (f > 0.0) {
@@ -90,7 +90,8 @@ static int rhs(pm *p, double t, const double *y, double *dy)
         else rho_c = rho_p;
         CH_TRY(wind(p, 1, pc, t, wc));
         v3_sub(vc, y + 3, wc);
-        fc = 0.5 * rho_c * f * p->cda_c * v3_norm(vc);
+        Vc = v3_norm(vc);
+        fc = 0.5 * rho_c * f * p->cda_c * Vc;
     } else {
         rho_c = rho_p;
     }
@@ -102,10 +103,11 @@ static int rhs(pm *p, double t, const double *y, double *dy)
     /* Eq. 3D.4: the enclosed air laterally on the horizontal motion, axially on the vertical
      * (the canopy's axis vertical, as in a settled descent). */
     v3_copy(dy, y + 3);
-    dy[3] = F[0] / (p->m + p->k_lat * ma);
-    dy[4] = F[1] / (p->m + p->k_lat * ma);
+    double ih = 1.0 / (p->m + p->k_lat * ma);
+    dy[3] = F[0] * ih;
+    dy[4] = F[1] * ih;
     dy[5] = F[2] / (p->m + p->k_ax * ma);
-    p->drag_c = fc * v3_norm(vc);
+    p->drag_c = fc * Vc;
     v3_copy(p->wind_p, wp);
     return CHUTE_OK;
 }
