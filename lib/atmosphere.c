@@ -185,6 +185,9 @@ int chute_i_atmosphere_density_near(const chute_atmosphere *atm, double z, chute
     double base = ly->h_base, top = b < 6 ? US76_LAYERS[b + 1].h_base : HUGE_VAL;
     a->lo = h - CH_RHO_REACH > base ? h - CH_RHO_REACH : base;
     a->hi = h + CH_RHO_REACH < top ? h + CH_RHO_REACH : top;
+    /* Eq. 18 inverted, z = R0 h / (R0 - h), widened by 1e-9 m: the exact test is on h. */
+    a->zlo = US76_R0 * a->lo / (US76_R0 - a->lo) - 1e-9;
+    a->zhi = isfinite(a->hi) ? US76_R0 * a->hi / (US76_R0 - a->hi) + 1e-9 : HUGE_VAL;
     if (ly->lapse != 0.0) {
         const double n = -(1.0 + US76_G0 * US76_M0 / (US76_RSTAR * ly->lapse));
         a->u_per_h = ly->lapse / tm;

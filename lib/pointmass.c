@@ -46,11 +46,13 @@ typedef struct pm {
     double drag_c, wind_p[3]; /* diagnostics of the last evaluation */
     chute_i_rho_anchor rho_anchor[2]; /* density near each drag point (atmosphere_density.h) */
     int staged;           /* a stage sequence runs (s->st is its state, as in 6-DOF) */
+    int mean_fixed;       /* the mean wind is one vector everywhere (constant, no perturbation) */
+    double mean[3];       /* ...this one, scaled and turned */
 } pm;
 
 static int density(pm *p, int b, double z, double *rho)
 {
-    if (chute_i_atmosphere_density_near(p->s->atm, z, &p->rho_anchor[b], rho) != CHUTE_OK)
+    if (chute_i_rho_near(p->s->atm, z, &p->rho_anchor[b], rho) != CHUTE_OK)
         return chute_i_fail(&p->s->err, CHUTE_E_DIVERGED, "altitude %g m is outside the atmosphere model", z);
     return CHUTE_OK;
 }
@@ -60,6 +62,15 @@ static int wind(pm *p, int b, const double pos[3], double t, double w[3])
     const chute_wind *wd = p->s->wind;
     if (!wd) {
         v3_set(w, 0, 0, 0);
+        return CHUTE_OK;
+    }
+    if (p->mean_fixed) {
+        /* chute_i_wind_eval_zone's arithmetic with the mean evaluated once (setup) */
+        v3_copy(w, p->mean);
+        if (p->zoned) {
+            w[0] += wd->zones[2 * p->zone[b]];
+            w[1] += wd->zones[2 * p->zone[b] + 1];
+        }
         return CHUTE_OK;
     }
     int rc = p->zoned ? chute_i_wind_eval_zone(wd, pos, t, p->zone[b], w) : chute_i_wind_eval(wd, pos, t, w);
@@ -241,6 +252,14 @@ static int setup(pm *p, chute_sim *s)
     }
     p->h = h > 0.0 ? h : 0.0;
     p->zoned = s->wind && chute_i_wind_has_zones(s->wind);
+    const chute_wind *w = s->wind;
+    if (w && w->mean_mode == CHUTE_MEAN_WIND_CONSTANT && w->pert_n == 0) {
+        /* the mean part of chute_i_wind_eval_zone (wind.c), once */
+        p->mean_fixed = 1;
+        v3_copy(p->mean, w->mean);
+        if (w->mean_scale != 1.0) v3_scale(p->mean, p->mean, w->mean_scale);
+        if (w->dir_offset_deg != 0.0 || w->speed_factor != 1.0) chute_i_wind_turn(w, p->mean);
+    }
     if (p->zoned) {
         p->zone[0] = chute_i_wind_zone_of(s->wind, s->y[2]);
         p->zone[1] = chute_i_wind_zone_of(s->wind, s->y[2] + p->h);
