@@ -9,10 +9,10 @@
  * gust zone, which the 6-DOF model shows), the payload's C_D A at the payload. The ODE is
  * smooth and not stiff, so an embedded Dormand-Prince 5(4) pair sets the step by accuracy.
  * The wind is discontinuous at gust-zone boundaries: as in the 6-DOF stepper each drag point
- * is locked in its zone during a step, and a step whose end has a point outside its zone is
- * cut to the crossing, located by Newton on re-integrated steps from the step's start; the
- * point then moves to the next zone. The landing (payload at the ground altitude) is located
- * the same way. Record rows fall on the 6-DOF model's grid (intervals rounded to whole dt):
+ * is locked in its zone during a step, a step is cut where a point is predicted to reach its
+ * zone's boundary, the point is put on it (a Taylor step, or Newton on re-integrated steps
+ * when the prediction missed by more than PM_TAYLOR_REACH) and then moves to the next zone.
+ * The landing (payload at the ground altitude) is located the same way. Record rows fall on the 6-DOF model's grid (intervals rounded to whole dt):
  * steps are cut at those instants. A stage sequence (Eq. 3D.5) runs on the 6-DOF model's
  * stage state (s->st) and fill schedule (inflation.c): time triggers and fill ends cut the
  * step, altitude triggers are events like zone boundaries, speed and dynamic-pressure
@@ -23,12 +23,13 @@
 #include "sim_internal.h"
 #include "vec3.h"
 
-/* A step that ends on an event (a zone boundary, the ground) is cut where the event is
- * predicted (quadratic in time from the step's start). If its point then ends within
- * PM_TAYLOR_REACH (100 position tolerances, 10 cm at the default) of the target, a Taylor
- * step puts it there; farther, Newton on re-integrated steps first. A point past a boundary
- * by more than PM_EVENT_TOL at a step's end crossed it unpredicted. A point is moved to the zone of its altitude only when it is past its locked zone by
- * more than PM_ZONE_SLACK times that (the predictor and the check at the step's end missed). */
+/* A step that ends on an event (a zone boundary, the ground, a stage's altitude) is cut
+ * where the event is predicted (quadratic in time from the step's start). If its point then
+ * ends within PM_TAYLOR_REACH (100 position tolerances, 10 cm at the default) of the target,
+ * a Taylor step puts it there; farther, Newton on re-integrated steps first. A point past a
+ * boundary by more than PM_EVENT_TOL at a step's end crossed it unpredicted, and is located
+ * the same way. A point is moved to the zone of its altitude when it is past its locked zone
+ * by more than PM_ZONE_SLACK position tolerances (what every check missed). */
 #define PM_EVENT_TOL (s->pm_atol)
 #define PM_TAYLOR_REACH (100.0 * s->pm_atol)
 #define PM_ZONE_SLACK 10.0
