@@ -724,15 +724,14 @@ int chute_i_pm_run(chute_sim *s, double dt, double t_max)
             }
             if (fired) fill_end_reached(&p, t, y);
         }
-        if (cut || s->prog_fn) {
-            put_state(&p, t, y);
-            if (cut) {
-                int to_fn = s->rec_fn && t >= t_rec, to_buf = s->buf && t >= t_buf;
-                if (to_fn) k_rec += 1.0;
-                if (to_buf) k_buf += 1.0;
-                CH_TRY(chute_i_sim_record(s, to_buf, to_fn));
-            }
-            if (s->prog_fn && t >= t0 + k_prog * prog_dt) {
+        int to_fn = cut && s->rec_fn && t >= t_rec, to_buf = cut && s->buf && t >= t_buf;
+        int prog_due = s->prog_fn && t >= t0 + k_prog * prog_dt;
+        if (to_fn || to_buf || prog_due) {
+            put_state(&p, t, y); /* what the watchers read */
+            if (to_fn) k_rec += 1.0;
+            if (to_buf) k_buf += 1.0;
+            if (to_fn || to_buf) CH_TRY(chute_i_sim_record(s, to_buf, to_fn));
+            if (prog_due) {
                 while (t >= t0 + k_prog * prog_dt) k_prog += 1.0;
                 CH_TRY(chute_i_sim_progress(s));
             }

@@ -74,6 +74,13 @@ static void land(chute_sim *s, double *t, double pos[3], double vel[3])
 
 /* ---------------------------------------------------------------- the API */
 
+static int stop_at_third(void *user, double t, double height)
+{
+    (void)t;
+    (void)height;
+    return ++*(int *)user >= 3;
+}
+
 static void test_model_api(void **state)
 {
     (void)state;
@@ -117,6 +124,21 @@ static void test_model_api(void **state)
     assert_ok(chute_sim_get_time(s, &t));
     assert_near(t, 10.0, 1e-12);
     assert_status(chute_sim_get_landing(s, NULL, NULL, NULL), CHUTE_E_STATE);
+    chute_sim_destroy(s);
+
+    /* The watchers: a progress callback that asks to stop, and the interrupt, cancel a run. */
+    s = case_p_3dof(NULL);
+    int calls = 0;
+    assert_ok(chute_sim_set_progress(s, stop_at_third, &calls, 1.0));
+    assert_status(chute_sim_run_to_landing(s, 0.01, 1000.0), CHUTE_E_CANCELLED);
+    assert_int_equal(calls, 3);
+    assert_ok(chute_sim_get_time(s, &t));
+    assert_true(t >= 3.0 && t < 50.0); /* at the first step end past 3 s: the state where it stopped */
+    assert_ok(chute_sim_set_progress(s, NULL, NULL, 1.0));
+    chute_sim_interrupt(s);
+    assert_ok(chute_case_p_set_initial_state(s));
+    assert_status(chute_sim_run_to_landing(s, 0.01, 1000.0), CHUTE_E_CANCELLED);
+    assert_ok(chute_sim_run_to_landing(s, 0.01, 1000.0)); /* the request is not sticky */
     chute_sim_destroy(s);
 
     /* Case S has no canopy: nothing to be a point mass with. */
