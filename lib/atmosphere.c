@@ -17,6 +17,7 @@
 #include "internal.h"
 #include "table.h"
 #include "atmosphere_day.h"
+#include "atmosphere_density.h"
 #include "profile.h"
 #include "chute/weather.h"
 
@@ -116,6 +117,88 @@ static void us76_eval(double z, double *rho, double *p, double *t, double *a)
     if (p) *p = pressure;
     if (t) *t = tm;
     if (a) *a = sound_speed(tm); /* eq. 50 */
+}
+
+/* Density alone with the arithmetic of chute_atmosphere_at (the same value to the bit),
+ * without its other outputs and dispatch: the 6-DOF equations of motion's. */
+int chute_i_atmosphere_density_exact(const chute_atmosphere *atm, double z, double *rho)
+{
+    if (atm->model != CHUTE_ATMOSPHERE_US1976 || atm->t_offset != 0.0)
+        return chute_atmosphere_at(atm, z, rho, NULL, NULL, NULL);
+    if (!(z >= US76_ZMIN && z <= US76_ZMAX)) return CHUTE_E_INVALID_ARG; /* NaN too */
+    us76_eval(z, rho, NULL, NULL, NULL);
+    return CHUTE_OK;
+}
+
+/*
+ * Density alone, for the 3-DOF model's hot path (pointmass.c): US1976 without a temperature
+ * offset as us76_eval but with eq. 33a as exp(e log(T_b / T_M)) instead of pow (the same
+ * value to a few ulp, at a third of the cost); every other case as chute_atmosphere_at.
+ * The 6-DOF model keeps chute_atmosphere_at: its landings are pinned to the bit.
+ */
+int chute_i_atmosphere_density(const chute_atmosphere *atm, double z, double *rho)
+{
+    if (atm->model != CHUTE_ATMOSPHERE_US1976 || atm->t_offset != 0.0)
+        return chute_atmosphere_at(atm, z, rho, NULL, NULL, NULL);
+    if (!(z >= US76_ZMIN && z <= US76_ZMAX)) return CHUTE_E_INVALID_ARG;
+    const double h = US76_R0 * z / (US76_R0 + z);
+    int b = 0;
+    while (b < 6 && h >= US76_LAYERS[b + 1].h_base) b++;
+    const us76_layer *ly = &US76_LAYERS[b];
+    const double dh = h - ly->h_base;
+    const double tm = ly->t_base + ly->lapse * dh;
+    double pressure;
+    if (ly->lapse == 0.0)
+        pressure = ly->p_base * exp(-US76_G0 * US76_M0 * dh / (US76_RSTAR * ly->t_base));
+    else
+        pressure = ly->p_base * exp(US76_G0 * US76_M0 / (US76_RSTAR * ly->lapse) * log(ly->t_base / tm));
+    *rho = pressure * US76_M0 / (US76_RSTAR * tm);
+    return CHUTE_OK;
+}
+
+int chute_i_atmosphere_density_near(const chute_atmosphere *atm, double z, chute_i_rho_anchor *a, double *rho)
+{
+    if (atm->model != CHUTE_ATMOSPHERE_US1976 || atm->t_offset != 0.0)
+        return chute_atmosphere_at(atm, z, rho, NULL, NULL, NULL);
+    if (!(z >= US76_ZMIN && z <= US76_ZMAX)) return CHUTE_E_INVALID_ARG;
+    const double h = US76_R0 * z / (US76_R0 + z);
+    if (a->valid && h >= a->lo && h < a->hi) {
+        const double u = a->u_per_h * (h - a->h0), *k = a->k;
+        *rho = a->rho0 * (1.0 + u * (k[0] + u * (k[1] + u * (k[2] + u * (k[3] + u * k[4])))));
+        return CHUTE_OK;
+    }
+    /* A new anchor here: the full evaluation. */
+    int b = 0;
+    while (b < 6 && h >= US76_LAYERS[b + 1].h_base) b++;
+    const us76_layer *ly = &US76_LAYERS[b];
+    const double dh = h - ly->h_base;
+    const double tm = ly->t_base + ly->lapse * dh;
+    double pressure;
+    if (ly->lapse == 0.0)
+        pressure = ly->p_base * exp(-US76_G0 * US76_M0 * dh / (US76_RSTAR * ly->t_base));
+    else
+        pressure = ly->p_base * exp(US76_G0 * US76_M0 / (US76_RSTAR * ly->lapse) * log(ly->t_base / tm));
+    *rho = pressure * US76_M0 / (US76_RSTAR * tm);
+    a->valid = 1;
+    a->h0 = h;
+    a->rho0 = *rho;
+    double base = ly->h_base, top = b < 6 ? US76_LAYERS[b + 1].h_base : HUGE_VAL;
+    a->lo = h - CH_RHO_REACH > base ? h - CH_RHO_REACH : base;
+    a->hi = h + CH_RHO_REACH < top ? h + CH_RHO_REACH : top;
+    /* Eq. 18 inverted, z = R0 h / (R0 - h), widened by 1e-9 m: the exact test is on h. */
+    a->zlo = US76_R0 * a->lo / (US76_R0 - a->lo) - 1e-9;
+    a->zhi = isfinite(a->hi) ? US76_R0 * a->hi / (US76_R0 - a->hi) + 1e-9 : HUGE_VAL;
+    if (ly->lapse != 0.0) {
+        const double n = -(1.0 + US76_G0 * US76_M0 / (US76_RSTAR * ly->lapse));
+        a->u_per_h = ly->lapse / tm;
+        a->k[0] = n;
+        for (int i = 1; i < 5; i++) a->k[i] = a->k[i - 1] * (n - i) / (i + 1);
+    } else {
+        a->u_per_h = -US76_G0 * US76_M0 / (US76_RSTAR * ly->t_base);
+        a->k[0] = 1.0;
+        for (int i = 1; i < 5; i++) a->k[i] = a->k[i - 1] / (i + 1);
+    }
+    return CHUTE_OK;
 }
 
 /* ------------------------------------------------------------------------------------------ */

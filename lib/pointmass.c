@@ -1,0 +1,756 @@
+/*
+ * The 3-DOF point-mass model (docs/model.md, "3-DOF point-mass model", Eqs. 3D.1-3D.5) and
+ * its integrator, for chute_sim_run_to_landing when the simulation's model is
+ * CHUTE_MODEL_3DOF.
+ *
+ * The system is one point mass at the payload's mass centre: the payload, the canopy and a
+ * massive confluence point. Two drag points: the canopy's C_T(0) S0 acts at the canopy's
+ * height above the payload (fixed at the run's start; it decides when the canopy meets each
+ * gust zone, which the 6-DOF model shows), the payload's C_D A at the payload. The ODE is
+ * smooth and not stiff, so an embedded Dormand-Prince 5(4) pair sets the step by accuracy.
+ * The wind is discontinuous at gust-zone boundaries: as in the 6-DOF stepper each drag point
+ * is locked in its zone during a step, a step is cut where a point is predicted to reach its
+ * zone's boundary, the point is put on it (a Taylor step, or Newton on re-integrated steps
+ * when the prediction missed by more than PM_TAYLOR_REACH) and then moves to the next zone.
+ * The landing (payload at the ground altitude) is located the same way. Record rows fall on the 6-DOF model's grid (intervals rounded to whole dt):
+ * steps are cut at those instants. A stage sequence (Eq. 3D.5) runs on the 6-DOF model's
+ * stage state (s->st) and fill schedule (inflation.c): time triggers and fill ends cut the
+ * step, altitude triggers are events like zone boundaries, speed and dynamic-pressure
+ * triggers are located inside the step that crosses them.
+ */
+#include <string.h>
+#include "atmosphere_density.h"
+#include "sim_internal.h"
+#include "vec3.h"
+
+/* A step that ends on an event (a zone boundary, the ground, a stage's altitude) is cut
+ * where the event is predicted (quadratic in time from the step's start). If its point then
+ * ends within PM_TAYLOR_REACH (100 position tolerances, 10 cm at the default) of the target,
+ * a Taylor step puts it there; farther, Newton on re-integrated steps first. A point past a
+ * boundary by more than PM_EVENT_TOL at a step's end crossed it unpredicted, and is located
+ * the same way. A point is moved to the zone of its altitude when it is past its locked zone
+ * by more than PM_ZONE_SLACK position tolerances (what every check missed). */
+#define PM_EVENT_TOL (s->pm_atol)
+#define PM_TAYLOR_REACH (100.0 * s->pm_atol)
+#define PM_ZONE_SLACK 10.0
+#define PM_H0 0.01 /* first trial step, s: the controller adapts it within a few steps */
+
+typedef struct pm {
+    chute_sim *s;
+    double m;             /* true mass: payload + canopy (+ massive confluence point) */
+    double ma_geo;        /* pi D0^3 / 12: the canopy's enclosed air per unit density (Eq. 3) */
+    double k_lat, k_ax;   /* the canopy's added-mass factors */
+    double cda_c, cda_p;  /* drag areas: canopy C_T(0) S0 (scaled), payload C_D A */
+    double h;             /* height of the canopy's drag point above the payload */
+    int zoned;
+    size_t zone[2];       /* gust zone each drag point (payload, canopy) is locked in */
+    double drag_c, wind_p[3]; /* diagnostics of the last evaluation */
+    chute_i_rho_anchor rho_anchor[2]; /* density near each drag point (atmosphere_density.h) */
+    int staged;           /* a stage sequence runs (s->st is its state, as in 6-DOF) */
+    int mean_fixed;       /* the mean wind is one vector everywhere (constant, no perturbation) */
+    double mean[3];       /* ...this one, scaled and turned */
+} pm;
+
+static int density(pm *p, int b, double z, double *rho)
+{
+    if (chute_i_rho_near(p->s->atm, z, &p->rho_anchor[b], rho) != CHUTE_OK)
+        return chute_i_fail(&p->s->err, CHUTE_E_DIVERGED, "altitude %g m is outside the atmosphere model", z);
+    return CHUTE_OK;
+}
+
+static int wind(pm *p, int b, const double pos[3], double t, double w[3])
+{
+    const chute_wind *wd = p->s->wind;
+    if (!wd) {
+        v3_set(w, 0, 0, 0);
+        return CHUTE_OK;
+    }
+    if (p->mean_fixed) {
+        /* chute_i_wind_eval_zone's arithmetic with the mean evaluated once (setup) */
+        v3_copy(w, p->mean);
+        if (p->zoned) {
+            w[0] += wd->zones[2 * p->zone[b]];
+            w[1] += wd->zones[2 * p->zone[b] + 1];
+        }
+        return CHUTE_OK;
+    }
+    int rc = p->zoned ? chute_i_wind_eval_zone(wd, pos, t, p->zone[b], w) : chute_i_wind_eval(wd, pos, t, w);
+    if (rc != CHUTE_OK)
+        return chute_i_fail(&p->s->err, rc, "the wind field failed for the %s at (%.6g, %.6g, %.6g) m, t = %.6g s",
+                            b ? "canopy" : "payload", pos[0], pos[1], pos[2], t);
+    return CHUTE_OK;
+}
+
+/* Eqs. 3D.1-3D.3: y = (r, v) of the payload's mass centre. With stages (Eq. 3D.5) the
+ * canopy's drag area and enclosed air follow its fill, f and f^1.5 (0 while packed), and a
+ * deployed drogue adds its drag at the payload. */
+static int rhs(pm *p, double t, const double *y, double *dy)
+{
+    chute_sim *s = p->s;
+    s->counter[CHUTE_COUNTER_RHS_EVALUATIONS]++;
+    double f = p->staged ? chute_i_area_fraction(s, t) : 1.0;
+    double cdd = p->staged ? chute_i_drogue_area(s, t) : 0.0;
+    double pc[3] = {y[0], y[1], y[2] + p->h};
+    double rho_p, rho_c, wp[3], wc[3];
+    CH_TRY(density(p, 0, y[2], &rho_p));
+    CH_TRY(wind(p, 0, y, t, wp));
+    double vp[3], vc[3] = {0, 0, 0}, Vc = 0.0;
+    v3_sub(vp, y + 3, wp);
+    double fc = 0.0, F[3];
+    if (f > 0.0) {
+        if (p->h > 0.0) CH_TRY(density(p, 1, pc[2], &rho_c));
+        else rho_c = rho_p;
+        CH_TRY(wind(p, 1, pc, t, wc));
+        v3_sub(vc, y + 3, wc);
+        Vc = v3_norm(vc);
+        fc = 0.5 * rho_c * f * p->cda_c * Vc;
+    } else {
+        rho_c = rho_p;
+    }
+    double fp = 0.5 * rho_p * (p->cda_p + cdd) * v3_norm(vp);
+    for (int k = 0; k < 3; k++) F[k] = -fc * vc[k] - fp * vp[k];
+    F[2] -= p->m * s->g;
+    double ma = p->ma_geo * rho_c;
+    if (f != 1.0) ma *= f * sqrt(f);
+    /* Eq. 3D.4: the enclosed air laterally on the horizontal motion, axially on the vertical
+     * (the canopy's axis vertical, as in a settled descent). */
+    v3_copy(dy, y + 3);
+    double ih = 1.0 / (p->m + p->k_lat * ma);
+    dy[3] = F[0] * ih;
+    dy[4] = F[1] * ih;
+    dy[5] = F[2] / (p->m + p->k_ax * ma);
+    p->drag_c = fc * Vc;
+    v3_copy(p->wind_p, wp);
+    return CHUTE_OK;
+}
+
+/* ---------------------------------------------------------------- Dormand-Prince 5(4) */
+
+/*
+ * One step of h from (t, y) with k1 = f(t, y): the 5th-order solution y1, k7 = f(t + h, y1)
+ * (the next step's k1: first same as last) and the error estimate's norm (<= 1 accepted).
+ */
+static int dp5(pm *p, double t, const double *y, const double *k1, double h, double *y1, double *k7, double *err)
+{
+    double k2[6], k3[6], k4[6], k5[6], k6[6], yt[6];
+    for (int i = 0; i < 6; i++) yt[i] = y[i] + h * (1.0 / 5.0) * k1[i];
+    CH_TRY(rhs(p, t + h / 5.0, yt, k2));
+    for (int i = 0; i < 6; i++) yt[i] = y[i] + h * (3.0 / 40.0 * k1[i] + 9.0 / 40.0 * k2[i]);
+    CH_TRY(rhs(p, t + 3.0 * h / 10.0, yt, k3));
+    for (int i = 0; i < 6; i++) yt[i] = y[i] + h * (44.0 / 45.0 * k1[i] - 56.0 / 15.0 * k2[i] + 32.0 / 9.0 * k3[i]);
+    CH_TRY(rhs(p, t + 4.0 * h / 5.0, yt, k4));
+    for (int i = 0; i < 6; i++)
+        yt[i] = y[i] + h * (19372.0 / 6561.0 * k1[i] - 25360.0 / 2187.0 * k2[i] + 64448.0 / 6561.0 * k3[i] -
+                            212.0 / 729.0 * k4[i]);
+    CH_TRY(rhs(p, t + 8.0 * h / 9.0, yt, k5));
+    for (int i = 0; i < 6; i++)
+        yt[i] = y[i] + h * (9017.0 / 3168.0 * k1[i] - 355.0 / 33.0 * k2[i] + 46732.0 / 5247.0 * k3[i] +
+                            49.0 / 176.0 * k4[i] - 5103.0 / 18656.0 * k5[i]);
+    CH_TRY(rhs(p, t + h, yt, k6));
+    for (int i = 0; i < 6; i++)
+        y1[i] = y[i] + h * (35.0 / 384.0 * k1[i] + 500.0 / 1113.0 * k3[i] + 125.0 / 192.0 * k4[i] -
+                            2187.0 / 6784.0 * k5[i] + 11.0 / 84.0 * k6[i]);
+    CH_TRY(rhs(p, t + h, y1, k7));
+    const chute_sim *s = p->s;
+    double e = 0.0;
+    for (int i = 0; i < 6; i++) {
+        double d = h * (71.0 / 57600.0 * k1[i] - 71.0 / 16695.0 * k3[i] + 71.0 / 1920.0 * k4[i] -
+                        17253.0 / 339200.0 * k5[i] + 22.0 / 525.0 * k6[i] - 1.0 / 40.0 * k7[i]);
+        double a = fabs(y[i]) > fabs(y1[i]) ? fabs(y[i]) : fabs(y1[i]);
+        double r = fabs(d) / (s->pm_atol + s->pm_rtol * a);
+        if (!(r <= e)) e = r; /* a NaN propagates */
+    }
+    *err = e;
+    return CHUTE_OK;
+}
+
+/*
+ * The step of h from (t, y, k1) ended at y1 with drag point zoff above the payload short of
+ * or past altitude target (moving in direction dir) by more than tol: re-integrate from the
+ * step's start to the sub-step tau whose end is within tol of it (Newton on tau, dz/dtau =
+ * v_z, safeguarded by bisection once the crossing is bracketed). y1, k7 and *tau get that
+ * sub-step's result.
+ */
+static int locate(pm *p, double t, const double *y, const double *k1, double h, double zoff, double target, int dir,
+                  double tol, double *y1, double *k7, double *tau_out)
+{
+    double lo = 0.0, hi = HUGE_VAL, tau = h;
+    for (int it = 0; it < 40; it++) {
+        double g = y1[2] + zoff - target, gd = dir < 0 ? -g : g; /* gd > 0: past the target */
+        if (fabs(g) <= tol) break;
+        if (gd > 0.0) hi = tau;
+        else lo = tau;
+        double nt = y1[5] != 0.0 ? tau - g / y1[5] : -1.0;
+        if (!(nt > lo && nt < hi)) nt = isfinite(hi) ? 0.5 * (lo + hi) : 2.0 * tau;
+        if (isfinite(hi) && hi - lo <= 1e-15 * (1.0 + fabs(t))) break;
+        tau = nt;
+        double err;
+        CH_TRY(dp5(p, t, y, k1, tau, y1, k7, &err));
+    }
+    *tau_out = tau;
+    return CHUTE_OK;
+}
+
+/* ---------------------------------------------------------------- the run */
+
+/* The point mass's state as the simulation's (6-DOF layout: both bodies move with it). */
+static void put_state(pm *p, double t, const double *y)
+{
+    chute_sim *s = p->s;
+    s->t = t;
+    memcpy(s->y, y, 6 * sizeof *y);
+    double *c = s->y + s->oc;
+    c[0] = y[0];
+    c[1] = y[1];
+    c[2] = y[2] + p->h;
+    memcpy(c + 3, y + 3, 3 * sizeof *y);
+    if (s->massive_node) {
+        memcpy(s->y + s->on, y, 6 * sizeof *y);
+    }
+    v3_copy(s->node, y);
+    for (size_t i = 0; i < s->nlines; i++) s->tension[i] = 0.0;
+    s->tension[s->nlines - 1] = p->drag_c; /* the riser holds the canopy's drag (quasi-static) */
+    s->alpha_deg = 0.0;
+    v3_copy(s->wind_payload, p->wind_p);
+    s->k1_valid = 0;
+    s->zones_valid = 0;
+    s->centroid_valid = 0;
+    s->cache.valid = 0;
+}
+
+/* Steps of interval rounded to whole dt (at least one), as the 6-DOF run's schedules. */
+static double grid_interval(double interval, double dt)
+{
+    double r = floor(interval / dt + 0.5);
+    return (r < 1.0 ? 1.0 : (r > 1e9 ? 1e9 : r)) * dt;
+}
+
+static int setup(pm *p, chute_sim *s)
+{
+    memset(p, 0, sizeof *p);
+    p->s = s;
+    const chute_canopy *cp = s->canopy;
+    const chute_payload *pl = s->payload;
+    p->m = pl->mass + cp->mass + (s->massive_node ? s->net->confluence_mass : 0.0);
+    p->ma_geo = 3.14159265358979323846 * cp->D0 * cp->D0 * cp->D0 / 12.0;
+    p->k_lat = cp->am_lateral;
+    p->k_ax = cp->am_axial;
+    double ct, cn;
+    chute_i_canopy_coefficients(cp, 0.0, &ct, &cn);
+    p->cda_c = ct * cp->S0;
+    p->cda_p = pl->coef.n ? chute_i_table_eval_hold(&pl->coef, 0, 0.0) * pl->area : pl->c_d * pl->area;
+    double h = s->y[s->oc + 2] - s->y[2];
+    p->staged = s->staged;
+    if (p->staged) {
+        /* The packed canopy sits on the payload: its drag point, once open, is where a level
+         * release of this system hangs it (the lines' length above the payload). */
+        chute_sim *c = NULL;
+        static const double o[3] = {0.0, 0.0, 0.0};
+        h = 0.0;
+        if (chute_sim_clone(s, &c, NULL, 0) == CHUTE_OK && chute_sim_set_level_release(c, o, o) == CHUTE_OK)
+            h = c->y[c->oc + 2] - c->y[2];
+        chute_sim_destroy(c);
+    }
+    p->h = h > 0.0 ? h : 0.0;
+    p->zoned = s->wind && chute_i_wind_has_zones(s->wind);
+    const chute_wind *w = s->wind;
+    if (w && w->mean_mode == CHUTE_MEAN_WIND_CONSTANT && w->pert_n == 0) {
+        /* the mean part of chute_i_wind_eval_zone (wind.c), once */
+        p->mean_fixed = 1;
+        v3_copy(p->mean, w->mean);
+        if (w->mean_scale != 1.0) v3_scale(p->mean, p->mean, w->mean_scale);
+        if (w->dir_offset_deg != 0.0 || w->speed_factor != 1.0) chute_i_wind_turn(w, p->mean);
+    }
+    if (p->zoned) {
+        p->zone[0] = chute_i_wind_zone_of(s->wind, s->y[2]);
+        p->zone[1] = chute_i_wind_zone_of(s->wind, s->y[2] + p->h);
+    }
+    return CHUTE_OK;
+}
+
+/* ---------------------------------------------------------------- stages (Eq. 3D.5) */
+
+static int is_time_trigger(int trigger) { return trigger == CHUTE_TRIGGER_TIME || trigger == CHUTE_TRIGGER_AFTER_PREVIOUS; }
+static int is_z_trigger(int trigger) { return trigger == CHUTE_TRIGGER_ALTITUDE || trigger == CHUTE_TRIGGER_HEIGHT; }
+
+/* The next stage, or NULL when none is left. */
+static const chute_i_stage *next_stage(const pm *p)
+{
+    const chute_sim *s = p->s;
+    return p->staged && s->st.next < s->nstages ? &s->stages[s->st.next] : NULL;
+}
+
+/* Instant of the next stage's time trigger (stages.c's rule). */
+static double trigger_time(const pm *p, const chute_i_stage *g)
+{
+    const chute_i_stage_state *st = &p->s->st;
+    size_t i = st->next;
+    double prev = i == 0 ? st->t_release : st->t_fired[i - 1];
+    return (g->trigger == CHUTE_TRIGGER_TIME ? st->t_release : prev) + g->value;
+}
+
+/* Altitude of the next stage's altitude or height trigger. */
+static double trigger_z(const pm *p, const chute_i_stage *g)
+{
+    return g->trigger == CHUTE_TRIGGER_HEIGHT ? p->s->ground + g->value : g->value;
+}
+
+/* g of a dynamic-pressure or speed trigger at (t, y): > 0 before it holds. */
+static int trigger_g(pm *p, const chute_i_stage *g, double t, const double *y, double *out)
+{
+    double w[3], va[3], rho;
+    CH_TRY(wind(p, 0, y, t, w));
+    v3_sub(va, y + 3, w);
+    double V = v3_norm(va);
+    if (g->trigger == CHUTE_TRIGGER_SPEED) {
+        *out = V - g->value;
+        return CHUTE_OK;
+    }
+    CH_TRY(density(p, 0, y[2], &rho));
+    *out = 0.5 * rho * V * V - g->value;
+    return CHUTE_OK;
+}
+
+/* Does the next stage's trigger hold at (t, y)? A time within 1e-9 s, an altitude met by a
+ * located event (the point is put on it) hold. */
+static int trigger_holds(pm *p, const chute_i_stage *g, double t, const double *y, int *holds)
+{
+    if (is_time_trigger(g->trigger)) *holds = t >= trigger_time(p, g) - 1e-9;
+    else if (is_z_trigger(g->trigger)) *holds = y[2] <= trigger_z(p, g);
+    else {
+        double v;
+        CH_TRY(trigger_g(p, g, t, y, &v));
+        *holds = v <= 0.0;
+    }
+    return CHUTE_OK;
+}
+
+/* Fires the next stage at (t, y): what stages.c's fire does, for the point mass (at line
+ * stretch the canopy's drag point is the lines' length above the payload). */
+static void fire(pm *p, double t, const double *y)
+{
+    chute_sim *s = p->s;
+    chute_i_stage_state *st = &s->st;
+    size_t i = st->next;
+    double w[3] = {0, 0, 0}, va[3];
+    if (wind(p, 0, y, t, w) != CHUTE_OK) v3_set(w, 0, 0, 0); /* it was just evaluated here */
+    v3_sub(va, y + 3, w);
+    double V = v3_norm(va);
+    put_state(p, t, y); /* the fill reads the state (an instant fill's altitude) */
+    st->t_fired[i] = t;
+    st->z_fired[i] = y[2];
+    st->next = i + 1;
+    switch (s->stages[i].kind) {
+    case CHUTE_STAGE_DROGUE:
+        st->drogue_on = 1;
+        st->drogue_t0 = t;
+        break;
+    case CHUTE_STAGE_DEPLOY:
+        st->drogue_on = 0;
+        break;
+    case CHUTE_STAGE_LINE_STRETCH:
+        st->drogue_on = 0;
+        st->phase = CH_PHASE_OPEN;
+        chute_i_fill_start(s, t, V);
+        if (p->zoned) p->zone[1] = chute_i_wind_zone_of(s->wind, y[2] + p->h);
+        break;
+    default: /* CHUTE_STAGE_DISREEF */
+        chute_i_fill_start(s, t, V);
+        break;
+    }
+}
+
+/* Fires every stage in turn whose trigger holds at (t, y); k1 = f(t, y) afterwards. */
+static int fire_ready(pm *p, double t, const double *y, double *k1, int *fired)
+{
+    *fired = 0;
+    const chute_i_stage *g;
+    while ((g = next_stage(p)) != NULL) {
+        int holds;
+        CH_TRY(trigger_holds(p, g, t, y, &holds));
+        if (!holds) break;
+        fire(p, t, y);
+        *fired = 1;
+    }
+    return *fired ? rhs(p, t, y, k1) : CHUTE_OK;
+}
+
+/* Begins the sequence at the run's start (chute_i_stages_begin for the point mass). */
+static int stages_begin(pm *p, double t, const double *y, double *k1)
+{
+    chute_i_stage_state *st = &p->s->st;
+    memset(st, 0, sizeof *st);
+    st->started = 1;
+    st->phase = CH_PHASE_PACKED;
+    st->t_release = t;
+    st->t_full = st->z_full = NAN;
+    for (size_t i = 0; i < CH_MAX_STAGES; i++) st->t_fired[i] = st->z_fired[i] = NAN;
+    int fired;
+    return fire_ready(p, t, y, k1, &fired);
+}
+
+/* The full area reached (the end of the last fill): its altitude, as stages.c records it. */
+static void fill_end_reached(pm *p, double t, const double *y)
+{
+    chute_sim *s = p->s;
+    chute_i_stage_state *st = &s->st;
+    if (p->staged && st->phase == CH_PHASE_OPEN && st->fills == s->nreef + 1 && t >= st->t_full &&
+        !isfinite(st->z_full))
+        st->z_full = y[2];
+}
+
+/*
+ * A dynamic-pressure or speed trigger went from g0 > 0 at the step's start to g1 <= 0 at
+ * its end (y1 after h): the sub-step tau where g = 0 within tol, by the Illinois variant of
+ * regula falsi on re-integrated steps from the start. y1, k7, *tau get that sub-step.
+ */
+static int locate_g(pm *p, const chute_i_stage *g, double t, const double *y, const double *k1, double h, double g0,
+                    double g1, double tol, double *y1, double *k7, double *tau_out)
+{
+    double lo = 0.0, hi = h, glo = g0, ghi = g1, tau = h;
+    int side = 0;
+    for (int it = 0; it < 60 && ghi < -tol; it++) {
+        tau = (lo * ghi - hi * glo) / (ghi - glo);
+        if (!(tau > lo && tau < hi)) tau = 0.5 * (lo + hi);
+        double err, gv;
+        CH_TRY(dp5(p, t, y, k1, tau, y1, k7, &err));
+        CH_TRY(trigger_g(p, g, t + tau, y1, &gv));
+        if (gv <= 0.0 && gv >= -tol) break;
+        if (gv > 0.0) {
+            lo = tau, glo = gv;
+            if (side > 0) ghi *= 0.5;
+            side = 1;
+        } else {
+            hi = tau, ghi = gv;
+            if (side < 0) glo *= 0.5;
+            side = -1;
+        }
+        if (hi - lo <= 1e-15 * (1.0 + fabs(t))) {
+            /* the bracket closed: its far end has crossed */
+            if (tau != hi) CH_TRY(dp5(p, t, y, k1, hi, y1, k7, &err));
+            tau = hi;
+            break;
+        }
+    }
+    *tau_out = tau;
+    return CHUTE_OK;
+}
+
+/*
+ * Smallest tau in (0, h] at which z0 + v tau + a tau^2 / 2 reaches zb moving in direction
+ * dir (-1 down, +1 up), or HUGE_VAL (the 6-DOF stepper's zone predictor, sim_events.c).
+ */
+static double crossing_time(double z0, double v, double a, double zb, int dir, double h)
+{
+    double c = z0 - zb;
+    if (dir * c >= 0.0) return HUGE_VAL;
+    double roots[2];
+    int n = 0;
+    if (fabs(a) * h < 1e-9 * fabs(v)) {
+        if (v != 0.0) roots[n++] = -c / v;
+    } else {
+        double disc = v * v - 2.0 * a * c;
+        if (disc < 0.0) return HUGE_VAL;
+        double sq = sqrt(disc);
+        roots[n++] = (-v - sq) / a;
+        roots[n++] = (-v + sq) / a;
+    }
+    double best = HUGE_VAL;
+    for (int i = 0; i < n; i++)
+        if (roots[i] > 0.0 && roots[i] <= h && roots[i] < best && dir * (v + a * roots[i]) > 0.0) best = roots[i];
+    return best;
+}
+
+/* An event a step may end on: the landing (b = -1), drag point b (0, 1) reaching its zone's
+ * boundary zb in direction dir, or the payload reaching the next stage's trigger altitude
+ * (b = 2). */
+typedef struct pm_event {
+    int b, dir;
+    double zb;
+} pm_event;
+
+/* Altitude of the event's point past its target (> 0: crossed). */
+static double past(const pm *p, const pm_event *e, const double *y)
+{
+    double z = y[2] + (e->b == 1 ? p->h : 0.0);
+    return e->dir < 0 ? e->zb - z : z - e->zb;
+}
+
+/* The events of the next step from y (k1 its derivative): the earliest predicted within h. */
+static double predict(const pm *p, const double *y, const double *k1, double h, pm_event *ev)
+{
+    const chute_sim *s = p->s;
+    double best = HUGE_VAL;
+    pm_event e = {-1, -1, s->ground};
+    double tau = crossing_time(y[2], y[5], k1[5], s->ground, -1, h);
+    if (tau < best) {
+        best = tau;
+        *ev = e;
+    }
+    const chute_i_stage *g = next_stage(p);
+    if (g && is_z_trigger(g->trigger)) {
+        double zb = trigger_z(p, g);
+        tau = crossing_time(y[2], y[5], k1[5], zb, -1, h);
+        if (tau < best) {
+            best = tau;
+            *ev = (pm_event){2, -1, zb};
+        }
+    }
+    for (int b = 0; p->zoned && b < 2; b++) {
+        if (b == 1 && p->staged && s->st.phase == CH_PHASE_PACKED) continue; /* no canopy drag yet */
+        double z = y[2] + (b ? p->h : 0.0), below, above;
+        chute_i_wind_zone_bounds(s->wind, p->zone[b], &below, &above);
+        int dir = y[5] < 0.0 ? -1 : 1;
+        double zb = dir < 0 ? below : above;
+        if (!isfinite(zb)) continue;
+        tau = crossing_time(z, y[5], k1[5], zb, dir, h);
+        if (tau < best) {
+            best = tau;
+            e.b = b;
+            e.dir = dir;
+            e.zb = zb;
+            *ev = e;
+        }
+    }
+    return best;
+}
+
+/* Moves each drag point into the zone of its altitude if it is outside its locked one by
+ * more than PM_ZONE_SLACK (a crossing the predictor missed, or the run's start). */
+static int resync_zones(pm *p, const double *y)
+{
+    if (!p->zoned) return 0;
+    const chute_wind *w = p->s->wind;
+    int changed = 0;
+    for (int b = 0; b < 2; b++) {
+        double z = y[2] + (b ? p->h : 0.0), below, above;
+        for (;;) {
+            chute_i_wind_zone_bounds(w, p->zone[b], &below, &above);
+            double slack = PM_ZONE_SLACK * p->s->pm_atol;
+            if (z < below - slack && p->zone[b] + 1 < w->nzones) p->zone[b]++;
+            else if (z > above + slack && p->zone[b] > 0) p->zone[b]--;
+            else break;
+            changed = 1;
+        }
+    }
+    return changed;
+}
+
+int chute_i_pm_run(chute_sim *s, double dt, double t_max)
+{
+    CH_TRY(chute_i_stages_check(s, t_max));
+    pm p;
+    setup(&p, s);
+    double t = s->t, y[6], k1[6], y1[6], k7[6];
+    memcpy(y, s->y, sizeof y);
+    s->max_alpha_deg = 0.0;
+    int rc = p.staged ? stages_begin(&p, t, y, k1) : CHUTE_OK;
+    if (rc == CHUTE_OK) rc = rhs(&p, t, y, k1);
+    if (rc != CHUTE_OK) return rc;
+    put_state(&p, t, y);
+    CH_TRY(chute_i_sim_record(s, 1, 1));
+    const double t0 = t;
+    const double rec_dt = grid_interval(s->rec_interval, dt), buf_dt = grid_interval(s->buf_interval, dt);
+    const double prog_dt = grid_interval(s->prog_interval, dt);
+    double k_rec = 1.0, k_buf = 1.0, k_prog = 1.0;
+    double h = PM_H0;
+    uint64_t steps = 0;
+    int landed = y[2] <= s->ground;
+    while (!landed) {
+        if (chute_i_sim_interrupted(s)) {
+            put_state(&p, t, y);
+            return CHUTE_E_CANCELLED;
+        }
+        if (!(t < t_max)) {
+            put_state(&p, t, y);
+            chute_i_sim_progress(s); /* the end of the run: its answer no longer matters */
+            return chute_i_fail(&s->err, CHUTE_E_TIME_LIMIT,
+                                "the payload had not landed at t_max = %g s (altitude %.6g m above ground)", t_max,
+                                y[2] - s->ground);
+        }
+        if (++steps > s->max_steps) {
+            put_state(&p, t, y);
+            return chute_i_fail(&s->err, CHUTE_E_TIME_LIMIT,
+                                "model 3dof: more than sim.max_steps = %llu steps at t = %.6g s",
+                                (unsigned long long)s->max_steps, t);
+        }
+        if (resync_zones(&p, y)) {
+            rc = rhs(&p, t, y, k1);
+            if (rc != CHUTE_OK) {
+                put_state(&p, t, y);
+                return rc;
+            }
+        }
+        /* Cut at the time limit, the next record instant, the next stage's time trigger, the
+         * end of a fill and the predicted event. */
+        double t_rec = s->rec_fn ? t0 + k_rec * rec_dt : HUGE_VAL, t_buf = s->buf ? t0 + k_buf * buf_dt : HUGE_VAL;
+        const chute_i_stage *stg = next_stage(&p);
+        double t_trig = stg && is_time_trigger(stg->trigger) ? trigger_time(&p, stg) : HUGE_VAL;
+        double t_kink = p.staged ? chute_i_fill_next_kink(s, t) : HUGE_VAL;
+        double t_cut = t_max < t_rec ? t_max : t_rec;
+        if (t_buf < t_cut) t_cut = t_buf;
+        if (t_trig < t_cut) t_cut = t_trig;
+        if (t_kink < t_cut) t_cut = t_kink;
+        double g0 = 0.0;
+        int state_trigger = stg && !is_time_trigger(stg->trigger) && !is_z_trigger(stg->trigger);
+        if (state_trigger && (rc = trigger_g(&p, stg, t, y, &g0)) != CHUTE_OK) {
+            put_state(&p, t, y);
+            return rc;
+        }
+        double hs = h;
+        int cut = 0;
+        if (t + hs >= t_cut) {
+            hs = t_cut - t;
+            cut = 1;
+        }
+        pm_event ev = {-1, -1, 0.0};
+        double tau = predict(&p, y, k1, hs, &ev);
+        int has_ev = tau <= hs;
+        if (has_ev) hs = tau;
+        double err;
+        rc = dp5(&p, t, y, k1, hs, y1, k7, &err);
+        if (rc != CHUTE_OK) {
+            put_state(&p, t, y);
+            return rc;
+        }
+        if (!(err <= 1.0)) {
+            steps--;
+            double f = err > 0.0 ? 0.9 * pow(err, -0.2) : 0.2; /* NaN: the smallest factor */
+            h = hs * (f < 0.2 ? 0.2 : f);
+            if (!(h > 1e-12 * (1.0 + fabs(t)))) {
+                put_state(&p, t, y);
+                return chute_i_fail(&s->err, CHUTE_E_DIVERGED,
+                                    "model 3dof: the step fell below %.3g s at t = %.6g s (non-finite or stiff state)",
+                                    h, t);
+            }
+            continue;
+        }
+        /* Events at the step's end: any crossed (its point past the target by more than
+         * PM_EVENT_TOL: the predictor missed it) and the predicted one; the earliest by a
+         * linear estimate is the step's end, within PM_EVENT_TOL of its target: where it is
+         * not, Newton on re-integrated steps from this step's start puts it there. */
+        pm_event cand[4];
+        int nc = 0;
+        if (has_ev) cand[nc++] = ev;
+        if (y1[2] < s->ground - PM_EVENT_TOL) cand[nc++] = (pm_event){-1, -1, s->ground};
+        for (int b = 0; p.zoned && b < 2; b++) {
+            double z1 = y1[2] + (b ? p.h : 0.0), below, above;
+            chute_i_wind_zone_bounds(s->wind, p.zone[b], &below, &above);
+            if (z1 < below - PM_EVENT_TOL) cand[nc++] = (pm_event){b, -1, below};
+            else if (z1 > above + PM_EVENT_TOL) cand[nc++] = (pm_event){b, 1, above};
+        }
+        /* A dynamic-pressure or speed trigger crossed inside the step: the step ends there. */
+        int fire_now = 0;
+        double hstep = hs;
+        if (state_trigger) {
+            double g1;
+            rc = trigger_g(&p, stg, t + hs, y1, &g1);
+            if (rc == CHUTE_OK && g0 > 0.0 && g1 <= 0.0) {
+                rc = locate_g(&p, stg, t, y, k1, hs, g0, g1, 1e-9 * (1.0 + fabs(stg->value)), y1, k7, &hstep);
+                fire_now = 1;
+                nc = 0;
+                cut = 0;
+            }
+            if (rc != CHUTE_OK) {
+                put_state(&p, t, y);
+                return rc;
+            }
+        }
+        double best = HUGE_VAL;
+        has_ev = 0;
+        for (int i = 0; i < nc; i++) {
+            double zoff = cand[i].b == 1 ? p.h : 0.0, z0 = y[2] + zoff, z1 = y1[2] + zoff;
+            double est = z0 != z1 ? (z0 - cand[i].zb) / (z0 - z1) : 1.0;
+            if (est < best) {
+                best = est;
+                ev = cand[i];
+                has_ev = 1;
+            }
+        }
+        if (has_ev && fabs(past(&p, &ev, y1)) > PM_TAYLOR_REACH) {
+            rc = locate(&p, t, y, k1, hs, ev.b == 1 ? p.h : 0.0, ev.zb, ev.dir, PM_TAYLOR_REACH, y1, k7, &hstep);
+            if (rc != CHUTE_OK) {
+                put_state(&p, t, y);
+                return rc;
+            }
+        }
+        if (has_ev) cut = 0; /* the record instant was not reached */
+        s->counter[CHUTE_COUNTER_STEPS]++;
+        t = cut ? t_cut : t + hstep; /* a cut instant exactly (t + h may miss it by an ulp) */
+        memcpy(y, y1, sizeof y);
+        memcpy(k1, k7, sizeof k1);
+        if (p.drag_c > s->max_riser) {
+            s->max_riser = p.drag_c;
+            s->max_riser_t = t;
+        }
+        /* Next step: the controller's answer to this step's error (a cut step keeps h). */
+        double f = err > 0.0 ? 0.9 * pow(err, -0.2) : 5.0;
+        if (!cut && !has_ev) h = hs * (f > 5.0 ? 5.0 : f);
+        if (has_ev) {
+            /* The last PM_TAYLOR_REACH or less to the event, forward or back, by a Taylor step
+             * of the locked zone's motion (k1 = f at the step's end): its point ends on the
+             * target. The step is ~1e-3 s, its error j dt^3 / 6 in position ~1e-10 m. */
+            double g = y[2] + (ev.b == 1 ? p.h : 0.0) - ev.zb, dtc = -g / y[5];
+            dtc = -g / (y[5] + 0.5 * k1[5] * dtc);
+            t += dtc;
+            for (int k = 0; k < 3; k++) {
+                y[k] += (y[3 + k] + 0.5 * k1[3 + k] * dtc) * dtc;
+                y[3 + k] += k1[3 + k] * dtc;
+            }
+            y[2] = ev.zb - (ev.b == 1 ? p.h : 0.0);
+        }
+        if (has_ev && ev.b < 0) {
+            y[2] = s->ground;
+            landed = 1;
+            break;
+        }
+        if (has_ev && ev.b < 2) {
+            /* The point moves to the next zone: the wind jumps, f(t, y) with it. */
+            p.zone[ev.b] = ev.dir < 0 ? p.zone[ev.b] + 1 : p.zone[ev.b] - 1;
+            rc = rhs(&p, t, y, k1);
+            if (rc != CHUTE_OK) {
+                put_state(&p, t, y);
+                return rc;
+            }
+        }
+        if (p.staged) {
+            /* A stage whose instant this is fires (and any after it that holds at once). */
+            fill_end_reached(&p, t, y);
+            int fired = 0;
+            if (fire_now || (has_ev && ev.b == 2) || (cut && t >= t_trig - 1e-9)) rc = fire_ready(&p, t, y, k1, &fired);
+            if (rc != CHUTE_OK) {
+                put_state(&p, t, y);
+                return rc;
+            }
+            if (fired) fill_end_reached(&p, t, y);
+        }
+        int to_fn = cut && s->rec_fn && t >= t_rec, to_buf = cut && s->buf && t >= t_buf;
+        int prog_due = s->prog_fn && t >= t0 + k_prog * prog_dt;
+        if (to_fn || to_buf || prog_due) {
+            put_state(&p, t, y); /* what the watchers read */
+            if (to_fn) k_rec += 1.0;
+            if (to_buf) k_buf += 1.0;
+            if (to_fn || to_buf) CH_TRY(chute_i_sim_record(s, to_buf, to_fn));
+            if (prog_due) {
+                while (t >= t0 + k_prog * prog_dt) k_prog += 1.0;
+                CH_TRY(chute_i_sim_progress(s));
+            }
+        }
+    }
+    put_state(&p, t, y);
+    s->landed = 1;
+    s->land_t = t;
+    v3_copy(s->land_pos, y);
+    v3_copy(s->land_vel, y + 3);
+    rc = chute_i_sim_record(s, 1, 1);
+    if (rc == CHUTE_OK) chute_i_sim_progress(s); /* the end of the run: its answer no longer matters */
+    return rc;
+}
+
+int chute_i_pm_set_tolerance(chute_sim *s, double rtol, double atol)
+{
+    if (!s || !(rtol > 0.0 && rtol < 1.0) || !(atol > 0.0 && isfinite(atol))) return CHUTE_E_INVALID_ARG;
+    s->pm_rtol = rtol;
+    s->pm_atol = atol;
+    return CHUTE_OK;
+}
