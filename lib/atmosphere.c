@@ -130,6 +130,25 @@ int chute_i_atmosphere_density_exact(const chute_atmosphere *atm, double z, doub
     return CHUTE_OK;
 }
 
+/* The 1976 density at geopotential height h by exp/log of the layer law; *layer and *tm get
+ * the layer index and the molecular temperature (shared by the plain and the anchored density). */
+static double us76_density_exp(double h, int *layer, double *tm_out)
+{
+    int b = 0;
+    while (b < 6 && h >= US76_LAYERS[b + 1].h_base) b++;
+    const us76_layer *ly = &US76_LAYERS[b];
+    const double dh = h - ly->h_base;
+    const double tm = ly->t_base + ly->lapse * dh;
+    double pressure;
+    if (ly->lapse == 0.0)
+        pressure = ly->p_base * exp(-US76_G0 * US76_M0 * dh / (US76_RSTAR * ly->t_base));
+    else
+        pressure = ly->p_base * exp(US76_G0 * US76_M0 / (US76_RSTAR * ly->lapse) * log(ly->t_base / tm));
+    *layer = b;
+    *tm_out = tm;
+    return pressure * US76_M0 / (US76_RSTAR * tm);
+}
+
 /*
  * Density alone, for the 3-DOF model's hot path (pointmass.c): US1976 without a temperature
  * offset as us76_eval but with eq. 33a as exp(e log(T_b / T_M)) instead of pow (the same
@@ -142,17 +161,9 @@ int chute_i_atmosphere_density(const chute_atmosphere *atm, double z, double *rh
         return chute_atmosphere_at(atm, z, rho, NULL, NULL, NULL);
     if (!(z >= US76_ZMIN && z <= US76_ZMAX)) return CHUTE_E_INVALID_ARG;
     const double h = US76_R0 * z / (US76_R0 + z);
-    int b = 0;
-    while (b < 6 && h >= US76_LAYERS[b + 1].h_base) b++;
-    const us76_layer *ly = &US76_LAYERS[b];
-    const double dh = h - ly->h_base;
-    const double tm = ly->t_base + ly->lapse * dh;
-    double pressure;
-    if (ly->lapse == 0.0)
-        pressure = ly->p_base * exp(-US76_G0 * US76_M0 * dh / (US76_RSTAR * ly->t_base));
-    else
-        pressure = ly->p_base * exp(US76_G0 * US76_M0 / (US76_RSTAR * ly->lapse) * log(ly->t_base / tm));
-    *rho = pressure * US76_M0 / (US76_RSTAR * tm);
+    int b;
+    double tm;
+    *rho = us76_density_exp(h, &b, &tm);
     return CHUTE_OK;
 }
 
@@ -168,17 +179,10 @@ int chute_i_atmosphere_density_near(const chute_atmosphere *atm, double z, chute
         return CHUTE_OK;
     }
     /* A new anchor here: the full evaluation. */
-    int b = 0;
-    while (b < 6 && h >= US76_LAYERS[b + 1].h_base) b++;
+    int b;
+    double tm;
+    *rho = us76_density_exp(h, &b, &tm);
     const us76_layer *ly = &US76_LAYERS[b];
-    const double dh = h - ly->h_base;
-    const double tm = ly->t_base + ly->lapse * dh;
-    double pressure;
-    if (ly->lapse == 0.0)
-        pressure = ly->p_base * exp(-US76_G0 * US76_M0 * dh / (US76_RSTAR * ly->t_base));
-    else
-        pressure = ly->p_base * exp(US76_G0 * US76_M0 / (US76_RSTAR * ly->lapse) * log(ly->t_base / tm));
-    *rho = pressure * US76_M0 / (US76_RSTAR * tm);
     a->valid = 1;
     a->h0 = h;
     a->rho0 = *rho;

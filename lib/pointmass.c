@@ -436,31 +436,6 @@ static int locate_g(pm *p, const chute_i_stage *g, double t, const double *y, co
     return CHUTE_OK;
 }
 
-/*
- * Smallest tau in (0, h] at which z0 + v tau + a tau^2 / 2 reaches zb moving in direction
- * dir (-1 down, +1 up), or HUGE_VAL (the 6-DOF stepper's zone predictor, sim_events.c).
- */
-static double crossing_time(double z0, double v, double a, double zb, int dir, double h)
-{
-    double c = z0 - zb;
-    if (dir * c >= 0.0) return HUGE_VAL;
-    double roots[2];
-    int n = 0;
-    if (fabs(a) * h < 1e-9 * fabs(v)) {
-        if (v != 0.0) roots[n++] = -c / v;
-    } else {
-        double disc = v * v - 2.0 * a * c;
-        if (disc < 0.0) return HUGE_VAL;
-        double sq = sqrt(disc);
-        roots[n++] = (-v - sq) / a;
-        roots[n++] = (-v + sq) / a;
-    }
-    double best = HUGE_VAL;
-    for (int i = 0; i < n; i++)
-        if (roots[i] > 0.0 && roots[i] <= h && roots[i] < best && dir * (v + a * roots[i]) > 0.0) best = roots[i];
-    return best;
-}
-
 /* An event a step may end on: the landing (b = -1), drag point b (0, 1) reaching its zone's
  * boundary zb in direction dir, or the payload reaching the next stage's trigger altitude
  * (b = 2). */
@@ -482,7 +457,7 @@ static double predict(const pm *p, const double *y, const double *k1, double h, 
     const chute_sim *s = p->s;
     double best = HUGE_VAL;
     pm_event e = {-1, -1, s->ground};
-    double tau = crossing_time(y[2], y[5], k1[5], s->ground, -1, h);
+    double tau = chute_i_crossing_time(y[2], y[5], k1[5], s->ground, -1, h);
     if (tau < best) {
         best = tau;
         *ev = e;
@@ -490,7 +465,7 @@ static double predict(const pm *p, const double *y, const double *k1, double h, 
     const chute_i_stage *g = next_stage(p);
     if (g && is_z_trigger(g->trigger)) {
         double zb = trigger_z(p, g);
-        tau = crossing_time(y[2], y[5], k1[5], zb, -1, h);
+        tau = chute_i_crossing_time(y[2], y[5], k1[5], zb, -1, h);
         if (tau < best) {
             best = tau;
             *ev = (pm_event){2, -1, zb};
@@ -503,7 +478,7 @@ static double predict(const pm *p, const double *y, const double *k1, double h, 
         int dir = y[5] < 0.0 ? -1 : 1;
         double zb = dir < 0 ? below : above;
         if (!isfinite(zb)) continue;
-        tau = crossing_time(z, y[5], k1[5], zb, dir, h);
+        tau = chute_i_crossing_time(z, y[5], k1[5], zb, dir, h);
         if (tau < best) {
             best = tau;
             e.b = b;

@@ -94,7 +94,7 @@ const chute_i_event chute_i_landing_event = {"landing", -1, 1e-9, landing_value,
  * HUGE_VAL. A body already on the far side (it reached the boundary within round-off of
  * the last cut) is not crossing again.
  */
-static double crossing_time(double z0, double v, double a, double zb, int dir, double h)
+double chute_i_crossing_time(double z0, double v, double a, double zb, int dir, double h)
 {
     double c = z0 - zb;
     if (dir * c >= 0.0) return HUGE_VAL;
@@ -141,12 +141,12 @@ static double zone_predict(const chute_sim *s, const void *ctx, double h, int *o
     double reach = (fabs(v) + 0.5 * fabs(a) * h) * h; /* the farthest the body can get in h */
     if (z - below > reach && above - z > reach) return HUGE_VAL;
     double tau = HUGE_VAL;
-    double t = isfinite(below) ? crossing_time(z, v, a, below, -1, h) : HUGE_VAL;
+    double t = isfinite(below) ? chute_i_crossing_time(z, v, a, below, -1, h) : HUGE_VAL;
     if (t < tau) {
         tau = t;
         *outcome = 1;
     }
-    t = isfinite(above) ? crossing_time(z, v, a, above, 1, h) : HUGE_VAL;
+    t = isfinite(above) ? chute_i_crossing_time(z, v, a, above, 1, h) : HUGE_VAL;
     if (t < tau) {
         tau = t;
         *outcome = -1;

@@ -205,6 +205,11 @@ int chute_i_sim_step_failed(chute_sim *s, int rc, double dt);
  *     by re-integrated sub-steps from the step's start (chute_i_event_locate).
  * A new trigger is one more event: a value function (and its rate, for the Newton search).
  */
+/* Smallest tau in (0, h] at which z0 + v tau + a tau^2 / 2 reaches zb moving in direction dir
+ * (-1 down, +1 up), or HUGE_VAL: the zone and landing predictor of both steppers (6-DOF
+ * sim_events.c, 3-DOF pointmass.c). */
+double chute_i_crossing_time(double z0, double v, double a, double zb, int dir, double h);
+
 typedef struct chute_i_event {
     const char *name;
     int direction;

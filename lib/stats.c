@@ -334,23 +334,29 @@ int chute_stats_convergence(size_t n, const double *x, const double *y, size_t m
 /* Fractions inside a region                                                             */
 
 /*
- * Wilson score interval of a binomial proportion k / n at z = 1.959964 (95 %):
+ * Wilson score interval of a binomial proportion k / n at the normal quantile z (Eq. 40):
  *   centre = (p + z^2 / 2n) / (1 + z^2 / n),
  *   half   = z sqrt(p (1 - p) / n + z^2 / 4n^2) / (1 + z^2 / n).
  * Unlike the normal (Wald) interval it stays inside [0, 1] and is not empty at k = 0 or n.
  */
-static void wilson(size_t k, size_t n, double *fraction, double *lo, double *hi)
+static void wilson_at(double z, size_t k, size_t n, double *lo, double *hi)
 {
-    const double z = CH_Z95, nn = (double)n, p = (double)k / nn, z2n = z * z / nn;
+    const double nn = (double)n, p = (double)k / nn, z2n = z * z / nn;
     const double denom = 1.0 + z2n;
     const double centre = (p + 0.5 * z2n) / denom;
     const double half = z * sqrt(p * (1.0 - p) / nn + 0.25 * z2n / nn) / denom;
     double l = k == 0 ? 0.0 : centre - half, h = k == n ? 1.0 : centre + half;
     if (l < 0.0) l = 0.0;
     if (h > 1.0) h = 1.0;
-    if (fraction) *fraction = p;
     if (lo) *lo = l;
     if (hi) *hi = h;
+}
+
+/* The fraction and its 95 % interval (z = 1.959964). */
+static void wilson(size_t k, size_t n, double *fraction, double *lo, double *hi)
+{
+    wilson_at(CH_Z95, k, n, lo, hi);
+    if (fraction) *fraction = (double)k / (double)n;
 }
 
 /*
@@ -377,15 +383,7 @@ static double two_sided_quantile(double confidence)
 int chute_stats_proportion_interval(size_t k, size_t n, double confidence, double *lo, double *hi)
 {
     if (n < 1 || k > n || !(confidence > 0.0) || !(confidence < 1.0)) return CHUTE_E_INVALID_ARG;
-    const double z = two_sided_quantile(confidence), nn = (double)n, p = (double)k / nn, z2n = z * z / nn;
-    const double denom = 1.0 + z2n;
-    const double centre = (p + 0.5 * z2n) / denom;
-    const double half = z * sqrt(p * (1.0 - p) / nn + 0.25 * z2n / nn) / denom;
-    double l = k == 0 ? 0.0 : centre - half, h = k == n ? 1.0 : centre + half;
-    if (l < 0.0) l = 0.0;
-    if (h > 1.0) h = 1.0;
-    if (lo) *lo = l;
-    if (hi) *hi = h;
+    wilson_at(two_sided_quantile(confidence), k, n, lo, hi);
     return CHUTE_OK;
 }
 
