@@ -55,7 +55,13 @@ add_library(chute_cli_core STATIC
   deploy_cfg.c
   deploy_build.c
   weather_build.c
-  weather_grib.c)
+  weather_grib.c
+  fingerprint.c
+  shard.c
+  checkpoint.c
+  run_scale.c
+  run_merge.c
+  mpi_env.c)
 # POSIX for fsync, isatty, sigaction, clock_gettime, mkdir. CHUTE_EXPERIMENTAL: the case-P
 # fixtures (the defaults and `chute study` are reference case P).
 target_compile_definitions(chute_cli_core PUBLIC _POSIX_C_SOURCE=200809L CHUTE_EXPERIMENTAL)
@@ -73,3 +79,26 @@ set_target_properties(chute_cli PROPERTIES OUTPUT_NAME chute
   INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
 target_link_libraries(chute_cli PRIVATE chute_cli_core)
 install(TARGETS chute_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+
+# Issue 14: `chute mc` over MPI ranks (cli/mpi_run.c, compiled into the program only: the
+# core library and its tests stay without MPI). AUTO builds it when find_package(MPI) finds
+# an MPI (Debian: libopenmpi-dev, openmpi-bin; tools/deps.sh installs them).
+set(CHUTE_WITH_MPI AUTO CACHE STRING "chute mc over MPI ranks: AUTO (when MPI is found), ON, OFF")
+set_property(CACHE CHUTE_WITH_MPI PROPERTY STRINGS AUTO ON OFF)
+set(CHUTE_CLI_HAS_MPI OFF CACHE INTERNAL "the chute program was built with MPI")
+if(NOT CHUTE_WITH_MPI STREQUAL "OFF")
+  if(CHUTE_WITH_MPI STREQUAL "ON")
+    find_package(MPI REQUIRED COMPONENTS C)
+  else()
+    find_package(MPI QUIET COMPONENTS C)
+  endif()
+  if(MPI_C_FOUND)
+    target_sources(chute_cli PRIVATE mpi_run.c)
+    target_compile_definitions(chute_cli PRIVATE CHUTE_WITH_MPI)
+    target_link_libraries(chute_cli PRIVATE MPI::MPI_C)
+    set(CHUTE_CLI_HAS_MPI ON CACHE INTERNAL "the chute program was built with MPI")
+    message(STATUS "chute: MPI runs of chute mc (${MPI_C_LIBRARIES})")
+  else()
+    message(STATUS "chute: no MPI found: chute mc runs in one process (CHUTE_WITH_MPI=${CHUTE_WITH_MPI})")
+  endif()
+endif()

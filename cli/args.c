@@ -55,7 +55,8 @@ static const struct opt_def {
     {"--out", OPT_OUT, 1},         {"--samples", OPT_SAMPLES, 1}, {"--seed", OPT_SEED, 1},
     {"--threads", OPT_THREADS, 1}, {"--quiet", OPT_QUIET, 0},     {"--sample", OPT_SAMPLE, 1},
     {"--step", OPT_STEP, 1},       {"--from", OPT_RANGE, 1},      {"--to", OPT_RANGE, 1},
-    {"--memory-limit", OPT_MEMORY, 1},
+    {"--memory-limit", OPT_MEMORY, 1}, {"--shard", OPT_SHARD, 1},  {"--checkpoint", OPT_CHECKPOINT, 1},
+    {"--resume", OPT_CHECKPOINT, 0},
 };
 
 int args_parse(const char *cmd, int argc, char **argv, unsigned allowed, usage_fn usage, cli_opts *o)
@@ -139,6 +140,20 @@ int args_parse(const char *cmd, int argc, char **argv, unsigned allowed, usage_f
         } else if (strcmp(d->name, "--memory-limit") == 0) {
             if (limit_parse_size(val, &o->memory_limit) != 0)
                 return bad(cmd, d->name, "a size in bytes, or with K, M, G, T (powers of 1024)", val);
+        } else if (strcmp(d->name, "--shard") == 0) {
+            /* K/N, 1 <= K <= N: shard K of N equal contiguous ranges (shard.h). */
+            char *end1 = NULL, *end2 = NULL;
+            errno = 0;
+            unsigned long long k = val[0] >= '0' && val[0] <= '9' ? strtoull(val, &end1, 10) : 0;
+            unsigned long long n = end1 && *end1 == '/' && end1[1] >= '0' && end1[1] <= '9' ? strtoull(end1 + 1, &end2, 10) : 0;
+            if (!end2 || *end2 != '\0' || errno == ERANGE || k < 1 || n < 1 || k > n)
+                return bad(cmd, d->name, "K/N with 1 <= K <= N, e.g. 2/8", val);
+            o->shard_k = (size_t)k, o->shard_n = (size_t)n, o->has_shard = 1;
+        } else if (strcmp(d->name, "--checkpoint") == 0) {
+            if (!val[0]) return bad(cmd, d->name, "a file name", val);
+            o->checkpoint = val;
+        } else if (strcmp(d->name, "--resume") == 0) {
+            o->resume = 1;
         } else if (strcmp(d->name, "--from") == 0) {
             if (to_double(val, &o->from) != 0) return bad(cmd, d->name, "an altitude in metres", val);
             o->has_from = 1;

@@ -21,7 +21,9 @@ enum {
     OPT_SAMPLE = 1 << 6,   /* --sample i */
     OPT_STEP = 1 << 7,     /* --step M */
     OPT_RANGE = 1 << 8,    /* --from M --to M */
-    OPT_MEMORY = 1 << 9    /* --memory-limit SIZE */
+    OPT_MEMORY = 1 << 9,   /* --memory-limit SIZE */
+    OPT_SHARD = 1 << 10,   /* --shard K/N (issue 14) */
+    OPT_CHECKPOINT = 1 << 11 /* --checkpoint FILE, --resume (issue 14) */
 };
 
 /* Exit codes. */
@@ -35,6 +37,11 @@ typedef struct cli_opts {
     int threads;
     double step, from, to;
     uint64_t memory_limit;  /* bytes; 0 = the default (limits.h) */
+    /* Issue 14: run shard K of N (1-based K; has_shard 0: the whole run), keep finished
+     * samples in a checkpoint file, continue from it. */
+    int has_shard, resume;
+    size_t shard_k, shard_n;
+    const char *checkpoint;
 } cli_opts;
 
 typedef void (*usage_fn)(FILE *f);

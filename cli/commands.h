@@ -8,5 +8,6 @@ int cmd_study(int argc, char **argv);
 int cmd_atmosphere(int argc, char **argv);
 int cmd_wind(int argc, char **argv);
 int cmd_config_keys(int argc, char **argv);
+int cmd_merge(int argc, char **argv);  /* issue 14: run_merge.c */
 
 #endif

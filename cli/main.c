@@ -3,10 +3,15 @@
  * docs/cli.md for the manual.
  */
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 #include <chute/chute.h>
 #include "args.h"
 #include "commands.h"
+#include "mpi_env.h"
+#ifdef CHUTE_WITH_MPI
+#include "mpi_run.h"
+#endif
 
 static void usage(FILE *f)
 {
@@ -21,6 +26,7 @@ static void usage(FILE *f)
           "  atmosphere [CONFIG]  the atmosphere table as CSV\n"
           "  wind [CONFIG]        the wind profile as CSV (mean, or sample i with --sample i)\n"
           "  config-keys          every config key: type, default, bounds, description\n"
+          "  merge SHARD...       the outputs of a whole run from the shard files of `mc --shard K/N`\n"
           "\n"
           "  chute COMMAND --help   options of a command\n"
           "  chute --version        program and library versions\n"
@@ -44,12 +50,30 @@ int main(int argc, char **argv)
         printf("chute %s (libchute %s)\n", CHUTE_VERSION_STRING, chute_version());
         return EXIT_OK;
     }
+    /* Under mpirun / srun (issue 14): only `chute mc` runs over the ranks, and only when built with MPI. */
+    int world = mpi_env_size();
+    if (world > 1) {
+#ifdef CHUTE_WITH_MPI
+        if (strcmp(cmd, "mc") == 0) return mpi_main(argc - 1, argv + 1, cmd_mc);
+        if (getenv("OMPI_COMM_WORLD_RANK") == NULL || strcmp(getenv("OMPI_COMM_WORLD_RANK"), "0") == 0)
+            fprintf(stderr, "chute: started by an MPI launcher as one of %d processes: only `chute mc` runs over MPI "
+                            "ranks; run `chute %s` without mpirun\n", world, cmd);
+#else
+        if (getenv("OMPI_COMM_WORLD_RANK") == NULL || strcmp(getenv("OMPI_COMM_WORLD_RANK"), "0") == 0)
+            fprintf(stderr, "chute: started by an MPI launcher as one of %d processes, but this chute was built "
+                            "without MPI: each process would run the whole study into the same directory. "
+                            "Rebuild with libopenmpi-dev installed (cmake -DCHUTE_WITH_MPI=ON), or run it "
+                            "without mpirun, or use `chute mc --shard K/N` + `chute merge` (docs/cli.md)\n",
+                    world);
+#endif
+        return EXIT_USAGE;
+    }
     static const struct { const char *name; int (*fn)(int, char **); } commands[] = {
         {"mc", cmd_mc}, {"sim", cmd_sim}, {"study", cmd_study}, {"atmosphere", cmd_atmosphere}, {"wind", cmd_wind},
-        {"config-keys", cmd_config_keys},
+        {"config-keys", cmd_config_keys}, {"merge", cmd_merge},
     };
     for (size_t i = 0; i < sizeof commands / sizeof commands[0]; i++)
         if (strcmp(cmd, commands[i].name) == 0) return commands[i].fn(argc - 1, argv + 1);
-    fprintf(stderr, "chute: unknown command '%s' (commands: mc, sim, study, atmosphere, wind, config-keys; see chute --help)\n", cmd);
+    fprintf(stderr, "chute: unknown command '%s' (commands: mc, sim, study, atmosphere, wind, config-keys, merge; see chute --help)\n", cmd);
     return EXIT_USAGE;
 }

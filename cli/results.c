@@ -109,6 +109,31 @@ int results_bind(mc_results *r, chute_mc *mc)
     return rc == CHUTE_OK ? 0 : lib_error("chute_mc_bind_status", rc);
 }
 
+int results_bind_range(mc_results *r, chute_mc *mc, size_t from, size_t count)
+{
+    double *const cols[] = {r->x, r->y, r->t, r->speed, r->alpha, r->step, r->t_drogue, r->t_deploy, r->t_ls,
+                            r->t_full, r->riser};
+    static const int ids[] = {CHUTE_MC_LAND_X, CHUTE_MC_LAND_Y, CHUTE_MC_LAND_TIME, CHUTE_MC_IMPACT_SPEED,
+                              CHUTE_MC_MAX_ALPHA, CHUTE_MC_STEP, CHUTE_MC_T_DROGUE, CHUTE_MC_T_DEPLOY,
+                              CHUTE_MC_T_LINE_STRETCH, CHUTE_MC_T_FULL_OPEN, CHUTE_MC_MAX_RISER_TENSION};
+    for (size_t i = 0; i < sizeof ids / sizeof ids[0]; i++) {
+        int rc = chute_mc_bind_column(mc, ids[i], cols[i] + from, count, 1);
+        if (rc != CHUTE_OK) return lib_error("chute_mc_bind_column", rc);
+    }
+    int rc = chute_mc_bind_status(mc, r->status + from, count, 1);
+    return rc == CHUTE_OK ? 0 : lib_error("chute_mc_bind_status", rc);
+}
+
+void results_count_status(mc_results *r)
+{
+    for (size_t s = 0; s < r->nstatus; s++) r->by_status[s] = 0;
+    for (size_t i = 0; i < r->n; i++)
+        if (r->status[i] >= 0 && (size_t)r->status[i] < r->nstatus) r->by_status[r->status[i]]++;
+    r->ok = r->by_status[CHUTE_SAMPLE_OK];
+    r->finished = r->n - r->by_status[CHUTE_SAMPLE_NOT_RUN];
+    r->failed = r->finished - r->ok;
+}
+
 int results_is_failure(int s) { return s != CHUTE_SAMPLE_OK && s != CHUTE_SAMPLE_NOT_RUN; }
 
 int results_count(mc_results *r, const chute_mc *mc)

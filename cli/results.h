@@ -53,6 +53,14 @@ typedef struct mc_results {
 int results_alloc(mc_results *r, size_t n);
 /* Binds the arrays to the run's result columns (zero copy). 0 or -1 (printed). */
 int results_bind(mc_results *r, chute_mc *mc);
+/*
+ * Issue 14: binds the arrays' entries from .. from+count-1 to the run's columns (a run of
+ * count samples then fills them: chute_mc_run_range). 0 or -1 (printed).
+ */
+int results_bind_range(mc_results *r, chute_mc *mc, size_t from, size_t count);
+/* Issue 14: the counts from the status column (runs in blocks, merged files): the library's
+ * chute_mc_get_counts for a whole run, sample by sample. */
+void results_count_status(mc_results *r);
 /* Takes the counts of the last run from the library. 0 or -1 (printed). */
 int results_count(mc_results *r, const chute_mc *mc);
 /* A sample status is a failure: neither ok nor not run. */

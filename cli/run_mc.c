@@ -12,6 +12,8 @@
 #include "outfile.h"
 #include "report.h"
 #include "deploy_rules.h"
+#include "mpi_env.h"
+#include "run_scale.h"
 
 static void usage(FILE *f)
 {
@@ -24,7 +26,7 @@ static void usage(FILE *f)
     args_key_bounds("threads", threads_range, sizeof threads_range);
     fprintf(f,
             "usage: chute mc [CONFIG] [--out DIR] [--samples N] [--seed S] [--threads T] [--quiet]\n"
-            "                [--memory-limit SIZE]\n"
+            "                [--memory-limit SIZE] [--shard K/N] [--checkpoint FILE [--resume]]\n"
             "\n"
             "Monte Carlo landing-dispersion study: runs N descents, each with its own random gust\n"
             "profile (and uncertain inputs), and writes the landing points and their statistics.\n"
@@ -39,6 +41,10 @@ static void usage(FILE *f)
             "  --quiet       no progress bar\n"
             "  --memory-limit SIZE  most memory for the result arrays (%.0f bytes a sample), e.g. 8G;\n"
             "                default half the physical memory\n"
+            "  --shard K/N   run only shard K of N (contiguous sample ranges) into DIR/shard-K-of-N.samples;\n"
+            "                `chute merge` makes the outputs of the whole run from all N (docs/cli.md)\n"
+            "  --checkpoint FILE  append the finished samples to FILE as the run goes (FILE must not exist)\n"
+            "  --resume      continue the run kept in the --checkpoint FILE; outputs as an uninterrupted run's\n"
             "\n"
             "Writes landings.csv, summary.json, convergence.csv, scatter.svg, convergence.svg and, with a\n"
             "geographic release point, landings.geojson and landings.kml, all renamed into place together\n"
@@ -132,13 +138,41 @@ static void explain_no_stats(const chute_mc *mc, const mc_results *r, const cli_
     }
 }
 
+int mc_write_all(out_dir *d, mc_results *r, const cli_config *cfg, const chute_mc *mc, int threads, int run_rc)
+{
+    if (results_compute(r, cfg) != 0) return EXIT_RUN_FAILED;
+    geo_origin geo;
+    if (cfg->release.has_geo)
+        geo_origin_init(&geo, cfg->release.latitude_deg, cfg->release.longitude_deg, cfg->release.position_m[0],
+                        cfg->release.position_m[1], cfg->release.ground_altitude_m);
+    char desc[128], title[192], ctitle[192];
+    config_describe(cfg, desc, sizeof desc);
+    snprintf(title, sizeof title, "Landing sites: %zu samples, %s", r->nok, desc);
+    snprintf(ctitle, sizeof ctitle, "Convergence with N: %s", desc);
+    run_info info = {"mc", threads, run_rc};
+    mc_outputs out = {r, cfg, &info, cfg->release.has_geo ? &geo : NULL, title, ctitle};
+    int write_rc = write_outputs(d, &out);
+    report_text(stdout, r, cfg, &info, d);
+    if (write_rc == 0 && run_rc == CHUTE_OK && r->have_stats) return EXIT_OK;
+    if (!r->have_stats) explain_no_stats(mc, r, cfg);
+    return EXIT_RUN_FAILED;
+}
+
+int mc_open_outputs(out_dir *d, const char *dir) { return out_dir_open(d, dir, mc_set); }
+
 int cmd_mc(int argc, char **argv)
 {
     interrupt_install(); /* from the start: a signal during setup stops the command before any file exists */
     cli_opts o;
     int rc = args_parse("mc", argc, argv,
-                        OPT_CONFIG | OPT_OUT | OPT_SAMPLES | OPT_SEED | OPT_THREADS | OPT_QUIET | OPT_MEMORY, usage, &o);
+                        OPT_CONFIG | OPT_OUT | OPT_SAMPLES | OPT_SEED | OPT_THREADS | OPT_QUIET | OPT_MEMORY |
+                            OPT_SHARD | OPT_CHECKPOINT,
+                        usage, &o);
     if (rc >= 0) return rc;
+    if (o.resume && !o.checkpoint) {
+        fprintf(stderr, "chute mc: --resume needs --checkpoint FILE (the file to continue from)\n");
+        return EXIT_USAGE;
+    }
     cli_config cfg;
     if (args_load_config(&o, &cfg) != 0) {
         config_free(&cfg);
@@ -152,6 +186,16 @@ int cmd_mc(int argc, char **argv)
     memset(&r, 0, sizeof r);
     int exit_code = EXIT_USAGE;
     if (build_model(&cfg, 1, &m) != 0) goto done_cfg;
+    if (o.has_shard && o.shard_n > cfg.samples) {
+        fprintf(stderr, "chute mc: --shard %zu/%zu: more shards than the %zu samples\n", o.shard_k, o.shard_n,
+                cfg.samples);
+        goto done_model;
+    }
+    /* Sharded, checkpointed and MPI runs: run_scale.c. */
+    if (o.has_shard || o.checkpoint || mpi_env_size() > 1) {
+        exit_code = mc_run_scaled(&o, &cfg, &m, dir);
+        goto done_model;
+    }
     /* Before allocating: 10^8 samples would take gigabytes up front. */
     if (limit_check_memory(&cfg, (double)RESULTS_BYTES_PER_SAMPLE, o.memory_limit) != 0) goto done_model;
     exit_code = EXIT_RUN_FAILED;
@@ -161,7 +205,7 @@ int cmd_mc(int argc, char **argv)
         goto done_model;
     }
     /* landings.csv's step and stage columns: with a deployment table or step_retries (deploy_cfg.c). */
-    r.extra_columns = deploy_given(&cfg) || config_find_mark(&cfg, "step_retries") != NULL;
+    r.extra_columns = mc_extra_columns(&cfg);
     /* The output directory is made only once the config is known good: a bad config leaves nothing. */
     if (interrupt_before_run("mc") || out_dir_open(&d, dir, mc_set) != 0) goto done_model;
 
@@ -172,24 +216,9 @@ int cmd_mc(int argc, char **argv)
         fprintf(stderr, "chute mc: interrupted (%s) before any sample finished: nothing written\n", interrupt_name());
         goto done_model;
     }
-    if (results_compute(&r, &cfg) != 0) goto done_model;
-
-    geo_origin geo;
-    if (cfg.release.has_geo)
-        geo_origin_init(&geo, cfg.release.latitude_deg, cfg.release.longitude_deg, cfg.release.position_m[0],
-                        cfg.release.position_m[1], cfg.release.ground_altitude_m);
-    char desc[128], title[192], ctitle[192];
-    config_describe(&cfg, desc, sizeof desc);
-    snprintf(title, sizeof title, "Landing sites: %zu samples, %s", r.nok, desc);
-    snprintf(ctitle, sizeof ctitle, "Convergence with N: %s", desc);
     int threads = 0; /* the threads the run used: the setting, or the processors for 0 */
     chute_mc_get_effective_threads(m.mc, &threads);
-    run_info info = {"mc", threads, run_rc};
-    mc_outputs out = {&r, &cfg, &info, cfg.release.has_geo ? &geo : NULL, title, ctitle};
-    int write_rc = write_outputs(&d, &out);
-    report_text(stdout, &r, &cfg, &info, &d);
-    if (write_rc == 0 && run_rc == CHUTE_OK && r.have_stats) exit_code = EXIT_OK;
-    else if (!r.have_stats) explain_no_stats(m.mc, &r, &cfg);
+    exit_code = mc_write_all(&d, &r, &cfg, m.mc, threads, run_rc);
 done_model:
     out_dir_close(&d);
     results_free(&r);
@@ -197,4 +226,9 @@ done_model:
 done_cfg:
     config_free(&cfg);
     return exit_code;
+}
+
+int mc_extra_columns(const cli_config *cfg)
+{
+    return deploy_given(cfg) || config_find_mark(cfg, "step_retries") != NULL;
 }

@@ -1,0 +1,214 @@
+/*
+ * `chute merge SHARD...` (issue 14): the outputs of a whole Monte Carlo run from the shard
+ * files of `chute mc --shard K/N` (shard.h). The shards must be of one run (the same
+ * fingerprint, seed and sample count: fingerprint.h) and together hold every sample exactly
+ * once; the config is read again (from the path the shards name, or --config) and must still
+ * give the shards' fingerprint. The result arrays are then those of the single run, and the
+ * same writer as `chute mc` (mc_write_all) makes the same files.
+ */
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include "args.h"
+#include "build.h"
+#include "commands.h"
+#include "fingerprint.h"
+#include "interrupt.h"
+#include "run_scale.h"
+#include "shard.h"
+
+static void usage(FILE *f)
+{
+    fputs("usage: chute merge SHARD... [--out DIR] [--config CONFIG] [--quiet]\n"
+          "\n"
+          "Writes the outputs of a whole Monte Carlo run (landings.csv, summary.json, plots, geo files:\n"
+          "the same bytes as `chute mc` run at once) from the shard files `chute mc --shard K/N` wrote.\n"
+          "\n"
+          "  SHARD         shard files (shard-K-of-N.samples), in any order; together every sample once\n"
+          "  --out DIR     output directory (default outputs.dir of the config, or chute-out)\n"
+          "  --config CONFIG  the config the shards were run with, when its path as the shards name it\n"
+          "                (relative to where they ran) does not lead to it from here\n"
+          "  --quiet       accepted for symmetry with chute mc (merging draws no progress bar)\n"
+          "\n"
+          "Refuses shards of different runs (config, seed, sample count, library: the fingerprint),\n"
+          "overlapping shards and missing samples, naming the files. Exit status: 0 success,\n"
+          "1 the merged run has no statistics or a file could not be written, 2 bad usage or shards.\n",
+          f);
+}
+
+typedef struct shard_in {
+    const char *name;
+    FILE *f;
+    shard_header h;
+} shard_in;
+
+static int by_first(const void *a, const void *b)
+{
+    const shard_in *x = *(shard_in *const *)a, *y = *(shard_in *const *)b;
+    return x->h.first < y->h.first ? -1 : x->h.first > y->h.first;
+}
+
+/* Overlaps and gaps of the shards' ranges, named. 0 or -1 (printed). */
+static int check_ranges(shard_in *s, size_t n, size_t samples)
+{
+    shard_in **v = malloc(n * sizeof *v);
+    if (!v) return -1;
+    for (size_t i = 0; i < n; i++) v[i] = &s[i];
+    qsort(v, n, sizeof *v, by_first);
+    int bad = 0;
+    size_t next = 0; /* first sample not covered by the ranges so far */
+    const shard_in *last = NULL;
+    for (size_t i = 0; i < n; i++) {
+        const shard_header *h = &v[i]->h;
+        if (h->count == 0) continue;
+        if (h->first > next) {
+            fprintf(stderr, "chute merge: samples %zu .. %zu are missing (in none of the shards given)\n", next,
+                    h->first - 1);
+            bad = 1;
+        } else if (h->first < next && last) {
+            size_t end = h->first + h->count < next ? h->first + h->count : next;
+            fprintf(stderr, "chute merge: %s and %s overlap: both hold samples %zu .. %zu\n", last->name, v[i]->name,
+                    h->first, end - 1);
+            bad = 1;
+        }
+        if (h->first + h->count > next) next = h->first + h->count, last = v[i];
+    }
+    if (next < samples) {
+        fprintf(stderr, "chute merge: samples %zu .. %zu are missing (in none of the shards given)\n", next,
+                samples - 1);
+        bad = 1;
+    }
+    free(v);
+    return bad ? -1 : 0;
+}
+
+int cmd_merge(int argc, char **argv)
+{
+    interrupt_install();
+    const char *out = NULL, *config = NULL;
+    size_t n = 0;
+    shard_in *s = calloc((size_t)argc, sizeof *s);
+    if (!s) return EXIT_RUN_FAILED;
+    int exit_code = EXIT_USAGE;
+    for (int i = 1; i < argc; i++) {
+        const char *a = argv[i];
+        if (strcmp(a, "--help") == 0 || strcmp(a, "-h") == 0) {
+            usage(stdout);
+            free(s);
+            return EXIT_OK;
+        }
+        if ((strcmp(a, "--out") == 0 || strcmp(a, "--config") == 0) && i + 1 < argc) {
+            if (!argv[i + 1][0]) {
+                fprintf(stderr, "chute merge: %s: expected a name, got ''\n", a);
+                goto done;
+            }
+            *(a[2] == 'o' ? &out : &config) = argv[i + 1];
+            i++;
+        } else if (strncmp(a, "--out=", 6) == 0 && a[6]) {
+            out = a + 6;
+        } else if (strncmp(a, "--config=", 9) == 0 && a[9]) {
+            config = a + 9;
+        } else if (strcmp(a, "--quiet") == 0) {
+        } else if (a[0] == '-' && a[1]) {
+            fprintf(stderr, "chute merge: unknown option or missing value '%s' (see chute merge --help)\n", a);
+            goto done;
+        } else {
+            s[n++].name = a;
+        }
+    }
+    if (n == 0) {
+        fprintf(stderr, "chute merge: no shard files given (see chute merge --help)\n");
+        goto done;
+    }
+    for (size_t i = 0; i < n; i++) {
+        if (!(s[i].f = fopen(s[i].name, "r"))) {
+            fprintf(stderr, "chute merge: cannot open %s: ", s[i].name);
+            perror(NULL);
+            goto done;
+        }
+        if (shard_read_header(s[i].f, s[i].name, &s[i].h) != 0) {
+            fclose(s[i].f);
+            s[i].f = NULL;
+            goto done;
+        }
+        if (i > 0 && shard_same_run(s[0].name, &s[0].h, s[i].name, &s[i].h) != 0) goto done;
+        if (i > 0 && ((s[0].h.config == NULL) != (s[i].h.config == NULL) ||
+                      (s[0].h.config && strcmp(s[0].h.config, s[i].h.config) != 0))) {
+            fprintf(stderr, "chute merge: %s was run with the config %s, %s with %s\n", s[0].name,
+                    s[0].h.config ? s[0].h.config : "(built-in default)", s[i].name,
+                    s[i].h.config ? s[i].h.config : "(built-in default)");
+            goto done;
+        }
+    }
+    if (check_ranges(s, n, s[0].h.samples) != 0) goto done;
+
+    /* The config, read again: it must be the shards' (the same fingerprint). */
+    cli_opts o;
+    memset(&o, 0, sizeof o);
+    o.config = config ? config : s[0].h.config;
+    o.samples = s[0].h.samples, o.has_samples = 1;
+    o.seed = s[0].h.seed, o.has_seed = 1;
+    o.out = out;
+    cli_config cfg;
+    if (args_load_config(&o, &cfg) != 0) {
+        config_free(&cfg);
+        goto done;
+    }
+    cli_model m;
+    mc_results r;
+    out_dir d;
+    memset(&r, 0, sizeof r);
+    memset(&d, 0, sizeof d);
+    unsigned char *have = NULL;
+    char fp[FINGERPRINT_HEX];
+    if (build_model(&cfg, 1, &m) != 0) goto done_cfg;
+    if (fingerprint_compute(&cfg, m.mc, fp) != 0) goto done_model;
+    if (strcmp(fp, s[0].h.fingerprint) != 0) {
+        fprintf(stderr, "chute merge: the config %s gives the fingerprint %s here, the shards were run with %s: it, "
+                        "a file it names or chute changed since (or give the shards' config with --config)\n",
+                config_name(&cfg), fp, s[0].h.fingerprint);
+        goto done_model;
+    }
+    exit_code = EXIT_RUN_FAILED;
+    if (results_alloc(&r, cfg.samples) != 0 || !(have = calloc(cfg.samples ? cfg.samples : 1, 1))) goto done_model;
+    r.extra_columns = s[0].h.extra_columns;
+    exit_code = EXIT_USAGE;
+    for (size_t i = 0; i < n; i++) {
+        shard_read rd;
+        if (shard_read_records(s[i].f, s[i].name, &s[i].h, &r, 0, have, &rd) != 0) goto done_model;
+        if (rd.torn) fprintf(stderr, "chute merge: %s: the last record is damaged (cut short)\n", s[i].name);
+        if (rd.duplicates) {
+            fprintf(stderr, "chute merge: %s holds sample %zu twice\n", s[i].name, rd.dup_first);
+            goto done_model;
+        }
+        size_t lacking = 0, first_lacking = 0;
+        for (size_t k = s[i].h.first; k < s[i].h.first + s[i].h.count; k++)
+            if (!have[k] && lacking++ == 0) first_lacking = k;
+        if (lacking) {
+            fprintf(stderr, "chute merge: %s lacks %zu of the samples of its range %zu .. %zu (the first: %zu)\n",
+                    s[i].name, lacking, s[i].h.first, s[i].h.first + s[i].h.count - 1, first_lacking);
+            goto done_model;
+        }
+    }
+    exit_code = EXIT_RUN_FAILED;
+    results_count_status(&r);
+    r.wall_s = 0; /* the shards' run times are theirs: a merge runs no sample */
+    if (interrupt_before_run("merge") || mc_open_outputs(&d, args_out_dir(&o, &cfg)) != 0) goto done_model;
+    int threads = 0;
+    chute_mc_get_effective_threads(m.mc, &threads);
+    exit_code = mc_write_all(&d, &r, &cfg, m.mc, threads, CHUTE_OK);
+done_model:
+    out_dir_close(&d);
+    results_free(&r);
+    free(have);
+    model_free(&m);
+done_cfg:
+    config_free(&cfg);
+done:
+    for (size_t i = 0; i < n; i++) {
+        if (s[i].f) fclose(s[i].f);
+        shard_header_free(&s[i].h);
+    }
+    free(s);
+    return exit_code;
+}

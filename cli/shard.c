@@ -1,0 +1,253 @@
+/* Sample files of shards and checkpoints: see shard.h. */
+#include "shard.h"
+#include <errno.h>
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#define SHARD_MAGIC "chute-samples 1"
+#define SHARD_NCOL 11 /* the value columns of mc_results, in chute_mc_column order */
+
+static double *column(const mc_results *r, int c)
+{
+    double *const cols[SHARD_NCOL] = {r->x,    r->y,        r->t,        r->speed, r->alpha, r->step,
+                                      r->t_drogue, r->t_deploy, r->t_ls, r->t_full, r->riser};
+    return cols[c];
+}
+
+void shard_range(size_t samples, size_t k, size_t n, size_t *first, size_t *count)
+{
+    size_t q = samples / n, rem = samples % n, i = k - 1;
+    *first = i * q + (i < rem ? i : rem);
+    *count = q + (i < rem ? 1 : 0);
+}
+
+/* The header lines but "end", as written and as checked. */
+static int header_text(const shard_header *h, char *buf, size_t size)
+{
+    int n = snprintf(buf, size,
+                     SHARD_MAGIC "\nfingerprint %s\nlibrary %s\nconfig %s\nsamples %zu\nseed %llu\nrange %zu %zu\n"
+                                 "extra_columns %d\ncolumns %zu\n",
+                     h->fingerprint, h->library, h->config ? h->config : "-", h->samples, (unsigned long long)h->seed,
+                     h->first, h->count, h->extra_columns, h->columns);
+    return n > 0 && (size_t)n < size ? n : -1;
+}
+
+int shard_write_header(FILE *f, const shard_header *h)
+{
+    char buf[8192];
+    int n = header_text(h, buf, sizeof buf);
+    if (n < 0) return -1;
+    fputs(buf, f);
+    fprintf(f, "end %08x\n", (unsigned)fingerprint_fnv32(buf, (size_t)n));
+    return ferror(f) ? -1 : 0;
+}
+
+int shard_write_records(FILE *f, const mc_results *r, size_t base, size_t from, size_t count)
+{
+    char line[1024];
+    for (size_t i = from; i < from + count; i++) {
+        if (r->status[i] == CHUTE_SAMPLE_NOT_RUN) continue; /* nothing to keep: it runs again */
+        int n = snprintf(line, sizeof line, "%zu %d", base + i, (int)r->status[i]);
+        for (int c = 0; c < SHARD_NCOL; c++) {
+            double v = column(r, c)[i];
+            /* NaN is written as "nan" whatever its sign: no output tells NaNs apart. */
+            n += isnan(v) ? snprintf(line + n, sizeof line - (size_t)n, " nan")
+                          : snprintf(line + n, sizeof line - (size_t)n, " %a", v);
+        }
+        fprintf(f, "%s %08x\n", line, (unsigned)fingerprint_fnv32(line, (size_t)n));
+    }
+    return ferror(f) ? -1 : 0;
+}
+
+void shard_header_free(shard_header *h)
+{
+    free(h->config);
+    h->config = NULL;
+}
+
+/* One line into buf (without its newline). 1: a full line, 0: EOF, 2: a last line without newline, -1 too long. */
+static int get_line(FILE *f, char *buf, size_t size)
+{
+    if (!fgets(buf, (int)size, f)) return 0;
+    size_t n = strlen(buf);
+    if (n && buf[n - 1] == '\n') {
+        buf[n - 1] = '\0';
+        return 1;
+    }
+    if (n + 1 == size) return -1;
+    return 2;
+}
+
+static int bad_header(const char *name, int line, const char *what)
+{
+    fprintf(stderr, "chute: %s:%d: not a chute sample file (shard or checkpoint): %s\n", name, line, what);
+    return -1;
+}
+
+static int parse_size(const char *s, size_t *out)
+{
+    if (!(s[0] >= '0' && s[0] <= '9')) return -1;
+    char *end;
+    errno = 0;
+    unsigned long long v = strtoull(s, &end, 10);
+    if (*end || errno == ERANGE || v > SIZE_MAX) return -1;
+    *out = (size_t)v;
+    return 0;
+}
+
+int shard_read_header(FILE *f, const char *name, shard_header *h)
+{
+    memset(h, 0, sizeof *h);
+    static const char *const keys[] = {"fingerprint", "library", "config", "samples", "seed", "range",
+                                       "extra_columns", "columns"};
+    char line[4096];
+    if (get_line(f, line, sizeof line) != 1 || strcmp(line, SHARD_MAGIC) != 0)
+        return bad_header(name, 1, "the first line is not '" SHARD_MAGIC "'");
+    for (int k = 0; k < 8; k++) {
+        if (get_line(f, line, sizeof line) != 1) return bad_header(name, k + 2, "the header ends early");
+        size_t kl = strlen(keys[k]);
+        if (strncmp(line, keys[k], kl) != 0 || line[kl] != ' ') {
+            char what[96];
+            snprintf(what, sizeof what, "expected the key '%s'", keys[k]);
+            return bad_header(name, k + 2, what);
+        }
+        const char *v = line + kl + 1;
+        size_t a = 0, b = 0;
+        int ok = 1;
+        switch (k) {
+        case 0: ok = strlen(v) == FINGERPRINT_HEX - 1; if (ok) memcpy(h->fingerprint, v, FINGERPRINT_HEX); break;
+        case 1: snprintf(h->library, sizeof h->library, "%s", v); break;
+        case 2:
+            if (strcmp(v, "-") != 0) {
+                h->config = malloc(strlen(v) + 1);
+                if (!h->config) return bad_header(name, k + 2, "out of memory");
+                strcpy(h->config, v);
+            }
+            break;
+        case 3: ok = parse_size(v, &h->samples) == 0; break;
+        case 4: ok = parse_size(v, &a) == 0; h->seed = a; break;
+        case 5: {
+            char first[32] = "", count[32] = "";
+            ok = sscanf(v, "%31s %31s", first, count) == 2 && parse_size(first, &a) == 0 && parse_size(count, &b) == 0;
+            h->first = a, h->count = b;
+            break;
+        }
+        case 6: ok = (strcmp(v, "0") == 0 || strcmp(v, "1") == 0); h->extra_columns = v[0] == '1'; break;
+        default: ok = parse_size(v, &h->columns) == 0 && h->columns == SHARD_NCOL; break;
+        }
+        if (!ok) {
+            char what[128];
+            snprintf(what, sizeof what, "bad value of '%s': '%.60s'", keys[k], v);
+            shard_header_free(h);
+            return bad_header(name, k + 2, what);
+        }
+    }
+    char text[8192], end[64];
+    int n = header_text(h, text, sizeof text);
+    snprintf(end, sizeof end, "end %08x", n > 0 ? (unsigned)fingerprint_fnv32(text, (size_t)n) : 0u);
+    if (get_line(f, line, sizeof line) != 1 || strcmp(line, end) != 0 || h->first > h->samples ||
+        h->count > h->samples - h->first) {
+        shard_header_free(h);
+        return bad_header(name, 10, "the header's check line does not match (damaged header)");
+    }
+    return 0;
+}
+
+/* One record line: 0 valid, -1 not. */
+static int parse_record(char *line, size_t *index, int32_t *status, double v[SHARD_NCOL])
+{
+    char *sp = strrchr(line, ' ');
+    if (!sp || strlen(sp + 1) != 8) return -1;
+    char *end;
+    unsigned long check = strtoul(sp + 1, &end, 16);
+    if (*end || (uint32_t)check != fingerprint_fnv32(line, (size_t)(sp - line))) return -1;
+    *sp = '\0';
+    char *p = line, *tok;
+    errno = 0;
+    unsigned long long i = strtoull(p, &tok, 10);
+    if (tok == p || *tok != ' ' || errno == ERANGE) return -1;
+    long s = strtol(tok, &p, 10);
+    if (p == tok || s < 0 || s >= chute_sample_status_count()) return -1;
+    for (int c = 0; c < SHARD_NCOL; c++) {
+        v[c] = strtod(p, &tok);
+        if (tok == p) return -1;
+        p = tok;
+    }
+    if (*p) return -1;
+    *index = (size_t)i;
+    *status = (int32_t)s;
+    return 0;
+}
+
+int shard_read_records(FILE *f, const char *name, const shard_header *h, mc_results *r, size_t base,
+                       unsigned char *have, shard_read *out)
+{
+    memset(out, 0, sizeof *out);
+    out->good_end = ftell(f);
+    char line[1024];
+    long lineno = 10;
+    for (;;) {
+        int g = get_line(f, line, sizeof line);
+        if (g == 0) break;
+        lineno++;
+        size_t index = 0;
+        int32_t status = 0;
+        double v[SHARD_NCOL];
+        int ok = g == 1 && parse_record(line, &index, &status, v) == 0;
+        if (!ok) {
+            /* Only the last line may be torn: a crash stops the appends there. */
+            int c = fgetc(f);
+            if (c == EOF && !ferror(f)) {
+                out->torn = 1;
+                break;
+            }
+            fprintf(stderr, "chute: %s:%ld: a damaged sample record before the end of the file\n", name, lineno);
+            return -1;
+        }
+        if (index < h->first || index - h->first >= h->count || index < base || index - base >= r->n) {
+            fprintf(stderr, "chute: %s:%ld: sample %zu is outside the file's range %zu .. %zu\n", name, lineno, index,
+                    h->first, h->first + h->count - 1);
+            return -1;
+        }
+        index -= base;
+        if (have[index]) {
+            if (out->duplicates++ == 0) out->dup_first = index;
+        }
+        have[index] = 1;
+        r->status[index] = status;
+        for (int c = 0; c < SHARD_NCOL; c++) column(r, c)[index] = v[c];
+        out->records++;
+        out->good_end = ftell(f);
+    }
+    if (ferror(f)) {
+        fprintf(stderr, "chute: %s: read error: %s\n", name, strerror(errno));
+        return -1;
+    }
+    return 0;
+}
+
+int shard_same_run(const char *a_name, const shard_header *a, const char *b_name, const shard_header *b)
+{
+    if (a->seed != b->seed) {
+        fprintf(stderr, "chute: %s is of seed %llu, %s of seed %llu: not the same run\n", a_name,
+                (unsigned long long)a->seed, b_name, (unsigned long long)b->seed);
+        return -1;
+    }
+    if (a->samples != b->samples) {
+        fprintf(stderr, "chute: %s is of a run of %zu samples, %s of %zu: not the same run\n", a_name, a->samples,
+                b_name, b->samples);
+        return -1;
+    }
+    if (strcmp(a->library, b->library) != 0) {
+        fprintf(stderr, "chute: %s was written with libchute %s, %s with %s: not the same run\n", a_name, a->library,
+                b_name, b->library);
+        return -1;
+    }
+    if (strcmp(a->fingerprint, b->fingerprint) != 0 || a->extra_columns != b->extra_columns) {
+        fprintf(stderr, "chute: %s and %s are of different configs (fingerprints %s and %s): not the same run\n",
+                a_name, b_name, a->fingerprint, b->fingerprint);
+        return -1;
+    }
+    return 0;
+}

@@ -1,0 +1,74 @@
+/*
+ * Sample files (issue 14): the finished samples of a run on disk, as `chute mc --shard K/N`
+ * writes them for `chute merge` and as `--checkpoint` appends them for `--resume`. One text
+ * format for both (docs/cli.md, "Sample files"):
+ *
+ *   chute-samples 1
+ *   fingerprint <32 hex digits>         fingerprint.h
+ *   library <version>
+ *   config <path as given, or "-" for the built-in default>
+ *   samples <N of the whole run>
+ *   seed <S>
+ *   range <first> <count>               the samples this file is for
+ *   extra_columns <0|1>                 landings.csv's step and stage columns
+ *   columns <number of value columns>   chute_mc_column_count() of the writer
+ *   end <fnv32 of the lines above>
+ *   <index> <status> <v0> ... <v(c-1)> <fnv32 of the line up to here>   one line a sample
+ *
+ * Values are C99 hex floats (%a: exact round trip through strtod; NaN as "nan"), statuses
+ * the library's numbers. Records are in any order (a checkpoint appends blocks as they
+ * finish); each carries its own check, so a torn last record (a crash, a power cut) is
+ * detected and dropped. A damaged record before the last is an error.
+ */
+#ifndef CLI_SHARD_H
+#define CLI_SHARD_H
+#include <stddef.h>
+#include <stdint.h>
+#include <stdio.h>
+#include "fingerprint.h"
+#include "results.h"
+
+typedef struct shard_header {
+    char fingerprint[FINGERPRINT_HEX];
+    char library[64];
+    char *config;          /* path as given, NULL for the built-in default (owned) */
+    size_t samples, first, count, columns;
+    uint64_t seed;
+    int extra_columns;
+} shard_header;
+
+/* The range of shard k (1-based) of n over samples: equal contiguous ranges, the first ones one longer. */
+void shard_range(size_t samples, size_t k, size_t n, size_t *first, size_t *count);
+
+/* Writes the header. 0 or -1 (write error). */
+int shard_write_header(FILE *f, const shard_header *h);
+/* Appends the records of samples base+i for i in [from, from+count) of r (r holds samples base ..). */
+int shard_write_records(FILE *f, const mc_results *r, size_t base, size_t from, size_t count);
+
+/* What reading a file found. */
+typedef struct shard_read {
+    size_t records;        /* valid records read */
+    long long good_end;    /* file offset after the last valid record */
+    int torn;              /* the last line was incomplete or failed its check (dropped) */
+    size_t duplicates;     /* records of a sample already filled (another file or the same) */
+    size_t dup_first;      /* the first such sample */
+} shard_read;
+
+/*
+ * Reads the header of an open file. 0, or -1 after printing what is wrong (name = the
+ * file's name for messages).
+ */
+int shard_read_header(FILE *f, const char *name, shard_header *h);
+/*
+ * Reads the records after the header into r (which holds samples base .. base+r->n-1);
+ * have[i] marks r's elements filled (also by earlier files). Records outside the header's
+ * range or r are errors. 0, or -1 after printing the error.
+ */
+int shard_read_records(FILE *f, const char *name, const shard_header *h, mc_results *r, size_t base,
+                       unsigned char *have, shard_read *out);
+void shard_header_free(shard_header *h);
+/* 0 when two headers are of the same run (seed, samples, library, fingerprint), else -1
+ * after printing the first difference, naming both files. */
+int shard_same_run(const char *a_name, const shard_header *a, const char *b_name, const shard_header *b);
+
+#endif
