@@ -33,18 +33,26 @@ int checkpoint_open(checkpoint *c, const char *path, int resume, const shard_hea
         return -1;
     }
     if (fd < 0) {
-        /* A new file (also for --resume without one: the run starts from nothing). */
-        fd = open(path, O_RDWR | O_CREAT | O_EXCL | O_NOFOLLOW | O_CLOEXEC, 0644);
+        /* A new file (also for --resume without one: the run starts from nothing), made whole:
+         * the header is written to a temporary and linked to the name, so that a crash leaves
+         * either no checkpoint or one with a complete header (link, unlike rename, never
+         * replaces a file that appeared meanwhile). */
+        char tmp[4096];
+        snprintf(tmp, sizeof tmp, "%s.%ld.tmp", path, (long)getpid());
+        fd = open(tmp, O_RDWR | O_CREAT | O_EXCL | O_NOFOLLOW | O_CLOEXEC, 0644);
         if (fd < 0 || !(c->f = fdopen(fd, "r+"))) {
-            fprintf(stderr, "chute mc: cannot create the checkpoint %s: %s\n", path, strerror(errno));
+            fprintf(stderr, "chute mc: cannot create the checkpoint %s: %s\n", tmp, strerror(errno));
             if (fd >= 0) close(fd);
             return -1;
         }
-        if (resume) fprintf(stderr, "chute mc: no checkpoint %s yet: starting the run from its first sample\n", path);
-        if (shard_write_header(c->f, h) != 0 || sync_file(c->f) != 0) {
-            fprintf(stderr, "chute mc: cannot write the checkpoint %s: %s\n", path, strerror(errno));
+        int bad = shard_write_header(c->f, h) != 0 || sync_file(c->f) != 0 || link(tmp, path) != 0;
+        int e = errno;
+        unlink(tmp);
+        if (bad) {
+            fprintf(stderr, "chute mc: cannot create the checkpoint %s: %s\n", path, strerror(e));
             return -1;
         }
+        if (resume) fprintf(stderr, "chute mc: no checkpoint %s yet: starting the run from its first sample\n", path);
         return 0;
     }
     if (!(c->f = fdopen(fd, "r+"))) {

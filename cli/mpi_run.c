@@ -5,6 +5,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <time.h>
 #include "args.h"
 #include "fingerprint.h"
 #include "interrupt.h"
@@ -18,6 +19,31 @@ enum { TAG_HELLO = 1, TAG_DATA = 2, TAG_WORK = 3 };
 typedef struct block_msg { uint64_t first, count; } block_msg;
 
 static mc_mpi_ops ops;
+
+/*
+ * Waiting without spinning: Open MPI's blocking calls poll at full speed, which on a node
+ * whose cores run the samples (or an oversubscribed one) takes a core from the rank's own
+ * workers. Waits here test, then sleep 0.5 ms.
+ */
+static void nap(void) { nanosleep(&(struct timespec){0, 500000L}, NULL); }
+static void wait_request(MPI_Request *rq)
+{
+    int done = 0;
+    for (;;) {
+        MPI_Test(rq, &done, MPI_STATUS_IGNORE);
+        if (done) return;
+        nap();
+    }
+}
+static void probe_any(MPI_Status *st)
+{
+    int flag = 0;
+    for (;;) {
+        MPI_Iprobe(MPI_ANY_SOURCE, MPI_ANY_TAG, MPI_COMM_WORLD, &flag, st);
+        if (flag) return;
+        nap();
+    }
+}
 
 static double *col_of(mc_results *r, int c)
 {
@@ -189,7 +215,7 @@ static int run_plan(chute_mc *mc, mc_results *r, const mcexec_plan *p, int quiet
     /* The queue is empty: collect the blocks in flight, telling each worker to stop. */
     while (m.active > 0) {
         MPI_Status st;
-        MPI_Probe(MPI_ANY_SOURCE, MPI_ANY_TAG, MPI_COMM_WORLD, &st);
+        probe_any(&st);
         serve(&m, &st);
     }
     r->wall_s = now_s() - t0;
@@ -225,7 +251,9 @@ static int work(chute_mc *mc, const char *fp)
     interrupt_watch(mc);
     for (;;) {
         block_msg b;
-        MPI_Recv(&b, 2, MPI_UINT64_T, 0, TAG_WORK, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
+        MPI_Request rq;
+        MPI_Irecv(&b, 2, MPI_UINT64_T, 0, TAG_WORK, MPI_COMM_WORLD, &rq);
+        wait_request(&rq);
         if (b.count == 0) break;
         size_t n = (size_t)b.count, size = sizeof b + n * (NCOL * sizeof(double) + sizeof(int32_t));
         if (size > cap) {
@@ -272,7 +300,7 @@ static void release(void)
     m.active = ops.size - 1;
     while (m.active > 0) {
         MPI_Status st;
-        MPI_Probe(MPI_ANY_SOURCE, MPI_ANY_TAG, MPI_COMM_WORLD, &st);
+        probe_any(&st);
         serve(&m, &st);
     }
     free(m.stopped);
@@ -287,7 +315,9 @@ static int share_exit(int code)
 {
     release();
     int c = code;
-    MPI_Bcast(&c, 1, MPI_INT, 0, MPI_COMM_WORLD);
+    MPI_Request rq;
+    MPI_Ibcast(&c, 1, MPI_INT, 0, MPI_COMM_WORLD, &rq);
+    wait_request(&rq);
     return ops.rank == 0 ? code : c;
 }
 

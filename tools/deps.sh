@@ -2,7 +2,7 @@
 # Installs what building and testing libchute needs on Debian/Ubuntu, if it is missing:
 # a C compiler, CMake, make, pkg-config, cmocka (tests), libyaml (the chute tool's config
 # parser), xmllint (tests check the SVG/KML outputs are well-formed), ecCodes (the GRIB2
-# component) and, with
+# component), OpenMPI (chute mc over MPI ranks) and, with
 # CHUTE_DEPS_ABI=1, abigail-tools (abidiff, the ABI check of tools/test.sh) and binutils.
 # Runs apt-get only when something is missing, and only as root (otherwise it says what to
 # install).
@@ -18,6 +18,12 @@ command -v xmllint >/dev/null 2>&1 || need+=(libxml2-utils)
 # ecCodes: the optional GRIB2 component (lib/grib) and its test; a build without it refuses
 # GRIB2 profiles with CHUTE_E_UNSUPPORTED.
 [ -f /usr/include/eccodes.h ] || [ -f /usr/include/x86_64-linux-gnu/eccodes.h ] || ls /usr/include/*/eccodes.h >/dev/null 2>&1 || need+=(libeccodes-dev)
+# OpenMPI: `chute mc` over MPI ranks (issue 14, CHUTE_WITH_MPI=AUTO finds it) and its test
+# cli_mpi, which runs mpirun; CHUTE_DEPS_MPI=0 leaves it out (the tool then runs in one process).
+if [ "${CHUTE_DEPS_MPI:-1}" = 1 ]; then
+    command -v mpicc >/dev/null 2>&1 || need+=(libopenmpi-dev)
+    command -v mpirun >/dev/null 2>&1 || need+=(openmpi-bin)
+fi
 if [ "${CHUTE_DEPS_VALGRIND:-0}" = 1 ]; then command -v valgrind >/dev/null 2>&1 || need+=(valgrind); fi
 # CHUTE_DEPS_FUZZ=1 (tools/fuzz.sh): clang and its libFuzzer runtime (libclang-rt-dev).
 if [ "${CHUTE_DEPS_FUZZ:-0}" = 1 ]; then

@@ -9,7 +9,7 @@ add_executable(cli_check_summary check_summary.c)
 target_link_libraries(cli_check_summary PRIVATE chute_static m)
 
 set(CLI_TESTS usage mc examples bad_configs unwritable wellformed profiles interrupt valgrind status golden limits
-    dockeys weather deployment symlinks outdir diskfull signals inputs)
+    dockeys weather deployment symlinks outdir diskfull signals inputs shard resume)
 if(CHUTE_CLI_SLOW_TESTS)
   list(APPEND CLI_TESTS noarg)
 endif()
@@ -56,4 +56,14 @@ if(TARGET chute_grib)
     COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/test_grib.sh $<TARGET_FILE:chute_cli> $<TARGET_FILE:cli_grib_sample>
             ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/work-grib)
   set_tests_properties(cli_grib PROPERTIES TIMEOUT 120 LABELS cli)
+endif()
+
+# Issue 14: `chute mc` under mpirun (2 and 3 ranks), only when the program was built with
+# MPI (cli/CMakeLists.txt, CHUTE_WITH_MPI).
+if(CHUTE_CLI_HAS_MPI)
+  add_test(NAME cli_mpi
+    COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/test_mpi.sh $<TARGET_FILE:chute_cli> $<TARGET_FILE:cli_check_summary>
+            ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/work-mpi)
+  set_tests_properties(cli_mpi PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300 LABELS "cli;mpi"
+    ENVIRONMENT "CHUTE_MPIEXEC=${MPIEXEC_EXECUTABLE}")
 endif()

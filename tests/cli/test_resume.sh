@@ -1,0 +1,82 @@
+# Resume after a crash (issue 14): a run with --checkpoint is killed with SIGKILL at random
+# points, several times, and continued with --resume; its outputs are the uninterrupted
+# run's. A torn last record (a power cut in the middle of an append) is detected and its
+# sample run again; a checkpoint of another run is refused.
+. "$(dirname "$0")/lib.sh"
+. "$SRC/tests/cli/same_outputs.sh"
+
+N=1000
+Q="$EX/quick.yaml"
+run 0 "$CHUTE" mc "$Q" --samples $N --out ref --quiet --threads 2
+
+# Records in the checkpoint (its lines after the 10 of the header).
+records() { [ -f "$1" ] && echo $(( $(wc -l < "$1") - 10 )) || echo 0; }
+
+# Kill at random points: 0.15 .. 0.5 s into each attempt (the whole run takes about 1.4 s here,
+# longer under sanitizers, so each kill lands in the middle of it). The seed is printed.
+seed=${RESUME_TEST_SEED:-$(date +%s)}
+echo "kill delays from seed $seed"
+kills=0 before=0
+for attempt in 1 2 3 4; do
+    delay=$(awk -v s="$seed" -v a="$attempt" 'BEGIN { srand(s + 97 * a); printf "%.2f", 0.15 + 0.35 * rand() }')
+    if [ "$attempt" = 1 ]; then
+        "$CHUTE" mc "$Q" --samples $N --out run --quiet --threads 2 --checkpoint ck.samples > /dev/null 2> err.txt &
+    else
+        "$CHUTE" mc "$Q" --samples $N --out run --quiet --threads 2 --checkpoint ck.samples --resume > /dev/null 2> err.txt &
+    fi
+    pid=$!
+    sleep "$delay"
+    if kill -KILL $pid 2> /dev/null; then kills=$((kills + 1)); fi
+    wait $pid 2> /dev/null
+    now=$(records ck.samples)
+    echo "attempt $attempt: killed after $delay s, $now records kept"
+    [ "$now" -ge "$before" ] || fail "the checkpoint lost records: $before, then $now"
+    before=$now
+done
+[ "$kills" -ge 2 ] || fail "only $kills of the runs were still going when killed: the test did not test resuming"
+[ "$(records ck.samples)" -lt $N ] || fail "the killed runs finished everything: nothing left to resume"
+[ ! -e run/landings.csv ] || fail "a killed run wrote outputs"
+
+# Continue to the end: the uninterrupted run's outputs.
+run 0 "$CHUTE" mc "$Q" --samples $N --out run --quiet --threads 1 --checkpoint ck.samples --resume
+grep -q "resuming from ck.samples" err.txt || fail "no resume message: $(cat err.txt)"
+same_outputs ref run
+[ "$(records ck.samples)" = $N ] || fail "the checkpoint has $(records ck.samples) records, expected $N"
+
+# A torn last record (7 bytes cut off): detected, dropped, run again; the same outputs.
+size=$(wc -c < ck.samples)
+head -c $((size - 7)) ck.samples > torn.samples
+run 0 "$CHUTE" mc "$Q" --samples $N --out torn --quiet --checkpoint torn.samples --resume
+grep -q "torn.samples: the last record was cut short" err.txt || fail "the torn record is not reported: $(cat err.txt)"
+grep -q "$((N - 1)) of $N samples already done" err.txt || fail "the torn record was not the only one redone"
+same_outputs ref torn
+cmp -s torn.samples ck.samples || {
+    # The redone record comes back the same, unless the torn one was not the last sample: then
+    # only the set of records must be equal.
+    sort torn.samples > a.s && sort ck.samples > b.s && cmp -s a.s b.s || fail "the repaired checkpoint differs"
+}
+
+# A damaged record before the end: an error, not silently dropped.
+awk 'NR == 50 { sub(/p\+/, "p-") } { print }' ck.samples > mid.samples
+run 1 "$CHUTE" mc "$Q" --samples $N --out mid --quiet --checkpoint mid.samples --resume
+grep -q "mid.samples:50: a damaged sample record" err.txt || fail "a damaged record is not reported: $(cat err.txt)"
+
+# A checkpoint of another run (seed), an existing one without --resume, --resume alone: refused.
+run 2 "$CHUTE" mc "$Q" --samples $N --seed 8 --out other --quiet --checkpoint ck.samples --resume
+grep -q "seed 7.*seed 8" err.txt || fail "a checkpoint of another seed is not refused: $(cat err.txt)"
+run 2 "$CHUTE" mc "$Q" --samples $N --out again --quiet --checkpoint ck.samples
+grep -q "exists: add --resume" err.txt || fail "an existing checkpoint is overwritten"
+run 2 "$CHUTE" mc "$Q" --resume
+grep -q "needs --checkpoint" err.txt || fail "--resume without --checkpoint is not refused"
+
+# A shard with a checkpoint: killed once, resumed, the same shard file as a straight one.
+run 0 "$CHUTE" mc "$Q" --samples $N --shard 2/2 --out s-ref --quiet
+"$CHUTE" mc "$Q" --samples $N --shard 2/2 --out s-ck --quiet --checkpoint s.samples > /dev/null 2>&1 &
+pid=$!
+sleep 0.3
+kill -KILL $pid 2> /dev/null
+wait $pid 2> /dev/null
+run 0 "$CHUTE" mc "$Q" --samples $N --shard 2/2 --out s-ck --quiet --checkpoint s.samples --resume
+sort s-ref/shard-2-of-2.samples > a.s && sort s-ck/shard-2-of-2.samples > b.s
+cmp -s a.s b.s || fail "a resumed shard differs from a straight one"
+echo "cli_resume: ok ($kills kills)"
