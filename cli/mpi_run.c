@@ -87,6 +87,7 @@ typedef struct master {
     size_t done, total, own_before;
     int failed;                /* a sink failed, a fingerprint differed */
     size_t *ran, blocks;       /* samples run by each rank, blocks handed out */
+    double serve_s;            /* rank 0's time receiving and storing the others' blocks */
 } master;
 
 static void assign(master *m, int dest)
@@ -103,7 +104,15 @@ static void assign(master *m, int dest)
 }
 
 /* One message from a worker: its fingerprint, or a finished block (then the next block). */
+static void serve_one(master *m, MPI_Status *st);
 static void serve(master *m, MPI_Status *st)
+{
+    double t0 = now_s();
+    serve_one(m, st);
+    m->serve_s += now_s() - t0;
+}
+
+static void serve_one(master *m, MPI_Status *st)
 {
     int len = 0;
     MPI_Get_count(st, MPI_BYTE, &len);
@@ -228,7 +237,9 @@ static int run_plan(chute_mc *mc, mc_results *r, const mcexec_plan *p, int quiet
     /* Who ran what (the queue is dynamic: the split depends on the ranks' speeds). */
     printf("chute mc: %d MPI ranks x %d thread%s, %zu blocks; samples run by rank", ops.size, threads,
            threads == 1 ? "" : "s", m.blocks);
-    for (int k = 0; k < ops.size; k++) printf(" %d: %zu%s", k, m.ran[k], k + 1 < ops.size ? "," : "\n");
+    size_t others = m.done;
+    for (int k = 0; k < ops.size; k++) printf(" %d: %zu%s", k, m.ran[k], k + 1 < ops.size ? "," : "");
+    printf("; gathering them took rank 0 %.2f us a sample\n", others ? 1e6 * m.serve_s / (double)others : 0.0);
     free(m.ran);
     free(m.stopped);
     free(m.buf);

@@ -16,8 +16,8 @@ run 0 "$CHUTE" mc "$Q" --samples $N --out ref --quiet --threads 2
 ranks_line() { grep "MPI ranks" out.txt || fail "no line on the ranks: $(cat out.txt)"; }
 check_split() {
     line=$(ranks_line)
-    total=$(echo "$line" | sed 's/.*samples run by rank//' | tr ',' '\n' | awk -F': ' '{ s += $2 } END { print s }')
-    busy=$(echo "$line" | sed 's/.*samples run by rank//' | tr ',' '\n' | awk -F': ' '$2 > 0 { n++ } END { print n }')
+    total=$(echo "$line" | sed 's/.*samples run by rank//; s/;.*//' | tr ',' '\n' | awk -F': ' '{ s += $2 } END { print s }')
+    busy=$(echo "$line" | sed 's/.*samples run by rank//; s/;.*//' | tr ',' '\n' | awk -F': ' '$2 > 0 { n++ } END { print n }')
     [ "$total" = "$1" ] || fail "the ranks ran $total samples, expected $1: $line"
     [ "$busy" -ge 2 ] || fail "only $busy rank ran samples: $line"
 }

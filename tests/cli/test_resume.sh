@@ -43,6 +43,10 @@ grep -q "resuming from ck.samples" err.txt || fail "no resume message: $(cat err
 same_outputs ref run
 [ "$(records ck.samples)" = $N ] || fail "the checkpoint has $(records ck.samples) records, expected $N"
 
+# A complete checkpoint is a sample file of the whole run: chute merge takes it as one shard.
+run 0 "$CHUTE" merge ck.samples --out fromck
+same_outputs ref fromck
+
 # A torn last record (7 bytes cut off): detected, dropped, run again; the same outputs.
 size=$(wc -c < ck.samples)
 head -c $((size - 7)) ck.samples > torn.samples
