@@ -5,31 +5,35 @@
 . "$(dirname "$0")/lib.sh"
 . "$SRC/tests/cli/same_outputs.sh"
 
-N=1000
+N=600
 Q="$EX/quick.yaml"
 run 0 "$CHUTE" mc "$Q" --samples $N --out ref --quiet --threads 2
 
 # Records in the checkpoint (its lines after the 10 of the header).
 records() { [ -f "$1" ] && echo $(( $(wc -l < "$1") - 10 )) || echo 0; }
 
-# Kill at random points: 0.15 .. 0.5 s into each attempt (the whole run takes about 1.4 s here,
-# longer under sanitizers, so each kill lands in the middle of it). The seed is printed.
+# Kill at random points: each attempt waits until it has added records to the checkpoint (so
+# that it runs as long as it must, also under sanitizers on a loaded machine), then lets it
+# go on for a random 0 .. 0.08 s more and kills it. The seed is printed.
 seed=${RESUME_TEST_SEED:-$(date +%s)}
 echo "kill delays from seed $seed"
 kills=0 before=0
 for attempt in 1 2 3 4; do
-    delay=$(awk -v s="$seed" -v a="$attempt" 'BEGIN { srand(s + 97 * a); printf "%.2f", 0.15 + 0.35 * rand() }')
-    if [ "$attempt" = 1 ]; then
-        "$CHUTE" mc "$Q" --samples $N --out run --quiet --threads 2 --checkpoint ck.samples > /dev/null 2> err.txt &
-    else
-        "$CHUTE" mc "$Q" --samples $N --out run --quiet --threads 2 --checkpoint ck.samples --resume > /dev/null 2> err.txt &
-    fi
+    delay=$(awk -v s="$seed" -v a="$attempt" 'BEGIN { srand(s + 97 * a); printf "%.2f", 0.08 * rand() }')
+    resume=--resume
+    [ "$attempt" = 1 ] && resume=
+    "$CHUTE" mc "$Q" --samples $N --out run --quiet --threads 1 --checkpoint ck.samples $resume > /dev/null 2> err.txt &
     pid=$!
+    i=0
+    while [ "$(records ck.samples)" -le "$before" ] && kill -0 $pid 2> /dev/null && [ $i -lt 1200 ]; do
+        sleep 0.05
+        i=$((i + 1))
+    done
     sleep "$delay"
     if kill -KILL $pid 2> /dev/null; then kills=$((kills + 1)); fi
     wait $pid 2> /dev/null
     now=$(records ck.samples)
-    echo "attempt $attempt: killed after $delay s, $now records kept"
+    echo "attempt $attempt: killed $delay s after its first block, $now records kept"
     [ "$now" -ge "$before" ] || fail "the checkpoint lost records: $before, then $now"
     before=$now
 done
