@@ -1,0 +1,231 @@
+/*
+ * Sample files and fingerprints (issue 14), the parts the end-to-end tests cannot reach
+ * exhaustively: every double (subnormals, -0, DBL_MAX, random bit patterns) comes back from
+ * a shard file with the same bits (NaN as a NaN); a record cut at any byte is a torn last
+ * record, never a wrong value; a changed record before the end is an error; the shard
+ * ranges cover the samples exactly once; and the fingerprint changes with what changes
+ * results (seed, samples, a config value) but not with the thread count.
+ */
+#include <float.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include "build.h"
+#include "fingerprint.h"
+#include "shard.h"
+#include "test_util.h"
+
+static double *col(mc_results *r, int c)
+{
+    double *const cols[11] = {r->x, r->y, r->t, r->speed, r->alpha, r->step, r->t_drogue, r->t_deploy,
+                              r->t_ls, r->t_full, r->riser};
+    return cols[c];
+}
+
+static shard_header header(size_t first, size_t count)
+{
+    shard_header h;
+    memset(&h, 0, sizeof h);
+    memcpy(h.fingerprint, "0123456789abcdef0123456789abcdef", FINGERPRINT_HEX);
+    snprintf(h.library, sizeof h.library, "%s", chute_version());
+    h.config = "dir with space/run.yaml";
+    h.samples = 1000, h.seed = 18446744073709551615ull, h.first = first, h.count = count, h.columns = 11;
+    h.extra_columns = 1;
+    return h;
+}
+
+/* n samples of awkward values into r (which holds samples 0 .. n-1). */
+static void fill(mc_results *r, size_t n)
+{
+    static const double special[] = {0.0, -0.0, DBL_MIN, -DBL_MIN, DBL_MAX, -DBL_MAX, 4.9406564584124654e-324,
+                                     1.0 / 3.0, -2.5e-310, 1e300, NAN, INFINITY, -INFINITY};
+    rng g = {42};
+    for (size_t i = 0; i < n; i++) {
+        r->status[i] = (int32_t)(i % (size_t)chute_sample_status_count());
+        if (r->status[i] == CHUTE_SAMPLE_NOT_RUN) r->status[i] = CHUTE_SAMPLE_OK;
+        for (int c = 0; c < 11; c++) {
+            double v;
+            if ((i * 11 + (size_t)c) < sizeof special / sizeof special[0]) v = special[i * 11 + (size_t)c];
+            else {
+                uint64_t b = rng_next(&g);
+                memcpy(&v, &b, sizeof v); /* any bit pattern: NaNs, infinities, subnormals included */
+            }
+            col(r, c)[i] = v;
+        }
+    }
+}
+
+static void same_bits(const mc_results *a, mc_results *b, size_t n)
+{
+    for (size_t i = 0; i < n; i++) {
+        assert_int_equal(a->status[i], b->status[i]);
+        for (int c = 0; c < 11; c++) {
+            double x = col((mc_results *)a, c)[i], y = col(b, c)[i];
+            if (isnan(x)) assert_true(isnan(y));
+            else assert_memory_equal(&x, &y, sizeof x);
+        }
+    }
+}
+
+/* Writes header + records of r into a memory file; *len gets its size. */
+static char *write_file(const shard_header *h, const mc_results *r, size_t *len)
+{
+    char *buf = NULL;
+    FILE *f = open_memstream(&buf, len);
+    assert_non_null(f);
+    assert_int_equal(shard_write_header(f, h), 0);
+    assert_int_equal(shard_write_records(f, r, h->first, 0, r->n), 0);
+    assert_int_equal(fclose(f), 0);
+    return buf;
+}
+
+static int read_back(const char *text, size_t len, mc_results *r, shard_read *rd, shard_header *h)
+{
+    FILE *f = fmemopen((void *)text, len, "r");
+    assert_non_null(f);
+    unsigned char *have = calloc(r->n, 1);
+    int rc = shard_read_header(f, "mem", h);
+    if (rc == 0) rc = shard_read_records(f, "mem", h, r, h->first, have, rd);
+    fclose(f);
+    free(have);
+    return rc;
+}
+
+static void exact_round_trip(void **state)
+{
+    (void)state;
+    enum { N = 400 };
+    mc_results a, b;
+    assert_int_equal(results_alloc(&a, N), 0);
+    assert_int_equal(results_alloc(&b, N), 0);
+    fill(&a, N);
+    shard_header h = header(300, N), got;
+    size_t len = 0;
+    char *text = write_file(&h, &a, &len);
+    shard_read rd;
+    assert_int_equal(read_back(text, len, &b, &rd, &got), 0);
+    assert_int_equal(rd.records, N);
+    assert_false(rd.torn);
+    assert_string_equal(got.fingerprint, h.fingerprint);
+    assert_string_equal(got.config, h.config);
+    assert_true(got.seed == h.seed && got.first == 300 && got.count == N && got.samples == 1000);
+    assert_int_equal(got.extra_columns, 1);
+    same_bits(&a, &b, N);
+    shard_header_free(&got);
+    free(text);
+    results_free(&a);
+    results_free(&b);
+}
+
+/* The file cut at every byte of its last record: a torn record, the others intact. */
+static void torn_at_any_byte(void **state)
+{
+    (void)state;
+    enum { N = 5 };
+    mc_results a, b;
+    assert_int_equal(results_alloc(&a, N), 0);
+    fill(&a, N);
+    shard_header h = header(0, N), got;
+    size_t len = 0;
+    char *text = write_file(&h, &a, &len);
+    size_t last = len - 1;
+    while (last > 0 && text[last - 1] != '\n') last--; /* start of the last record */
+    for (size_t cut = last + 1; cut < len; cut++) {
+        assert_int_equal(results_alloc(&b, N), 0);
+        shard_read rd;
+        assert_int_equal(read_back(text, cut, &b, &rd, &got), 0);
+        assert_true(rd.torn);
+        assert_int_equal(rd.records, N - 1);
+        assert_int_equal((size_t)rd.good_end, last);
+        same_bits(&a, &b, N - 1);
+        assert_int_equal(b.status[N - 1], CHUTE_SAMPLE_NOT_RUN); /* not filled: it runs again */
+        shard_header_free(&got);
+        results_free(&b);
+    }
+    /* A changed character anywhere in a record before the last: an error. */
+    size_t second = 0;
+    for (size_t i = 0, lines = 0; i < len; i++)
+        if (text[i] == '\n' && ++lines == 11) { second = i + 1; break; }
+    assert_true(second > 0);
+    for (size_t i = second; text[i] != '\n'; i++) {
+        char save = text[i];
+        text[i] = save == '1' ? '2' : '1';
+        assert_int_equal(results_alloc(&b, N), 0);
+        shard_read rd;
+        assert_int_equal(read_back(text, len, &b, &rd, &got), -1);
+        shard_header_free(&got);
+        results_free(&b);
+        text[i] = save;
+    }
+    /* A changed header line that still reads (samples 1000 -> 2000): the check line refuses it. */
+    char *p = strstr(text, "samples 1000");
+    assert_non_null(p);
+    p[8] = '2';
+    assert_int_equal(results_alloc(&b, N), 0);
+    shard_read rd;
+    assert_int_equal(read_back(text, len, &b, &rd, &got), -1);
+    results_free(&b);
+    free(text);
+    results_free(&a);
+}
+
+static void ranges_cover_once(void **state)
+{
+    (void)state;
+    static const size_t ns[] = {1, 2, 7, 241, 1000, 1000003};
+    for (size_t a = 0; a < sizeof ns / sizeof ns[0]; a++) {
+        for (size_t k = 1; k <= 17 && k <= ns[a]; k++) {
+            size_t next = 0, lo = SIZE_MAX, hi = 0;
+            for (size_t i = 1; i <= k; i++) {
+                size_t first, count;
+                shard_range(ns[a], i, k, &first, &count);
+                assert_true(first == next); /* contiguous, in order, no overlap */
+                next = first + count;
+                if (count < lo) lo = count;
+                if (count > hi) hi = count;
+            }
+            assert_true(next == ns[a]);
+            assert_true(hi - lo <= 1 && lo >= 1);
+        }
+    }
+}
+
+static void fingerprint_tracks_results(void **state)
+{
+    (void)state;
+    char base[FINGERPRINT_HEX], other[FINGERPRINT_HEX];
+    cli_config cfg;
+    cli_model m;
+    assert_int_equal(config_default(&cfg), 0);
+    cfg.samples = 10;
+    assert_int_equal(build_model(&cfg, 1, &m), 0);
+    assert_int_equal(fingerprint_compute(&cfg, m.mc, base), 0);
+    assert_int_equal(strlen(base), 32);
+    cfg.threads = 7; /* how a run is executed changes nothing */
+    assert_int_equal(fingerprint_compute(&cfg, m.mc, other), 0);
+    assert_string_equal(base, other);
+    model_free(&m);
+    struct { const char *what; size_t samples; uint64_t seed; double psi; } v[] = {
+        {"samples", 11, 1, NAN}, {"seed", 10, 2, NAN}, {"psi", 10, 1, 8.5}};
+    double psi0 = cfg.wind.psi_m_s;
+    for (size_t i = 0; i < sizeof v / sizeof v[0]; i++) {
+        cfg.samples = v[i].samples, cfg.seed = v[i].seed, cfg.wind.psi_m_s = isnan(v[i].psi) ? psi0 : v[i].psi;
+        assert_int_equal(build_model(&cfg, 1, &m), 0);
+        assert_int_equal(fingerprint_compute(&cfg, m.mc, other), 0);
+        if (strcmp(base, other) == 0) fail_msg("the fingerprint does not change with %s", v[i].what);
+        model_free(&m);
+    }
+    config_free(&cfg);
+}
+
+int main(void)
+{
+    const struct CMUnitTest tests[] = {
+        cmocka_unit_test(exact_round_trip),
+        cmocka_unit_test(torn_at_any_byte),
+        cmocka_unit_test(ranges_cover_once),
+        cmocka_unit_test(fingerprint_tracks_results),
+    };
+    return cmocka_run_group_tests(tests, NULL, NULL);
+}
