@@ -56,7 +56,8 @@ static const struct opt_def {
     {"--threads", OPT_THREADS, 1}, {"--quiet", OPT_QUIET, 0},     {"--sample", OPT_SAMPLE, 1},
     {"--step", OPT_STEP, 1},       {"--from", OPT_RANGE, 1},      {"--to", OPT_RANGE, 1},
     {"--memory-limit", OPT_MEMORY, 1}, {"--method", OPT_METHOD, 1},   {"--until", OPT_UNTIL, 1},
-    {"--set", OPT_SET, 1},             {"--sweep", OPT_SWEEP, 1},
+    {"--set", OPT_SET, 1},             {"--sweep", OPT_SWEEP, 1},     {"--shard", OPT_SHARD, 1},
+    {"--checkpoint", OPT_CHECKPOINT, 1}, {"--resume", OPT_CHECKPOINT, 0},
 };
 
 int args_parse(const char *cmd, int argc, char **argv, unsigned allowed, usage_fn usage, cli_opts *o)
@@ -154,6 +155,20 @@ int args_parse(const char *cmd, int argc, char **argv, unsigned allowed, usage_f
             if (!set && o->nsweeps == ARGS_MAX_SWEEPS) return bad(cmd, d->name, "one or two of them (a grid)", val);
             if (set) o->sets[o->nsets++] = val;
             else o->sweeps[o->nsweeps++] = val;
+        } else if (strcmp(d->name, "--shard") == 0) {
+            /* K/N, 1 <= K <= N: shard K of N equal contiguous ranges (shard.h). */
+            char *end1 = NULL, *end2 = NULL;
+            errno = 0;
+            unsigned long long k = val[0] >= '0' && val[0] <= '9' ? strtoull(val, &end1, 10) : 0;
+            unsigned long long n = end1 && *end1 == '/' && end1[1] >= '0' && end1[1] <= '9' ? strtoull(end1 + 1, &end2, 10) : 0;
+            if (!end2 || *end2 != '\0' || errno == ERANGE || k < 1 || n < 1 || k > n)
+                return bad(cmd, d->name, "K/N with 1 <= K <= N, e.g. 2/8", val);
+            o->shard_k = (size_t)k, o->shard_n = (size_t)n, o->has_shard = 1;
+        } else if (strcmp(d->name, "--checkpoint") == 0) {
+            if (!val[0]) return bad(cmd, d->name, "a file name", val);
+            o->checkpoint = val;
+        } else if (strcmp(d->name, "--resume") == 0) {
+            o->resume = 1;
         } else if (strcmp(d->name, "--from") == 0) {
             if (to_double(val, &o->from) != 0) return bad(cmd, d->name, "an altitude in metres", val);
             o->has_from = 1;

@@ -25,7 +25,9 @@ enum {
     OPT_METHOD = 1 << 10,  /* --method NAME (sensitivity: sobol or src; checked by the command) */
     OPT_UNTIL = 1 << 11,   /* --until EXPR (mc: a convergence target; parsed by until.c) */
     OPT_SET = 1 << 12,     /* --set key=value, repeatable (allowed wherever CONFIG is) */
-    OPT_SWEEP = 1 << 13    /* --sweep key=v1,v2,... (chute study), up to ARGS_MAX_SWEEPS */
+    OPT_SWEEP = 1 << 13,   /* --sweep key=v1,v2,... (chute study), up to ARGS_MAX_SWEEPS */
+    OPT_SHARD = 1 << 14,   /* --shard K/N (issue 14) */
+    OPT_CHECKPOINT = 1 << 15 /* --checkpoint FILE, --resume (issue 14) */
 };
 
 #define ARGS_MAX_SETS 64
@@ -46,6 +48,11 @@ typedef struct cli_opts {
     size_t nsets, nsweeps;
     const char *sets[ARGS_MAX_SETS];     /* "key=value" as given, in order */
     const char *sweeps[ARGS_MAX_SWEEPS]; /* "key=v1,v2,..." as given */
+    /* Issue 14: run shard K of N (1-based K; has_shard 0: the whole run), keep finished
+     * samples in a checkpoint file, continue from it. */
+    int has_shard, resume;
+    size_t shard_k, shard_n;
+    const char *checkpoint;
 } cli_opts;
 
 typedef void (*usage_fn)(FILE *f);

@@ -10,5 +10,6 @@ int cmd_wind(int argc, char **argv);
 int cmd_config_keys(int argc, char **argv);
 int cmd_sensitivity(int argc, char **argv);
 int cmd_carp(int argc, char **argv);
+int cmd_merge(int argc, char **argv);  /* issue 14: run_merge.c */
 
 #endif

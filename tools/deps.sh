@@ -3,7 +3,8 @@
 # a C compiler, CMake, make, pkg-config, cmocka (tests), libyaml (the chute tool's config
 # parser), xmllint (tests check the SVG/KML outputs are well-formed), ecCodes (the GRIB2
 # component), Debian's python3 with numpy, pytest, matplotlib, setuptools and pip (the
-# Python package's tests; CHUTE_DEPS_PYTHON=0 skips them) and, with
+# Python package's tests; CHUTE_DEPS_PYTHON=0 skips them), OpenMPI (chute mc over MPI ranks;
+# CHUTE_DEPS_MPI=0 skips it) and, with
 # CHUTE_DEPS_ABI=1, abigail-tools (abidiff, the ABI check of tools/test.sh) and binutils.
 # Runs apt-get only when something is missing, and only as root (otherwise it says what to
 # install).
@@ -28,6 +29,12 @@ if [ "${CHUTE_DEPS_PYTHON:-1}" = 1 ]; then
     for m in numpy:python3-numpy pytest:python3-pytest matplotlib:python3-matplotlib setuptools:python3-setuptools pip:python3-pip; do
         /usr/bin/python3 -c "import ${m%%:*}" >/dev/null 2>&1 || need+=("${m#*:}")
     done
+fi
+# OpenMPI: `chute mc` over MPI ranks (issue 14, CHUTE_WITH_MPI=AUTO finds it) and its test
+# cli_mpi, which runs mpirun; CHUTE_DEPS_MPI=0 leaves it out (the tool then runs in one process).
+if [ "${CHUTE_DEPS_MPI:-1}" = 1 ]; then
+    command -v mpicc >/dev/null 2>&1 || need+=(libopenmpi-dev)
+    command -v mpirun >/dev/null 2>&1 || need+=(openmpi-bin)
 fi
 if [ "${CHUTE_DEPS_VALGRIND:-0}" = 1 ]; then command -v valgrind >/dev/null 2>&1 || need+=(valgrind); fi
 # CHUTE_DEPS_FUZZ=1 (tools/fuzz.sh): clang and its libFuzzer runtime (libclang-rt-dev).
