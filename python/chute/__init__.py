@@ -13,11 +13,11 @@ from .enums import (AtmosphereModel, Counter, Distribution, FillKind, GustMode, 
 from .components import Atmosphere, Canopy, Network, Payload, Profile, Wind
 from .sim import BodyState, Interrupted, Landing, Sim, record_dtype
 from .mc import MonteCarlo, Results, result_dtype
-from . import stats
+from . import stats, sensitivity
 from ._handle import live_handles
 from .config import Config, load_config
 
-__version__ = "1.1.0"
+__version__ = "1.2.0"
 #: Version of the loaded library, "MAJOR.MINOR.PATCH".
 library_version = _decode(_f.chute_version())
 

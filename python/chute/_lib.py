@@ -15,7 +15,7 @@ import os
 
 #: The library version this package was written against (CHUTE_VERSION_ENCODE).
 MAJOR = 1
-MIN_MINOR = 1  # the 1.1 functions (stages, step control, weather) are declared below
+MIN_MINOR = 2  # the 1.2 functions (per-group seeds, sensitivity, proportion/polygon stats) are declared below
 
 vp, dbl, i32, size_t, u64 = C.c_void_p, C.c_double, C.c_int, C.c_size_t, C.c_uint64
 DP, IP, ZP, UP = C.POINTER(dbl), C.POINTER(i32), C.POINTER(size_t), C.POINTER(u64)
@@ -253,6 +253,18 @@ _decl(i32, "chute_stats_ellipse", DP, dbl, DP, DP, DP)
 _decl(i32, "chute_stats_convergence", size_t, DP, DP, size_t, ZP, DP, DP, DP, DP)
 _decl(i32, "chute_stats_fraction_in_circle", size_t, DP, DP, dbl, dbl, dbl, DP, DP, DP)
 _decl(i32, "chute_stats_fraction_in_polygon", size_t, DP, DP, size_t, DP, DP, DP, DP, DP)
+# 1.2: per-group seeds (mc.h), sensitivity.h, stats.h additions
+_decl(i32, "chute_mc_set_input_seed", vp, i32, u64)
+_decl(i32, "chute_mc_clear_input_seed", vp, i32)
+_decl(i32, "chute_mc_get_input_seed", vp, i32, IP, UP)
+_decl(i32, "chute_mc_set_wind_seed", vp, u64)
+_decl(i32, "chute_mc_clear_wind_seed", vp)
+_decl(i32, "chute_mc_get_wind_seed", vp, IP, UP)
+_decl(i32, "chute_sensitivity_sobol", size_t, DP, DP, DP, DP, DP, DP, DP)
+_decl(i32, "chute_sensitivity_src", size_t, size_t, DP, size_t, DP, DP, DP)
+_decl(i32, "chute_stats_proportion_interval", size_t, size_t, dbl, DP, DP)
+_decl(i32, "chute_stats_count_in_polygon", size_t, DP, DP, size_t, DP, DP, dbl, dbl, ZP)
+_decl(i32, "chute_stats_polygon_area", size_t, DP, DP, DP, DP)
 # weather.h
 _decl(i32, "chute_profile_set_unit", vp, CP, CP)
 _decl(i32, "chute_profile_get_unit", vp, CP, CP, size_t)

@@ -166,6 +166,7 @@ class Config(Handle):
         from .mc import MonteCarlo
         m = self._lend("mc", MonteCarlo)
         m.results = None
+        m._wind = self.wind
         return m
 
     @property

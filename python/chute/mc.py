@@ -119,6 +119,7 @@ class MonteCarlo(Handle):
               lambda: decode(err.value))
         Handle.__init__(self, out.value)
         self._keep = list(sim._keep) + (list(wind._keep) if wind is not None else [])
+        self._wind = wind  # for sobol(): is the wind random (a "gusts" group)?
         self.results = None
 
     samples = property(lambda self: self._z("get_samples"), lambda self, v: self._call("set_samples", int(v)))
@@ -142,6 +143,45 @@ class MonteCarlo(Handle):
     @seed.setter
     def seed(self, v):
         self._call("set_seed", int(v))
+
+    # --- per-group seeds (1.2; mc.h): the pick-freeze matrices of chute.sensitivity
+    def set_input_seed(self, input, seed):
+        """Draws input (McInput or library name) of every sample from its own seed: sample i
+        then has the value of that input that sample i of a run with that seed has."""
+        self._call("set_input_seed", int(McInput.parse(input)), int(seed))
+
+    def clear_input_seed(self, input=None):
+        """The input (None: every input) follows the run's seed again."""
+        self._call("clear_input_seed", -1 if input is None else int(McInput.parse(input)))
+
+    def get_input_seed(self, input):
+        """The input's own seed, or None when it follows the run's seed."""
+        own, seed = C.c_int(), C.c_uint64()
+        self._get("get_input_seed", int(McInput.parse(input)), C.byref(own), C.byref(seed))
+        return seed.value if own.value else None
+
+    @property
+    def wind_seed(self):
+        """The wind group's own seed (gust zones, perturbation, ensemble member), or None when
+        it follows the run's seed. Assign None to clear it."""
+        own, seed = C.c_int(), C.c_uint64()
+        self._get("get_wind_seed", C.byref(own), C.byref(seed))
+        return seed.value if own.value else None
+
+    @wind_seed.setter
+    def wind_seed(self, v):
+        if v is None:
+            self._call("clear_wind_seed")
+        else:
+            self._call("set_wind_seed", int(v))
+
+    def sobol(self, outputs=("x_m", "y_m", "miss"), groups=None, target=(0.0, 0.0), samples=None, seed=None,
+              progress=False):
+        """Sobol indices of outputs by pick-freeze runs, as `chute sensitivity` computes them:
+        chute.sensitivity.sobol_study (its docstring says what the arguments are)."""
+        from .sensitivity import sobol_study
+        return sobol_study(self, outputs=outputs, groups=groups, target=target, samples=samples, seed=seed,
+                           progress=progress)
 
     @property
     def effective_threads(self):

@@ -127,3 +127,49 @@ def fraction_in_polygon(x, y, vertices):
     _chk(lib.chute_stats_fraction_in_polygon(x.size, dptr(x), dptr(y), vx.size, dptr(vx), dptr(vy), C.byref(f),
                                               C.byref(lo), C.byref(hi)), "fraction_in_polygon")
     return f.value, lo.value, hi.value
+
+
+# --- 1.2: proportion intervals and polygons (stats.h)
+def proportion_interval(k, n, confidence=0.95):
+    """Wilson score interval (lo, hi) of the proportion k / n at a two-sided confidence
+    (docs/model.md, Eq. 40)."""
+    lo, hi = C.c_double(), C.c_double()
+    if k < 0 or n < 0:
+        raise ValueError(f"proportion_interval: k and n must be >= 0, got k = {k}, n = {n}")
+    _chk(lib.chute_stats_proportion_interval(int(k), int(n), float(confidence), C.byref(lo), C.byref(hi)),
+         "proportion_interval")
+    return lo.value, hi.value
+
+
+def _polygon(vertices):
+    v = np.asarray(vertices, dtype=float)
+    if v.ndim != 2 or v.shape[1] != 2:
+        raise ValueError(f"vertices must be an (nv, 2) array of (x, y), got shape {v.shape}")
+    return np.ascontiguousarray(v[:, 0]), np.ascontiguousarray(v[:, 1])
+
+
+def count_in_polygon(x, y, vertices, shift=(0.0, 0.0)):
+    """Number of points (x + dx, y + dy) inside the polygon (even-odd rule, as
+    fraction_in_polygon); shift moves the point set without copying it."""
+    x, y = _xy(x, y)
+    vx, vy = _polygon(vertices)
+    cnt = C.c_size_t()
+    _chk(lib.chute_stats_count_in_polygon(x.size, dptr(x), dptr(y), vx.size, dptr(vx), dptr(vy), float(shift[0]),
+                                           float(shift[1]), C.byref(cnt)), "count_in_polygon")
+    return cnt.value
+
+
+def polygon_area(vertices):
+    """Signed area (positive counter-clockwise, x east, y north)."""
+    vx, vy = _polygon(vertices)
+    a = C.c_double()
+    _chk(lib.chute_stats_polygon_area(vx.size, dptr(vx), dptr(vy), C.byref(a), None), "polygon_area")
+    return a.value
+
+
+def polygon_centroid(vertices):
+    """Centroid (2,) of a polygon of nonzero area (chute.InvalidArgError for zero area)."""
+    vx, vy = _polygon(vertices)
+    c = (C.c_double * 2)()
+    _chk(lib.chute_stats_polygon_area(vx.size, dptr(vx), dptr(vy), None, c), "polygon_area")
+    return np.array(c[:])

@@ -100,12 +100,14 @@ def test_version_check_refuses_another_major(tmp_path, root):
 
 def test_version_numbers_the_package_accepts():
     from chute._lib import check_version
-    assert check_version(1001000, "x") == (1, 1, 0)
+    assert check_version(1002000, "x") == (1, 2, 0)
     assert check_version(1002003, "x") == (1, 2, 3)
     with pytest.raises(ImportError, match="is libchute 2.0.0; this package needs 1.x"):
         check_version(2000000, "libchute.so.2")
     with pytest.raises(ImportError, match="1.0.5"):
         check_version(1000005, "old")
+    with pytest.raises(ImportError, match=r"libchute 1\.1\.4; this package needs 1\.x with x >= 2"):
+        check_version(1001004, "libchute 1.1")  # the 1.2 functions (seeds, sensitivity) are declared
     number = chute._lib.cdll.chute_version_number()
     assert chute.version_tuple == check_version(number, "loaded")
     assert chute.library_version == "%d.%d.%d" % chute.version_tuple

@@ -45,3 +45,39 @@ def test_error_names_the_function():
         stats.summarize([1.0], [2.0])
     with pytest.raises(ValueError, match="differ"):
         stats.summarize([1.0, 2.0], [2.0])
+
+
+def test_proportion_interval_is_wilsons():
+    from statistics import NormalDist
+    for k, n, conf in ((0, 10, 0.95), (7, 20, 0.9), (20, 20, 0.99), (513, 1000, 0.95)):
+        z = NormalDist().inv_cdf(0.5 + conf / 2)
+        p = k / n
+        centre = (p + z * z / (2 * n)) / (1 + z * z / n)
+        half = z / (1 + z * z / n) * np.sqrt(p * (1 - p) / n + z * z / (4 * n * n))
+        lo, hi = stats.proportion_interval(k, n, conf)
+        assert (lo, hi) == pytest.approx((centre - half, centre + half), rel=1e-9, abs=1e-12)
+    # the interval fraction_in_circle gives with its count is the 95 % one (to 1e-8: the
+    # two compute z_0.975 differently, they differ at ~1e-9)
+    x = np.arange(10.0)
+    f, lo, hi = stats.fraction_in_circle(x, np.zeros(10), (0, 0), 3.5)
+    assert (lo, hi) == pytest.approx(stats.proportion_interval(4, 10), rel=1e-8)
+    with pytest.raises(chute.InvalidArgError, match="chute_stats_proportion_interval"):
+        stats.proportion_interval(11, 10)
+
+
+def test_polygon_count_area_centroid():
+    # an L: the unit square [0,2]^2 without [1,2]x[1,2], counter-clockwise: area 3,
+    # centroid (5/6, 5/6) (three unit squares with centres (0.5,0.5), (1.5,0.5), (0.5,1.5))
+    L = [(0, 0), (2, 0), (2, 1), (1, 1), (1, 2), (0, 2)]
+    assert stats.polygon_area(L) == pytest.approx(3.0, rel=1e-15)
+    assert stats.polygon_area(L[::-1]) == pytest.approx(-3.0, rel=1e-15)
+    assert stats.polygon_centroid(L) == pytest.approx([5 / 6, 5 / 6], rel=1e-14)
+    pts_x = np.array([0.5, 1.5, 0.5, 1.5, 3.0])
+    pts_y = np.array([0.5, 0.5, 1.5, 1.5, 0.5])
+    assert stats.count_in_polygon(pts_x, pts_y, L) == 3          # (1.5, 1.5) is in the notch
+    # shifted up by 1: only (0.5, 0.5) -> (0.5, 1.5) is inside; (1.5, 0.5) -> the notch
+    assert stats.count_in_polygon(pts_x, pts_y, L, shift=(0.0, 1.0)) == 1
+    assert stats.count_in_polygon([], [], L) == 0
+    with pytest.raises(chute.InvalidArgError):
+        stats.polygon_centroid([(0, 0), (1, 1), (2, 2)])  # zero area
+    assert stats.polygon_area([(0, 0), (1, 1), (2, 2)]) == 0.0
