@@ -201,6 +201,8 @@ def sobol_study(mc, outputs=("x_m", "y_m", "miss"), groups=None, target=(0.0, 0.
             mc.clear_input_seed()
 
     try:
+        mc.wind_seed = None  # every group from S (the caller's group seeds come back after)
+        mc.clear_input_seed()
         mats = [run(None), run("B")] + [None if z else run(g) for g, z in zip(names, zero)]
     finally:
         mc.seed, mc.wind_seed = saved[0], saved[1]

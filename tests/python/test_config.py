@@ -1,20 +1,18 @@
 """chute.load_config over libchute_config: the same config, the same answer as `chute mc`.
 
 Skipped, with the reason, when libchute_config cannot be loaded (it is an optional component
-built with libyaml; CHUTE_CONFIG_LIBRARY names it)."""
+built with libyaml); but under ctest, which sets CHUTE_CONFIG_LIBRARY when the build has it,
+a libchute_config that does not load fails them (conftest.config_lib)."""
 import csv
+import re
 import subprocess
+
+import numpy as np
 
 import pytest
 
 import chute
 from chute import config as cfgmod
-from conftest import chute_cli
-
-needs_config = pytest.mark.skipif(not cfgmod.available(),
-                                  reason="libchute_config not found (set CHUTE_CONFIG_LIBRARY; "
-                                         "the YAML loader component is optional)")
-
 
 def test_unavailable_is_a_clear_import_error(monkeypatch, tmp_path):
     monkeypatch.setattr(cfgmod, "_cfg", None)
@@ -31,26 +29,70 @@ def test_yaml_flow_values():
     assert cfgmod.yaml_flow(True) == "true"
 
 
-@needs_config
-def test_quick_yaml_equals_chute_mc_to_the_bit(root, tmp_path):
-    cli = chute_cli()
-    if cli is None:
-        pytest.skip("CHUTE_CLI (the chute program of the build) not set")
-    subprocess.run([cli, "mc", str(root / "examples" / "quick.yaml"), "--out", str(tmp_path / "out"), "--quiet"],
-                   check=True, capture_output=True)
-    with open(tmp_path / "out" / "landings.csv") as f:
-        rows = list(csv.DictReader(f))
+def _landings(cli, tmp_path, name, *args):
+    """landings.csv of `chute mc ARGS` as {column: [values]} by sample index."""
+    out = tmp_path / name
+    subprocess.run([cli, "mc", *args, "--out", str(out), "--quiet"], check=True, capture_output=True)
+    with open(out / "landings.csv") as f:
+        return sorted(csv.DictReader(f), key=lambda r: int(r["index"]))
+
+
+COLUMNS = ("x_m", "y_m", "t_land_s", "impact_speed_m_s", "max_alpha_deg")
+
+
+def _same(res, rows):
+    assert len(res) == len(rows)
+    for i, r in enumerate(rows):
+        assert int(r["index"]) == i and r["status"] == chute.SampleStatus(res.status[i]).libname
+        for col in COLUMNS:
+            assert res[col][i] == float(r[col]), (i, col)  # %.17g round-trips: equality is bit equality
+
+
+def test_quick_yaml_equals_chute_mc_to_the_bit(root, tmp_path, config_lib, cli):
+    rows = _landings(cli, tmp_path, "out", str(root / "examples" / "quick.yaml"))
     cfg = chute.load_config(root / "examples" / "quick.yaml")
     res = cfg.mc.run(progress=False)
-    assert len(res) == len(rows) == 40
-    for r in rows:
-        i = int(r["index"])
-        for col in ("x_m", "y_m", "t_land_s", "impact_speed_m_s", "max_alpha_deg"):
-            assert res[col][i] == float(r[col])  # %.17g round-trips: equality is bit equality
+    assert len(res) == 40
+    _same(res, rows)
 
 
-@needs_config
-def test_overrides_and_errors(root):
+def test_set_equals_chute_mc_set_to_the_bit(root, tmp_path, config_lib, cli):
+    over = {"samples": 12, "seed": 11, "wind.gust.psi_m_s": 5,
+            "uncertain.payload_mass_kg": {"distribution": "normal", "mean": 1000, "sd": 20},
+            "release.altitude_m": 120.5}
+    args = [str(root / "examples" / "quick.yaml")]
+    for k, v in over.items():
+        args += ["--set", f"{k}={cfgmod.yaml_flow(v)}"]
+    rows = _landings(cli, tmp_path, "out", *args)
+    cfg = chute.load_config(root / "examples" / "quick.yaml", set=over)
+    mc = cfg.mc
+    assert (mc.samples, mc.seed) == (12, 11)
+    assert mc.inputs["payload_mass_kg"] == (chute.Distribution.NORMAL, 1000.0, 20.0)
+    assert cfg.wind.gust[1] == 5.0
+    res = mc.run(progress=False)
+    _same(res, rows)
+    # and the overrides matter: without them the landings are the plain file's
+    plain = chute.load_config(root / "examples" / "quick.yaml").mc.run(progress=False)
+    assert plain["x_m"][0] != res["x_m"][0]
+
+
+def test_a_refused_set_leaves_the_config_as_it_was(root, config_lib):
+    cfg = chute.load_config(root / "examples" / "quick.yaml", set={"samples": 6})
+    before = cfg.mc.run(progress=False)
+    with pytest.raises(chute.InvalidArgError) as e:
+        cfg.set("wind.gust.psi_m_s", -1)
+    # the message names the override as --set does, then the key, the rule and the value
+    assert e.value.message == "--set wind.gust.psi_m_s=-1: wind.gust.psi_m_s: must be >= 0, got -1"
+    with pytest.raises(chute.InvalidArgError) as e:
+        cfg.set("nosuch.key", 1)
+    assert e.value.message.startswith("--set nosuch.key=1: nosuch: unknown key")
+    with pytest.raises(chute.InvalidArgError, match="psi_m_s"):
+        chute.load_config(root / "examples" / "quick.yaml", set={"wind.gust.psi_m_s": -2})
+    after = cfg.mc.run(progress=False)
+    assert before.data.tobytes() == after.data.tobytes()  # bit for bit, NaN columns too
+
+
+def test_overrides_and_errors(root, config_lib):
     cfg = chute.load_config(root / "examples" / "quick.yaml", set={"samples": 5, "seed": 3})
     mc = cfg.mc
     assert mc.samples == 5 and mc.seed == 3
@@ -66,10 +108,17 @@ def test_overrides_and_errors(root):
         cfg.mc
 
 
-@needs_config
-def test_file_errors_name_the_place(tmp_path):
+def test_file_errors_name_the_place(tmp_path, config_lib):
     bad = tmp_path / "bad.yaml"
-    bad.write_text("samples: 10\nwind:\n  gust: {mode: 3d, psi_m_s: -1}\n")
-    with pytest.raises(chute.ChuteError) as e:
+    lines = ["samples: 10", "wind:", "  gust: {mode: 3d, psi_m_s: -1}"]
+    bad.write_text("\n".join(lines) + "\n")
+    with pytest.raises(chute.ParseError) as e:
         chute.load_config(bad)
-    assert "bad.yaml:3" in e.value.message
+    col = lines[2].index("-1") + 1  # 1-based column of the offending value
+    assert e.value.message == f"{bad}:3:{col}: wind.gust.psi_m_s: must be >= 0, got -1"
+    bad.write_text("samples: 10\nwind:\n  gust: [oops\n")  # a YAML syntax error: a place too
+    with pytest.raises(chute.ParseError) as e:
+        chute.load_config(bad)
+    assert re.match(rf"{re.escape(str(bad))}:\d+:\d+: ", e.value.message), e.value.message
+    with pytest.raises(chute.ChuteError, match="nope.yaml"):
+        chute.load_config(tmp_path / "nope.yaml")
