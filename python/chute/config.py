@@ -35,6 +35,26 @@ def _candidates():
     return out
 
 
+def _preload_siblings(cand):
+    """Loads the libchute_grib.so.1 beside a libchute_config given by path, if there is one.
+
+    libchute_config needs libchute_grib (and libchute, loaded already), but an installed
+    libchute_config has no run path to find them in a prefix the loader does not search (a
+    cmake --install to ~/.local or /opt, before any ldconfig): loaded first, by path, its
+    SONAME then satisfies libchute_config's dependency."""
+    if os.sep not in cand:
+        return
+    grib = os.path.join(os.path.dirname(os.path.abspath(cand)), f"libchute_grib.so.{MAJOR}")
+    if os.path.exists(grib):
+        try:
+            _siblings.append(C.CDLL(grib))
+        except OSError:
+            pass  # then libchute_config's own load says what is missing
+
+
+_siblings = []  # kept loaded
+
+
 def library():
     """The loaded libchute_config (ctypes.CDLL); ConfigUnavailable when there is none."""
     global _cfg
@@ -45,6 +65,7 @@ def library():
         if os.sep in cand and not os.path.exists(cand) and cand != os.environ.get("CHUTE_CONFIG_LIBRARY"):
             continue
         try:
+            _preload_siblings(cand)
             lib = C.CDLL(cand)
             break
         except OSError as e:

@@ -66,6 +66,22 @@ if(chute_py AND NOT chute_py_skip)
     COMMAND ${CMAKE_COMMAND} -E env ${chute_py_env}
             ${chute_py} -m pytest -q -rs -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR})
   set_tests_properties(python_pytest PROPERTIES TIMEOUT 300)
+  # cmake --install of this build to a temporary prefix, then the installed package alone in
+  # a clean environment (install_check.py); needs the package installed (CHUTE_INSTALL_PYTHON)
+  # and, as it builds nothing, a complete build (ctest runs after cmake --build).
+  if(CHUTE_INSTALL_PYTHON AND NOT chute_py_san_env)
+    set(chute_inst_cfg "")
+    if(TARGET chute_config)
+      get_target_property(chute_cfg_type chute_config TYPE)
+      if(chute_cfg_type STREQUAL "SHARED_LIBRARY")
+        set(chute_inst_cfg config)
+      endif()
+    endif()
+    add_test(NAME python_install
+      COMMAND ${chute_py} ${CMAKE_CURRENT_SOURCE_DIR}/install_check.py ${CMAKE_COMMAND} ${PROJECT_BINARY_DIR}
+              ${PROJECT_SOURCE_DIR} ${CHUTE_PYTHON_INSTALL_DIR} ${chute_inst_cfg})
+    set_tests_properties(python_install PROPERTIES TIMEOUT 120 SKIP_RETURN_CODE 77)
+  endif()
 elseif(chute_py_skip)
   add_test(NAME python_pytest COMMAND sh -c "echo 'python_pytest skipped: ${chute_py_skip}'; exit 77")
   set_tests_properties(python_pytest PROPERTIES SKIP_RETURN_CODE 77)
