@@ -3,7 +3,8 @@
 landing_scatter: landing points with the CEP circle about the mean and confidence ellipses
 (chute_stats_ellipse, bivariate-normal); convergence: running mean and std of x and y
 against the sample count (the paper's Fig. 12); trajectory: ground track and altitude of a
-recorded trajectory (Sim.run_to_landing(record_interval=...)).
+recorded trajectory (Sim.run_to_landing(record_interval=...)); sobol: the indices of a
+MonteCarlo.sobol study.
 """
 import numpy as np
 
@@ -81,3 +82,29 @@ def trajectory(traj, axes=None):
     a2.set_ylabel("altitude (m)")
     a2.legend(fontsize="small")
     return a1, a2
+
+
+def sobol(study, output, ax=None):
+    """The Sobol indices of one output of a MonteCarlo.sobol study: per group a filled bar
+    (first order S) over an outlined one (total ST), each with a +-1 standard-error whisker,
+    as sensitivity.svg of `chute sensitivity` draws them."""
+    o = study[output]
+    if ax is None:
+        fig, ax = plt.subplots(figsize=(6.5, 0.6 * len(study.groups) + 1.5))
+    pos = np.arange(len(study.groups))
+    if o.indices is None:
+        ax.text(0.5, 0.5, f"{output}: constant, no indices", transform=ax.transAxes, ha="center")
+    else:
+        i = o.indices
+        ax.barh(pos - 0.18, i.S, height=0.34, xerr=i.S_se, color="tab:blue", capsize=3, label="first order S")
+        ax.barh(pos + 0.18, i.ST, height=0.34, xerr=i.ST_se, fill=False, edgecolor="tab:blue", capsize=3,
+                label="total ST")
+        ax.legend(fontsize="small")
+    ax.set_yticks(pos)
+    ax.set_yticklabels([g + (" (no spread)" if z else "") for g, z in zip(study.groups, study.zero_spread)])
+    ax.invert_yaxis()
+    ax.set_xlim(-0.1, max(1.05, ax.get_xlim()[1]))
+    ax.axvline(0, color="k", lw=0.8)
+    ax.set_xlabel(f"share of Var({output}), {study.rows_used} rows, {study.descents} descents")
+    ax.grid(True, axis="x", alpha=0.3)
+    return ax

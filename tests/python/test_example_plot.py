@@ -48,3 +48,23 @@ def test_plot_functions_return_axes(parts):
     a1, a2 = plot.trajectory(s2.trajectory)
     assert isinstance(a1, plt.Axes) and len(a2.lines) == 2
     plt.close("all")
+
+
+def test_sobol_plot_draws_the_indices(parts):
+    import matplotlib.pyplot as plt
+    from chute import plot
+    wind = chute.Wind()
+    wind.set_gust("3d", 4, 50, 250)
+    wind.mean_constant = (5.0, 0.0, 0.0)
+    sim = chute.Sim(*parts, wind=wind)
+    sim.set_level_release((0, 0, 150), (0, 0, -19.2))
+    mc = chute.MonteCarlo(sim, wind)
+    mc.samples, mc.seed = 8, 3
+    mc.set_input("wind_scale", "normal", 1.0, 0.2)
+    st = mc.sobol(outputs=("x_m",))
+    ax = plot.sobol(st, "x_m")
+    assert isinstance(ax, plt.Axes)
+    widths = [p.get_width() for p in ax.patches]  # S bars of every group, then ST bars
+    assert widths == list(st["x_m"].indices.S) + list(st["x_m"].indices.ST)
+    assert [t.get_text() for t in ax.get_yticklabels()] == ["gusts", "wind_scale"]
+    plt.close("all")
