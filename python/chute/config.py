@@ -196,6 +196,10 @@ class Config(Handle):
         self._check(self._lib.chute_config_get_output_dir(self._h, C.byref(d)))
         return decode(d.value)
 
+    def run(self, **kw):
+        """Runs the config's Monte Carlo (what `chute mc FILE` runs): self.mc.run(**kw), Results."""
+        return self.mc.run(**kw)
+
     def clone(self):
         raise NotImplementedError("a Config cannot be cloned: load the file again")
 

@@ -54,6 +54,8 @@ def test_quick_yaml_equals_chute_mc_to_the_bit(root, tmp_path, config_lib, cli):
     res = cfg.mc.run(progress=False)
     assert len(res) == 40
     _same(res, rows)
+    assert cfg.run(progress=False).data.tobytes() == res.data.tobytes()  # Config.run is that run
+    assert cfg.output_dir == "chute-out"  # quick.yaml has no outputs.dir
 
 
 def test_set_equals_chute_mc_set_to_the_bit(root, tmp_path, config_lib, cli):

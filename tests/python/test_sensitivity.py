@@ -153,3 +153,32 @@ seed: 5
         for g, e in enumerate(o["indices"]):
             assert (ind.S[g], ind.S_se[g], ind.ST[g], ind.ST_se[g]) == (
                 e["first"], e["first_se"], e["total"], e["total_se"]), (name, e["input"])
+
+
+def test_ctrl_c_during_sobol_restores_the_seeds():
+    """SIGINT while matrix A runs: chute.Interrupted, no study, and mc as it was."""
+    import os
+    import signal
+    import threading
+    mc = _mc(200000)  # each matrix ~1 h on two cores: only the cancel ends it in time
+    mc.set_input_seed("payload_mass_kg", 77)
+    started = threading.Event()
+
+    def progress(done, total):
+        if done > 0:
+            started.set()
+
+    def killer():
+        if started.wait(20):
+            os.kill(os.getpid(), signal.SIGINT)
+
+    t = threading.Thread(target=killer, daemon=True)
+    t.start()
+    with pytest.raises(chute.Interrupted) as e:
+        mc.sobol(progress=progress)
+    t.join()
+    assert 0 < e.value.result.finished < 200000
+    assert mc.seed == 7 and mc.wind_seed is None
+    assert mc.get_input_seed("payload_mass_kg") == 77 and mc.get_input_seed("wind_scale") is None
+    mc.samples = 3
+    assert mc.run(progress=False).ok.all()
