@@ -80,7 +80,9 @@ if(chute_py AND NOT chute_py_skip)
     add_test(NAME python_install
       COMMAND ${chute_py} ${CMAKE_CURRENT_SOURCE_DIR}/install_check.py ${CMAKE_COMMAND} ${PROJECT_BINARY_DIR}
               ${PROJECT_SOURCE_DIR} ${CHUTE_PYTHON_INSTALL_DIR} ${chute_inst_cfg})
-    set_tests_properties(python_install PROPERTIES TIMEOUT 120 SKIP_RETURN_CODE 77)
+    # it shares the build directory's install_manifest.txt with the abi_*install tests
+    set_tests_properties(python_install PROPERTIES TIMEOUT 120 SKIP_RETURN_CODE 77 LABELS abi
+                         RESOURCE_LOCK chute_install_manifest)
   endif()
 elseif(chute_py_skip)
   add_test(NAME python_pytest COMMAND sh -c "echo 'python_pytest skipped: ${chute_py_skip}'; exit 77")
