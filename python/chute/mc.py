@@ -183,6 +183,13 @@ class MonteCarlo(Handle):
         return sobol_study(self, outputs=outputs, groups=groups, target=target, samples=samples, seed=seed,
                            progress=progress)
 
+    def src(self, outputs=("x_m", "y_m", "miss"), groups=None, target=(0.0, 0.0), samples=None, seed=None,
+            progress=False):
+        """Regression screening as `chute sensitivity --method src`: chute.sensitivity.src_study."""
+        from .sensitivity import src_study
+        return src_study(self, outputs=outputs, groups=groups, target=target, samples=samples, seed=seed,
+                         progress=progress)
+
     @property
     def effective_threads(self):
         v = C.c_int()

@@ -133,6 +133,16 @@ def _zero_spread(mc, inp):
     return not (b > 0) if d == Distribution.NORMAL else not (b > a)
 
 
+def _plan(mc, groups):
+    """(group names, zero_spread flags) in the order of `chute sensitivity`."""
+    if groups is None:
+        names = ([GUSTS] if _wind_is_random(mc) else []) + [i.libname for i in McInput
+                                                            if mc.get_input(i)[0] != Distribution.NONE]
+    else:
+        names = [GUSTS if g == GUSTS else McInput.parse(g).libname for g in groups]
+    return names, tuple(False if g == GUSTS else _zero_spread(mc, g) for g in names)
+
+
 def _output_fns(outputs, target):
     """[(name, fn(Results) -> array)] of the outputs argument."""
     def miss(r):
@@ -175,12 +185,7 @@ def sobol_study(mc, outputs=("x_m", "y_m", "miss"), groups=None, target=(0.0, 0.
     chute.Interrupted from the matrix being run, nothing else is returned."""
     seed_a = mc.seed if seed is None else int(seed)
     seed_b = (seed_a + SEED_B_OFFSET) % (1 << 64)
-    if groups is None:
-        names = ([GUSTS] if _wind_is_random(mc) else []) + [i.libname for i in McInput
-                                                            if mc.get_input(i)[0] != Distribution.NONE]
-    else:
-        names = [GUSTS if g == GUSTS else McInput.parse(g).libname for g in groups]
-    zero = tuple(False if g == GUSTS else _zero_spread(mc, g) for g in names)
+    names, zero = _plan(mc, groups)
     if all(zero):
         raise ValueError("sobol: nothing is uncertain: no random wind and no input with a spread"
                          if not names else f"sobol: no group of {names} has a spread")
@@ -234,3 +239,82 @@ def sobol_study(mc, outputs=("x_m", "y_m", "miss"), groups=None, target=(0.0, 0.
         res[name] = OutputIndices(name, mean, var, ind)
     nrun = sum(1 for z in zero if not z)
     return SobolStudy(tuple(names), zero, res, n, rows, (nrun + 2) * n, seed_a, seed_b, tuple(target))
+
+
+@dataclass(frozen=True)
+class OutputSrc:
+    """One output of src_study: mean and variance (divided by N - 1) over the landed
+    samples, src per group (NaN for gusts, which are not regressed on; 0 for a zero-spread
+    input) and r2, or src and r2 None when the fit fails (a constant output)."""
+    name: str
+    mean: float
+    variance: float
+    src: object
+    r2: object
+
+
+@dataclass(frozen=True)
+class SrcStudy:
+    """The result of src_study (`chute sensitivity --method src`): N descents of one run."""
+    groups: tuple
+    zero_spread: tuple
+    outputs: dict
+    samples: int
+    rows_used: int
+    seed: int
+    target: tuple
+
+    def __getitem__(self, output):
+        return self.outputs[output]
+
+
+def src_study(mc, outputs=("x_m", "y_m", "miss"), groups=None, target=(0.0, 0.0), samples=None, seed=None,
+              progress=False):
+    """Screening as `chute sensitivity --method src`: one run (seed S), each output regressed
+    on the drawn values of the inputs with a spread (chute_mc_sample_inputs), standardised.
+    The gusts have no single value per sample: their share is inside 1 - r2. Arguments as
+    sobol_study; the run's seed and group seeds are restored afterwards."""
+    names, zero = _plan(mc, groups)
+    seed_a = mc.seed if seed is None else int(seed)
+    n = mc.samples if samples is None else int(samples)
+    saved = (mc.seed, mc.wind_seed, {i: mc.get_input_seed(i) for i in McInput})
+    try:
+        mc.seed, mc.wind_seed = seed_a, None
+        mc.clear_input_seed()
+        r = mc.run(samples=None if samples is None else n, progress=progress)
+    finally:
+        mc.seed, mc.wind_seed = saved[0], saved[1]
+        for i, sd in saved[2].items():
+            if sd is not None:
+                mc.set_input_seed(i, sd)
+    ok = np.flatnonzero(r.status == SampleStatus.OK)
+    cols = [g for g, (name, z) in enumerate(zip(names, zero)) if name != GUSTS and not z]
+    X = np.empty((ok.size, len(cols)))
+    for row, i in enumerate(ok):
+        v = mc.sample_inputs(int(i))
+        X[row] = [v[names[c]] for c in cols]
+    res = {}
+    for name, fn in _output_fns(outputs, target):
+        y = np.asarray(fn(r), dtype=float)[ok]
+        if ok.size < 2:
+            res[name] = OutputSrc(name, math.nan, math.nan, None, None)
+            continue
+        m = 0.0
+        for v in y.tolist():
+            m += v
+        m /= ok.size
+        var = 0.0
+        for v in y.tolist():
+            var += (v - m) * (v - m)
+        var /= ok.size - 1
+        coef, r2 = None, None
+        if cols:
+            try:
+                fit = src(X, y)
+                coef = np.array([math.nan if g == GUSTS else 0.0 for g in names])
+                coef[cols] = fit.src
+                r2 = fit.r2
+            except ChuteError:  # constant output or collinear inputs: none, as the CLI's null
+                pass
+        res[name] = OutputSrc(name, m, var, coef, r2)
+    return SrcStudy(tuple(names), zero, res, n, int(ok.size), seed_a, tuple(target))

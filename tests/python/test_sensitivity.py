@@ -118,9 +118,7 @@ def test_mc_sobol_runs_the_matrices_and_restores_the_seeds():
         nothing.sobol(groups=["payload_mass_kg"])
 
 
-def test_sobol_equals_chute_sensitivity_to_the_bit(tmp_path, config_lib, cli):
-    cfg_file = tmp_path / "sens.yaml"
-    cfg_file.write_text("""
+SENS_YAML = """
 wind:
   mean:
     - [0,   4.0, 1.0, 0]
@@ -135,10 +133,20 @@ release:
 target: {x_m: 30, y_m: 5}
 samples: 24
 seed: 5
-""")
-    subprocess.run([cli, "sensitivity", str(cfg_file), "--out", str(tmp_path / "out"), "--quiet"], check=True,
+"""
+
+
+def _cli_json(cli, tmp_path, *args):
+    cfg_file = tmp_path / "sens.yaml"
+    cfg_file.write_text(SENS_YAML)
+    out = tmp_path / ("out" + "".join(args))
+    subprocess.run([cli, "sensitivity", str(cfg_file), "--out", str(out), "--quiet", *args], check=True,
                    capture_output=True)
-    j = json.loads((tmp_path / "out" / "sensitivity.json").read_text())
+    return cfg_file, json.loads((out / "sensitivity.json").read_text())
+
+
+def test_sobol_equals_chute_sensitivity_to_the_bit(tmp_path, config_lib, cli):
+    cfg_file, j = _cli_json(cli, tmp_path)
     assert j["target_m"] == [30, 5]
     mc = chute.load_config(cfg_file).mc
     st = mc.sobol(outputs={"x_m": "x_m", "y_m": "y_m", "miss_m": "miss"}, target=(30.0, 5.0))
@@ -182,3 +190,27 @@ def test_ctrl_c_during_sobol_restores_the_seeds():
     assert mc.get_input_seed("payload_mass_kg") == 77 and mc.get_input_seed("wind_scale") is None
     mc.samples = 3
     assert mc.run(progress=False).ok.all()
+
+
+def test_src_equals_chute_sensitivity_method_src_to_the_bit(tmp_path, config_lib, cli):
+    cfg_file, j = _cli_json(cli, tmp_path, "--method", "src")
+    st = chute.load_config(cfg_file).mc.src(outputs={"x_m": "x_m", "y_m": "y_m", "miss_m": "miss"},
+                                            target=(30.0, 5.0))
+    assert (st.samples, st.rows_used, st.seed) == (j["samples"], j["rows_used"], j["seed_a"])
+    for name, o in j["outputs"].items():
+        so = st[name]
+        assert (so.mean, so.variance, so.r2) == (o["mean"], o["variance"], o["r2"])
+        assert [e["input"] for e in o["indices"]] == list(st.groups)
+        for g, e in enumerate(o["indices"]):
+            if e["src"] is None:  # the gusts: not regressed on
+                assert st.groups[g] == "gusts" and np.isnan(so.src[g])
+            else:
+                assert so.src[g] == e["src"], (name, e["input"])
+    # and SRC is the standardised fit of the landings on the drawn inputs, computed here
+    mc = chute.load_config(cfg_file).mc
+    res = mc.run(progress=False)
+    X = np.array([[mc.sample_inputs(i)[k] for k in ("payload_mass_kg", "wind_scale")] for i in range(len(res))])
+    Z = np.column_stack([np.ones(len(res)), X])
+    b, *_ = np.linalg.lstsq(Z, res["x_m"], rcond=None)
+    expect = b[1:] * X.std(axis=0, ddof=1) / res["x_m"].std(ddof=1)
+    assert [st["x_m"].src[1], st["x_m"].src[3]] == pytest.approx(expect, rel=1e-9)
