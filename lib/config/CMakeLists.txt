@@ -31,7 +31,9 @@ add_library(chute_config SHARED config_api.c)
 target_include_directories(chute_config PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(chute_config PUBLIC chute PRIVATE chute_config_core)
-set_target_properties(chute_config PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION 1 C_VISIBILITY_PRESET hidden
+# INSTALL_RPATH $ORIGIN: the installed component finds libchute and libchute_grib beside it in
+# any prefix, as bin/chute does through ../lib.
+set_target_properties(chute_config PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION 1 C_VISIBILITY_PRESET hidden INSTALL_RPATH "$ORIGIN"
   LINK_DEPENDS ${CHUTE_CONFIG_MAP})
 if(CHUTE_ABI_CHECK)
   target_compile_options(chute_config PRIVATE -g)

@@ -24,7 +24,8 @@ target_include_directories(chute_grib PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_S
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_include_directories(chute_grib PRIVATE ${ECCODES_INCLUDE_DIR})
 target_link_libraries(chute_grib PUBLIC chute PRIVATE ${ECCODES_LIBRARY} m)
-set_target_properties(chute_grib PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION 1 C_VISIBILITY_PRESET hidden
+# INSTALL_RPATH $ORIGIN: the installed component finds libchute beside it in any prefix.
+set_target_properties(chute_grib PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION 1 C_VISIBILITY_PRESET hidden INSTALL_RPATH "$ORIGIN"
   LINK_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/chute_grib.map)
 if(NOT APPLE)
   target_link_options(chute_grib PRIVATE "LINKER:--version-script=${CMAKE_CURRENT_SOURCE_DIR}/chute_grib.map")
