@@ -58,12 +58,15 @@ static void tick_label(char *buf, size_t size, double v, double step)
     snprintf(buf, size, "%.*f", decimals, v);
 }
 
-void plot_begin(plot *p, FILE *f, const plot_spec *s)
+void plot_begin(plot *p, FILE *f, const plot_spec *s) { plot_begin_panel(p, f, s, 0, 0, 0); }
+
+void plot_begin_panel(plot *p, FILE *f, const plot_spec *s, double legend_width, int panel, double panel_y)
 {
     memset(p, 0, sizeof *p);
     p->f = f;
     p->log_x = s->log_x;
-    double W = s->width + LEGEND_W, H = s->height;
+    p->legend_w = legend_width > LEGEND_W ? legend_width : LEGEND_W;
+    double W = s->width + p->legend_w, H = s->height;
     p->px = 80;
     p->py = 50;
     p->pw = s->width - p->px - 30;
@@ -101,7 +104,14 @@ void plot_begin(plot *p, FILE *f, const plot_spec *s)
     p->y0 = y0;
     p->y1 = y1;
 
-    svg_begin(f, W, H);
+    if (panel > 0) {
+        /* A nested <svg>: its own coordinates, placed at panel_y in the document. */
+        fprintf(f, "<svg x=\"0\" y=\"%.0f\" width=\"%.0f\" height=\"%.0f\" viewBox=\"0 0 %.0f %.0f\">\n", panel_y, W, H,
+                W, H);
+        fprintf(f, "<rect x=\"0\" y=\"0\" width=\"%.0f\" height=\"%.0f\" fill=\"white\"/>\n", W, H);
+    } else {
+        svg_begin(f, W, H);
+    }
     if (s->title) svg_text(f, p->px + p->pw / 2, 28, 16, "middle", 0, "black", s->title);
     svg_rect(f, p->px, p->py, p->pw, p->ph, "white", "none");
 
@@ -143,8 +153,17 @@ void plot_begin(plot *p, FILE *f, const plot_spec *s)
     svg_rect(f, p->px, p->py, p->pw, p->ph, "none", "black");
     if (s->xlabel) svg_text(f, p->px + p->pw / 2, H - 25, 13, "middle", 0, "black", s->xlabel);
     if (s->ylabel) svg_text(f, 22, p->py + p->ph / 2, 13, "middle", -90, "black", s->ylabel);
-    svg_clip_group(f, "plotarea", p->px, p->py, p->pw, p->ph);
+    char clip_id[32]; /* one id per panel: ids are unique in a document */
+    if (panel > 0) snprintf(clip_id, sizeof clip_id, "plotarea%d", panel);
+    else snprintf(clip_id, sizeof clip_id, "plotarea");
+    svg_clip_group(f, clip_id, p->px, p->py, p->pw, p->ph);
 }
+
+void plot_document_begin(FILE *f, double width, double height) { svg_begin(f, width, height); }
+void plot_document_end(FILE *f) { svg_end(f); }
+
+/* 11 px Helvetica averages under 0.6 em a character; 36 px of key mark before the text, 28 after. */
+double plot_legend_width_for(size_t n) { return 36 + 6.6 * (double)n + 28; }
 
 static void points(plot *p, size_t n, const double *x, const double *y, const char *color, double radius_px,
                    int ring)
@@ -234,7 +253,7 @@ void plot_end(plot *p)
     svg_group_end(f);
     if (p->nlegend > 0) {
         /* Legend column right of the plot area, top-aligned with it. */
-        double w = LEGEND_W - 20;
+        double w = p->legend_w - 20;
         double h = 18.0 * (double)p->nlegend + 10;
         double x = p->px + p->pw + 12, y = p->py;
         fprintf(f, "<rect x=\"%.2f\" y=\"%.2f\" width=\"%.2f\" height=\"%.2f\" fill=\"white\" stroke=\"#888888\"/>\n", x,
@@ -247,6 +266,7 @@ void plot_end(plot *p)
             case LEG_RING: svg_circle(f, x + 16, yy - 4, 4, "none", c, 1); break;
             case LEG_LINE: svg_line(f, x + 6, yy - 4, x + 28, yy - 4, c, 2, NULL); break;
             case LEG_DASH: svg_line(f, x + 6, yy - 4, x + 28, yy - 4, c, 2, "6,4"); break;
+            case LEG_DOT: svg_line(f, x + 6, yy - 4, x + 28, yy - 4, c, 2, "2,3"); break;
             case LEG_AREA:
                 fprintf(f, "<rect x=\"%.2f\" y=\"%.2f\" width=\"22\" height=\"10\" fill=\"%s\" fill-opacity=\"0.15\" "
                            "stroke=\"%s\" stroke-width=\"1.5\"/>\n", x + 6, yy - 9, c, c);

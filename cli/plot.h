@@ -11,7 +11,7 @@
 
 #define PLOT_MAX_LEGEND 12
 
-enum plot_legend_kind { LEG_POINT, LEG_RING, LEG_LINE, LEG_DASH, LEG_CROSS, LEG_AREA };
+enum plot_legend_kind { LEG_POINT, LEG_RING, LEG_LINE, LEG_DASH, LEG_CROSS, LEG_AREA, LEG_DOT };
 
 typedef struct plot_spec {
     const char *title, *xlabel, *ylabel;
@@ -26,6 +26,7 @@ typedef struct plot {
     double px, py, pw, ph;          /* plot area, pixels */
     double x0, x1, y0, y1;          /* data range of the area */
     int log_x;
+    double legend_w;
     size_t nlegend;
     struct { char label[96]; char color[24]; int kind; } legend[PLOT_MAX_LEGEND];
 } plot;
@@ -34,6 +35,16 @@ typedef struct plot {
 const char *plot_color(size_t i);
 
 void plot_begin(plot *p, FILE *f, const plot_spec *spec);
+/*
+ * A document of several panels stacked: plot_document_begin, then each panel k = 1, 2, ...
+ * with plot_begin_panel (its top at panel_y, its legend column legend_width pixels, 0: the
+ * default 230) ... plot_end, then plot_document_end.
+ */
+void plot_document_begin(FILE *f, double width, double height);
+void plot_begin_panel(plot *p, FILE *f, const plot_spec *spec, double legend_width, int panel, double panel_y);
+void plot_document_end(FILE *f);
+/* The legend column width that fits a label of n characters (11 px text). */
+double plot_legend_width_for(size_t n);
 void plot_points(plot *p, size_t n, const double *x, const double *y, const char *color, double radius_px);
 /* Open circles: a second point set stays visible on top of a first one. */
 void plot_rings(plot *p, size_t n, const double *x, const double *y, const char *color, double radius_px);

@@ -6,7 +6,9 @@
  * bit. Every point is checked (and its handles built) before anything runs: a bad key or
  * value is refused up front, named as a --set would be ("--sweep k=v: k: ...").
  * Writes study.csv, study.json and study.svg (std x, std y and CEP against the first key;
- * with two keys one line per value of the second).
+ * with two keys one line per value of the second). With drop zones in the config, each point
+ * also has P(in zone) with its 95 % Wilson interval per zone (and in any zone, with several),
+ * computed by zone.c as summary.json's are, and study.svg a second panel of P against the key.
  */
 #include "sweep.h"
 #include <math.h>
@@ -21,7 +23,9 @@
 #include "outfile.h"
 #include "plot.h"
 #include "progress.h"
+#include "plan_rules.h"
 #include "report.h"
+#include "zone.h"
 
 #define SWEEP_MAX_VALUES 1000  /* per key */
 #define SWEEP_MAX_POINTS 10000 /* the whole grid */
@@ -39,7 +43,47 @@ typedef struct sweep_point {
     int done;
     size_t samples, finished, ok, failed;
     double mean[2], std[2], cep, wall_s;
+    size_t nz;      /* zones of this point's config */
+    zone_p *zp;     /* P(in zone) per zone, then P(in any zone) when nz > 1 */
 } sweep_point;
+
+/* The zone columns: as many as the point with the most zones, named by the first point having each. */
+typedef struct sweep_zones {
+    size_t n;
+    char (*name)[96];
+} sweep_zones;
+
+/* Records a point config's zone names; 0 or -1 (out of memory). */
+static int zones_note(sweep_zones *z, const cli_config *cfg)
+{
+    size_t n = cfg->plan.nzones;
+    if (n <= z->n) return 0;
+    char (*nm)[96] = realloc(z->name, n * sizeof *nm);
+    if (!nm) return -1;
+    for (size_t i = z->n; i < n; i++) plan_zone_name(cfg, i, nm[i], sizeof nm[i]);
+    z->name = nm, z->n = n;
+    return 0;
+}
+
+/* A point's P(zone i) (i == z->n: in any zone), or NULL when its config has no such zone. */
+static const zone_p *point_zone(const sweep_point *s, const sweep_zones *z, size_t i)
+{
+    if (i < z->n) return i < s->nz ? &s->zp[i] : NULL;
+    return s->nz > 1 ? &s->zp[s->nz] : NULL;
+}
+
+/* The zone statistics of a finished run, as zone_json computes them for summary.json. */
+static int point_zones(sweep_point *pt, const mc_results *r, const cli_config *cfg)
+{
+    size_t nz = cfg->plan.nzones;
+    if (nz == 0) return 0;
+    pt->zp = calloc(nz + 1, sizeof *pt->zp);
+    if (!pt->zp) return -1;
+    pt->nz = nz;
+    for (size_t i = 0; i < nz; i++)
+        if (zone_probability(cfg, i, r->nok, r->okx, r->oky, 0, 0, &pt->zp[i]) != 0) return -1;
+    return nz > 1 ? zone_probability_any(cfg, r->nok, r->okx, r->oky, &pt->zp[nz]) : 0;
+}
 
 static void axis_free(sweep_axis *a)
 {
@@ -154,13 +198,28 @@ static void csv_text(FILE *f, const char *s)
     fputc('"', f);
 }
 
-static void write_csv(FILE *f, const sweep_axis *ax, size_t nax, const sweep_point *pts, size_t np)
+/* The zone columns' count: each zone, and "any zone" with several. */
+static size_t zone_columns(const sweep_zones *z) { return z->n + (z->n > 1); }
+
+static void write_csv(FILE *f, const sweep_axis *ax, size_t nax, const sweep_point *pts, size_t np,
+                      const sweep_zones *z)
 {
     for (size_t k = 0; k < nax; k++) {
         csv_text(f, ax[k].key);
         fputc(',', f);
     }
-    fputs("samples,ok,failed,fraction_ok,mean_x_m,mean_y_m,std_x_m,std_y_m,cep_m,wall_time_s\n", f);
+    fputs("samples,ok,failed,fraction_ok,mean_x_m,mean_y_m,std_x_m,std_y_m,cep_m,wall_time_s", f);
+    for (size_t i = 0; i < zone_columns(z); i++) {
+        static const char *const part[3] = {"", "_lo", "_hi"};
+        for (int c = 0; c < 3; c++) {
+            char col[160];
+            if (i < z->n) snprintf(col, sizeof col, "p_in_%s%s", z->name[i], part[c]);
+            else snprintf(col, sizeof col, "p_in_any_zone%s", part[c]);
+            fputc(',', f);
+            csv_text(f, col);
+        }
+    }
+    fputc('\n', f);
     for (size_t p = 0; p < np; p++) {
         const sweep_point *s = &pts[p];
         if (!s->done) continue;
@@ -173,13 +232,31 @@ static void write_csv(FILE *f, const sweep_axis *ax, size_t nax, const sweep_poi
                              s->std[0], s->std[1], s->cep, s->wall_s};
         for (int k = 0; k < 7; k++) {
             report_csv_number(f, v[k]);
-            fputc(k < 6 ? ',' : '\n', f);
+            if (k < 6) fputc(',', f);
         }
+        for (size_t i = 0; i < zone_columns(z); i++) {
+            const zone_p *q = point_zone(s, z, i);
+            const double pv[3] = {q ? q->p : NAN, q ? q->lo : NAN, q ? q->hi : NAN};
+            for (int c = 0; c < 3; c++) {
+                fputc(',', f);
+                report_csv_number(f, pv[c]);
+            }
+        }
+        fputc('\n', f);
     }
 }
 
+static void json_zone_p(json_w *w, const zone_p *q)
+{
+    json_uint(w, "inside", q->k);
+    json_uint(w, "n", q->n);
+    json_number(w, "p", q->p);
+    json_number(w, "lo", q->lo);
+    json_number(w, "hi", q->hi);
+}
+
 static void write_json(FILE *f, const cli_opts *o, const sweep_axis *ax, size_t nax, const sweep_point *pts, size_t np,
-                       double wall_s, int cancelled)
+                       const sweep_zones *z, double wall_s, int cancelled)
 {
     json_w w;
     json_init(&w, f);
@@ -217,6 +294,24 @@ static void write_json(FILE *f, const cli_opts *o, const sweep_axis *ax, size_t 
         json_numbers(&w, "std", 2, s->std);
         json_number(&w, "cep_mean", s->cep);
         json_number(&w, "wall_time_s", s->wall_s);
+        if (s->nz > 0) {
+            /* As summary.json's "zones" and "in_any_zone" (the geometry is in the config). */
+            json_array(&w, "zones");
+            for (size_t i = 0; i < s->nz; i++) {
+                json_object(&w, NULL);
+                json_string(&w, "name", z->name[i]);
+                json_zone_p(&w, &s->zp[i]);
+                json_number(&w, "confidence", ZONE_CONFIDENCE);
+                json_string(&w, "interval", "Wilson score");
+                json_end(&w);
+            }
+            json_end(&w);
+            if (s->nz > 1) {
+                json_object(&w, "in_any_zone");
+                json_zone_p(&w, &s->zp[s->nz]);
+                json_end(&w);
+            }
+        }
         json_end(&w);
     }
     json_end(&w);
@@ -224,10 +319,35 @@ static void write_json(FILE *f, const cli_opts *o, const sweep_axis *ax, size_t 
     json_finish(&w);
 }
 
-/* std x, std y and CEP against the first key; one colour per value of the second key. */
-static void write_svg(FILE *f, const sweep_axis *ax, size_t nax, const sweep_point *pts, size_t np)
+/* The x of every point: the first key's value (or index); the label of the second key's value j. */
+static void value_label(char *buf, size_t size, const sweep_axis *ax2, size_t j)
 {
-    size_t n1 = ax[0].n, n2 = nax > 1 ? ax[1].n : 1;
+    /* Legend text stays short: the value alone, cut with "..." past 40 characters. */
+    if (strlen(ax2->values[j]) > 40) snprintf(buf, size, "= %.37s...", ax2->values[j]);
+    else snprintf(buf, size, "= %s", ax2->values[j]);
+}
+
+/* The legend column that fits every label of a panel. */
+static double legend_width(size_t nlabels, char (*labels)[100])
+{
+    size_t m = 0;
+    for (size_t i = 0; i < nlabels; i++) {
+        size_t len = strnlen(labels[i], sizeof labels[i]);
+        if (len > m) m = len;
+    }
+    return plot_legend_width_for(m);
+}
+
+/*
+ * Panel 1: std x, std y and CEP against the first key; panel 2 (with zones): P(in zone) and
+ * its 95 % interval (a bar at each point). One key: a colour per statistic (per zone);
+ * two: a colour per value of the second key, a line style per statistic (per zone), and a
+ * legend that names each once (so that labels stay short).
+ */
+static void write_svg(FILE *f, const sweep_axis *ax, size_t nax, const sweep_point *pts, size_t np,
+                      const sweep_zones *z)
+{
+    size_t n1 = ax[0].n, n2 = nax > 1 ? ax[1].n : 1, nzc = zone_columns(z);
     double *x = malloc(n1 * sizeof *x), *y = malloc(n1 * sizeof *y);
     if (!x || !y) {
         free(x);
@@ -248,12 +368,31 @@ static void write_svg(FILE *f, const sweep_axis *ax, size_t nax, const sweep_poi
     snprintf(title, sizeof title, "Dispersion against %s%s%s", ax[0].key, nax > 1 ? " and " : "",
              nax > 1 ? ax[1].key : "");
     snprintf(xlabel, sizeof xlabel, "%s%s", ax[0].key, ax[0].numeric ? "" : " (value index)");
-    plot p;
-    plot_spec spec = {title, xlabel, "metres", xlo, xhi, ylo, yhi, 0, 0, 860, 520};
-    plot_begin(&p, f, &spec);
     static const char *const names[3] = {"std x", "std y", "CEP"};
     static const char *const dashes[3] = {NULL, "6,4", "2,3"};
-    static const int kinds[3] = {LEG_LINE, LEG_DASH, LEG_DASH};
+    static const int kinds[3] = {LEG_LINE, LEG_DASH, LEG_DOT};
+
+    /* The legends, built first: the column is as wide as its longest label. */
+    char leg1[PLOT_MAX_LEGEND][100], leg2[PLOT_MAX_LEGEND][100];
+    size_t nl1 = 0, nl2 = 0;
+    for (int s = 0; s < 3; s++) snprintf(leg1[nl1++], sizeof leg1[0], "%s", names[s]);
+    for (size_t i = 0; i < nzc && nl2 < PLOT_MAX_LEGEND; i++)
+        snprintf(leg2[nl2++], sizeof leg2[0], "P(in %.90s)", i < z->n ? z->name[i] : "any zone");
+    if (nax > 1) {
+        snprintf(leg1[nl1++], sizeof leg1[0], "%.90s:", ax[1].key);
+        if (nzc > 0 && nl2 < PLOT_MAX_LEGEND) snprintf(leg2[nl2++], sizeof leg2[0], "%.90s:", ax[1].key);
+        for (size_t j = 0; j < n2; j++) {
+            if (nl1 < PLOT_MAX_LEGEND) value_label(leg1[nl1++], sizeof leg1[0], &ax[1], j);
+            if (nzc > 0 && nl2 < PLOT_MAX_LEGEND) value_label(leg2[nl2++], sizeof leg2[0], &ax[1], j);
+        }
+    }
+    double lw1 = legend_width(nl1, leg1), lw2 = legend_width(nl2, leg2), lw = lw1 > lw2 ? lw1 : lw2;
+    const double W = 860, H = 520;
+    plot_document_begin(f, W + (lw > 230 ? lw : 230), nzc ? 2 * H : H);
+
+    plot p;
+    plot_spec spec = {title, xlabel, "metres", xlo, xhi, ylo, yhi, 0, 0, W, H};
+    plot_begin_panel(&p, f, &spec, lw, 1, 0);
     for (size_t j = 0; j < n2; j++) {
         for (int s = 0; s < 3; s++) {
             size_t m = 0;
@@ -264,17 +403,54 @@ static void write_svg(FILE *f, const sweep_axis *ax, size_t nax, const sweep_poi
                 y[m] = s == 0 ? pt->std[0] : s == 1 ? pt->std[1] : pt->cep;
                 m++;
             }
-            /* One key: a colour per statistic; two: a colour per value of the second key. */
             const char *color = plot_color(nax > 1 ? j : (size_t)s);
             plot_line(&p, m, x, y, color, 2, dashes[s]);
             plot_points(&p, m, x, y, color, 3);
-            char label[600];
-            if (nax > 1) snprintf(label, sizeof label, "%s, %s = %s", names[s], ax[1].key, ax[1].values[j]);
-            else snprintf(label, sizeof label, "%s", names[s]);
-            plot_legend(&p, label, color, kinds[s]);
         }
     }
+    size_t l = 0;
+    for (int s = 0; s < 3; s++, l++) plot_legend(&p, leg1[l], nax > 1 ? "black" : plot_color((size_t)s), kinds[s]);
+    if (nax > 1) {
+        plot_legend(&p, leg1[l++], "white", LEG_POINT);
+        for (size_t j = 0; l < nl1; j++, l++) plot_legend(&p, leg1[l], plot_color(j), LEG_LINE);
+    }
     plot_end(&p);
+
+    if (nzc > 0) {
+        char title2[600];
+        snprintf(title2, sizeof title2, "P(in zone), 95 %% Wilson interval, against %s", ax[0].key);
+        plot_spec spec2 = {title2, xlabel, "P(in zone)", xlo, xhi, 0, 1, 0, 0, W, H};
+        plot_begin_panel(&p, f, &spec2, lw, 2, H);
+        static const char *const zdash[3] = {NULL, "6,4", "2,3"};
+        static const int zkind[3] = {LEG_LINE, LEG_DASH, LEG_DOT};
+        for (size_t j = 0; j < n2; j++) {
+            for (size_t c = 0; c < nzc; c++) {
+                const char *color = plot_color(nax > 1 ? j : c);
+                size_t m = 0;
+                for (size_t i = 0; i < n1; i++) {
+                    const sweep_point *pt = &pts[i * n2 + j];
+                    const zone_p *q = pt->done ? point_zone(pt, z, c) : NULL;
+                    if (!q) continue;
+                    x[m] = ax[0].num[i];
+                    y[m] = q->p;
+                    m++;
+                    const double bx[2] = {ax[0].num[i], ax[0].num[i]}, by[2] = {q->lo, q->hi};
+                    plot_line(&p, 2, bx, by, color, 1, NULL);
+                }
+                plot_line(&p, m, x, y, color, 2, nax > 1 ? zdash[c % 3] : NULL);
+                plot_points(&p, m, x, y, color, 3);
+            }
+        }
+        l = 0;
+        for (size_t c = 0; c < nzc; c++, l++)
+            plot_legend(&p, leg2[l], nax > 1 ? "black" : plot_color(c), nax > 1 ? zkind[c % 3] : LEG_LINE);
+        if (nax > 1) {
+            plot_legend(&p, leg2[l++], "white", LEG_POINT);
+            for (size_t j = 0; l < nl2; j++, l++) plot_legend(&p, leg2[l], plot_color(j), LEG_LINE);
+        }
+        plot_end(&p);
+    }
+    plot_document_end(f);
     free(x);
     free(y);
 }
@@ -287,9 +463,11 @@ int study_sweep(const cli_opts *o)
     memset(ax, 0, sizeof ax);
     size_t nax = o->nsweeps;
     sweep_point *pts = NULL;
+    size_t np_alloc = 0;
     int exit_code = EXIT_USAGE;
     out_dir d;
     memset(&d, 0, sizeof d);
+    sweep_zones zones = {0, NULL};
     for (size_t k = 0; k < nax; k++) {
         if (parse_axis(o->sweeps[k], &ax[k]) != 0) {
             fprintf(stderr, "chute study: --sweep %s: expected key=v1,v2,... (YAML flow values, at most %d) or "
@@ -311,6 +489,7 @@ int study_sweep(const cli_opts *o)
         fprintf(stderr, "chute: out of memory\n");
         goto done;
     }
+    np_alloc = np;
     /* Every point checked and built before any runs: a bad value costs no run. */
     for (size_t p = 0; p < np; p++) {
         pts[p].i = p / n2;
@@ -318,7 +497,12 @@ int study_sweep(const cli_opts *o)
         cli_config cfg;
         cli_model m;
         int bad = point_config(o, ax, nax, &pts[p], &cfg) != 0 || build_model(&cfg, 1, &m) != 0;
-        if (!bad) {
+        if (!bad && zones_note(&zones, &cfg) != 0) {
+            fprintf(stderr, "chute: out of memory\n");
+            model_free(&m);
+            bad = 1;
+        }
+        else if (!bad) {
             model_free(&m);
             bad = limit_check_memory(&cfg, (double)RESULTS_BYTES_PER_SAMPLE, o->memory_limit) != 0;
         }
@@ -332,7 +516,9 @@ int study_sweep(const cli_opts *o)
     for (size_t k = 0; k < nax; k++) printf(" %s (%zu)", ax[k].key, ax[k].n);
     printf("\n");
     for (size_t k = 0; k < nax; k++) printf("%-16s ", ax[k].key);
-    printf("%6s %6s %9s %9s %9s %9s %9s\n", "ok", "failed", "mean_x_m", "mean_y_m", "std_x_m", "std_y_m", "cep_m");
+    printf("%6s %6s %9s %9s %9s %9s %9s", "ok", "failed", "mean_x_m", "mean_y_m", "std_x_m", "std_y_m", "cep_m");
+    for (size_t i = 0; i < zone_columns(&zones); i++) printf(" P(%s)", i < zones.n ? zones.name[i] : "any");
+    printf("\n");
     int failed = 0, cancelled = 0;
     double t0 = now_s();
     for (size_t p = 0; p < np && !cancelled; p++) {
@@ -353,6 +539,10 @@ int study_sweep(const cli_opts *o)
             int rc = mcexec_run(m.mc, &r, o->quiet, label);
             cancelled = rc == CHUTE_E_CANCELLED;
             ok = (rc == CHUTE_OK || cancelled) && results_compute(&r, &cfg) == 0 && r.have_stats;
+            if (ok && !cancelled && point_zones(pt, &r, &cfg) != 0) {
+                fprintf(stderr, "chute study: point %zu: P(in zone) failed\n", p + 1);
+                ok = 0;
+            }
         }
         if (ok && !cancelled) {
             pt->done = 1;
@@ -365,8 +555,16 @@ int study_sweep(const cli_opts *o)
             pt->cep = r.sum.cep_mean;
             pt->wall_s = r.wall_s;
             for (size_t k = 0; k < nax; k++) printf("%-16s ", ax[k].values[k == 0 ? pt->i : pt->j]);
-            printf("%6zu %6zu %9.3f %9.3f %9.3f %9.3f %9.3f\n", pt->ok, pt->failed, pt->mean[0], pt->mean[1],
+            printf("%6zu %6zu %9.3f %9.3f %9.3f %9.3f %9.3f", pt->ok, pt->failed, pt->mean[0], pt->mean[1],
                    pt->std[0], pt->std[1], pt->cep);
+            for (size_t i = 0; i < zone_columns(&zones); i++) {
+                const zone_p *q = point_zone(pt, &zones, i);
+                char h[112];
+                int wdt = snprintf(h, sizeof h, " P(%s)", i < zones.n ? zones.name[i] : "any");
+                if (q) printf(" %*.4f", wdt - 1, q->p);
+                else printf(" %*s", wdt - 1, "-");
+            }
+            printf("\n");
             fflush(stdout);
         } else if (!cancelled) {
             failed = 1;
@@ -390,15 +588,15 @@ int study_sweep(const cli_opts *o)
     FILE *f;
     int write_failed = 0;
     if ((f = out_begin(&d, &of, "study.csv"))) {
-        write_csv(f, ax, nax, pts, np);
+        write_csv(f, ax, nax, pts, np, &zones);
         write_failed |= out_end(&d, &of) != 0;
     } else write_failed = 1;
     if ((f = out_begin(&d, &of, "study.json"))) {
-        write_json(f, o, ax, nax, pts, np, wall, cancelled);
+        write_json(f, o, ax, nax, pts, np, &zones, wall, cancelled);
         write_failed |= out_end(&d, &of) != 0;
     } else write_failed = 1;
     if ((f = out_begin(&d, &of, "study.svg"))) {
-        write_svg(f, ax, nax, pts, np);
+        write_svg(f, ax, nax, pts, np, &zones);
         write_failed |= out_end(&d, &of) != 0;
     } else write_failed = 1;
     if (out_commit(&d) != 0) write_failed = 1;
@@ -409,6 +607,9 @@ int study_sweep(const cli_opts *o)
 done:
     out_dir_close(&d);
     for (size_t k = 0; k < nax; k++) axis_free(&ax[k]);
+    if (pts)
+        for (size_t p = 0; p < np_alloc; p++) free(pts[p].zp);
     free(pts);
+    free(zones.name);
     return exit_code;
 }

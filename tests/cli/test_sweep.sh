@@ -88,6 +88,41 @@ cut -d, -f1-10 swr/study.csv > b.csv
 cmp -s a.csv b.csv || { diff a.csv b.csv >&2; fail "4:8:3 is not 4,6,8"; }
 xmllint --noout sw/study.svg 2>/dev/null || { command -v xmllint >/dev/null && fail "study.svg is not well-formed"; }
 
+# A sweep with drop zones (two, one concave): each row's P(in zone) and its Wilson interval,
+# per zone and in any zone, are those of the separate `chute mc --set` run's summary.json, to
+# the bit (both %.17g text); study.json has them per point and study.svg a P(in zone) panel.
+cat > zz.yaml <<'Y'
+samples: 150
+wind:
+  mean: [5, 0, 0]
+  gust: {mode: 3d, psi_m_s: 8}
+zones:
+  - name: U
+    points_m: [[200, -60], [200, 60], [245, 60], [245, 0], [265, 0], [265, 60], [310, 60], [310, -60]]
+  - name: east strip
+    points_m: [[250, -200], [400, -200], [400, 200], [250, 200]]
+Y
+run 0 "$CHUTE" study zz.yaml --sweep wind.gust.psi_m_s=4,8 --out swz --quiet
+head -1 swz/study.csv | grep -q ",wall_time_s,p_in_U,p_in_U_lo,p_in_U_hi,p_in_east strip,p_in_east strip_lo,p_in_east strip_hi,p_in_any_zone,p_in_any_zone_lo,p_in_any_zone_hi$" \
+    || fail "study.csv zone columns: $(head -1 swz/study.csv)"
+for v in 4 8; do
+    run 0 "$CHUTE" mc zz.yaml --set wind.gust.psi_m_s=$v --out mcz$v --quiet
+    # summary.json: p, lo, hi of each zone, then of in_any_zone, in order.
+    want=$(awk '/^  "zones": \[/ { z = 1 } /^  "in_any_zone": \{/ { z = 1 } /^  "(geo|config)"/ { z = 0 }
+        z && ($1 == "\"p\":" || $1 == "\"lo\":" || $1 == "\"hi\":") { v = $2; sub(/,$/, "", v); printf "%s ", v }' mcz$v/summary.json)
+    got=$(awk -F, -v v=$v 'NR > 1 && $1 == v { for (i = 12; i <= NF; i++) printf "%s ", $i }' swz/study.csv)
+    [ "$(echo "$want" | wc -w)" -eq 9 ] || fail "psi $v: expected 9 zone numbers in summary.json, got '$want'"
+    [ "$got" = "$want" ] || fail "psi $v: study P(in zone) '$got', chute mc --set '$want'"
+    awk -v s="$got" 'BEGIN { n = split(s, a, " "); for (i = 1; i <= n; i += 3) if (!(a[i+1] <= a[i] && a[i] <= a[i+2] && a[i+2] > a[i+1])) exit 1 }' \
+        || fail "psi $v: an interval does not bracket its P: $got"
+done
+[ "$(grep -c '"interval": "Wilson score"' swz/study.json)" -eq 4 ] || fail "study.json: expected 2 zones at 2 points"
+[ "$(grep -c '"in_any_zone"' swz/study.json)" -eq 2 ] || fail "study.json: no in_any_zone per point"
+grep -q "P(in zone), 95 % Wilson interval" swz/study.svg || fail "study.svg has no P(in zone) panel"
+xmllint --noout swz/study.svg 2>/dev/null || { command -v xmllint >/dev/null && fail "study.svg with zones is not well-formed"; }
+# Without zones the files have no zone columns.
+head -1 sw/study.csv | grep -q "p_in_" && fail "a config without zones got zone columns"
+
 # A two-key grid: 2 x 3 rows, the first key outer, each pair once.
 run 0 "$CHUTE" study "$EX/quick.yaml" --samples 10 --sweep wind.gust.mode=2d,3d --sweep wind.gust.psi_m_s=4,6,8 --out grid --quiet
 [ "$(wc -l < grid/study.csv)" -eq 7 ] || fail "2 x 3 grid: $(wc -l < grid/study.csv) lines"
