@@ -90,6 +90,10 @@ void report_summary_json(FILE *f, const mc_results *r, const cli_config *cfg, co
     json_string(&w, "tool", "chute");
     json_string(&w, "command", info->command);
     json_string(&w, "library_version", chute_version());
+    /* The --set options as given, in order (the config below already has them applied). */
+    json_array(&w, "sets");
+    for (size_t i = 0; info->opts && i < info->opts->nsets; i++) json_string(&w, NULL, info->opts->sets[i]);
+    json_end(&w);
 
     json_object(&w, "run");
     json_uint(&w, "samples", r->n);
@@ -105,6 +109,7 @@ void report_summary_json(FILE *f, const mc_results *r, const cli_config *cfg, co
     json_bool(&w, "cancelled", r->cancelled);
     json_string(&w, "status", chute_status_name(info->run_status));
     json_end(&w);
+    if (info->until && info->until_out) until_json(&w, info->until, info->until_out);
 
     /* Counts as the library gives them: ok + failed = finished, the rest not run. */
     json_object(&w, "counts");

@@ -9,11 +9,16 @@
 #include "geo.h"
 #include "outfile.h"
 #include "results.h"
+#include "args.h"
+#include "until.h"
 
 typedef struct run_info {
     const char *command;    /* "mc" */
     int threads;            /* worker threads actually used */
     int run_status;         /* chute_mc_run's return */
+    const cli_opts *opts;   /* the command line: its --set options go into summary.json (NULL: none) */
+    const until_target *until;       /* --until, parsed and bound (NULL without) */
+    const until_outcome *until_out;  /* its outcome */
 } run_info;
 
 /* One row per sample that ran (not_run rows are left out); lat/lon columns when geo != NULL. */

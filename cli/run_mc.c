@@ -154,7 +154,7 @@ int cmd_mc(int argc, char **argv)
     }
     until_outcome until_out;
     cli_config cfg;
-    if (args_load_config(&o, &cfg) != 0) {
+    if (args_load_config(&o, &cfg) != 0 || (o.until && until_bind(&until, &cfg) != 0)) {
         config_free(&cfg);
         return EXIT_USAGE;
     }
@@ -198,7 +198,7 @@ int cmd_mc(int argc, char **argv)
     snprintf(ctitle, sizeof ctitle, "Convergence with N: %s", desc);
     int threads = 0; /* the threads the run used: the setting, or the processors for 0 */
     chute_mc_get_effective_threads(m.mc, &threads);
-    run_info info = {"mc", threads, run_rc};
+    run_info info = {"mc", threads, run_rc, &o, o.until ? &until : NULL, &until_out};
     mc_outputs out = {&r, &cfg, &info, cfg.release.has_geo ? &geo : NULL, title, ctitle};
     int write_rc = write_outputs(&d, &out);
     report_text(stdout, &r, &cfg, &info, &d);

@@ -11,8 +11,10 @@
  *   std   normal theory, s / sqrt(2 (n - 1)) (an underestimate for heavy tails);
  *   cep   from the order-statistic (binomial) 95 % interval of the median radial distance:
  *         half its width / 1.96 (about the mean: cep; about the target: cep_target).
- * A statistic is a row of the table below: P(in zone) joins as one more row whose eval
- * reads the drop zone (its se: sqrt(p (1 - p) / n), or the Wilson interval's half width).
+ *   p_zone  P(in zone) of the landed samples (zone.c, as summary.json's): the binomial
+ *         sqrt(p (1 - p) / n), 0 at p = 0 or 1 (docs/cli.md says why that is a trap).
+ *         p_zone is the config's first zone, p_zone[NAME] the zone NAME (or index), p_any
+ *         their union.
  */
 #include "until.h"
 #include <ctype.h>
@@ -21,12 +23,18 @@
 #include <stdlib.h>
 #include <string.h>
 #include "interrupt.h"
+#include "plan_rules.h"
 #include "progress.h"
+#include "zone.h"
 
 #define UNTIL_FIRST_BLOCK 100
 
 typedef struct until_ctx {
     const chute_stats_summary *s;
+    const cli_config *cfg;
+    size_t n;                 /* landed samples, at okx, oky */
+    const double *okx, *oky;
+    int zone;                 /* the bound zone (-1: any) */
 } until_ctx;
 
 typedef int (*until_eval)(const until_ctx *c, int arg, double *value, double *se);
@@ -50,6 +58,18 @@ static int eval_cep(const until_ctx *c, int about_target, double *v, double *se)
     return 0;
 }
 
+static int eval_zone(const until_ctx *c, int arg, double *v, double *se)
+{
+    (void)arg;
+    zone_p q;
+    int rc = c->zone < 0 ? zone_probability_any(c->cfg, c->n, c->okx, c->oky, &q)
+                         : zone_probability(c->cfg, (size_t)c->zone, c->n, c->okx, c->oky, 0, 0, &q);
+    if (rc != 0 || q.n == 0) return -1;
+    *v = q.p;
+    *se = sqrt(q.p * (1 - q.p) / (double)q.n); /* the binomial standard error of a proportion */
+    return 0;
+}
+
 static const struct until_stat {
     const char *name, *unit, *what;
     until_eval eval;  /* NULL: not available in this build (the message is `what`) */
@@ -63,8 +83,10 @@ static const struct until_stat {
     {"std_y", "m", "standard deviation of y", eval_std, 1},
     {"cep", "m", "CEP about the mean", eval_cep, 0},
     {"cep_target", "m", "CEP about the target", eval_cep, 1},
-    {"p_zone", "", "P(in zone) needs a drop zone, which this build of chute does not have", NULL, 0},
+    {"p_zone", "", "P(in the first zone; p_zone[NAME]: the zone NAME)", eval_zone, 0},
+    {"p_any", "", "P(in any zone)", eval_zone, -1},
 };
+enum { STAT_P_ZONE = 8, STAT_P_ANY = 9 };
 enum { NSTATS = sizeof stats / sizeof stats[0] };
 
 static const char *skip_space(const char *p)
@@ -97,6 +119,18 @@ int until_parse(const char *text, until_target *t, char *err, size_t size)
         return -1;
     }
     p = skip_space(p + len);
+    t->zone_name[0] = '\0';
+    if (k == STAT_P_ZONE && *p == '[') {
+        const char *close = strchr(p, ']');
+        size_t nl = close ? (size_t)(close - p - 1) : 0;
+        if (!close || nl == 0 || nl >= sizeof t->zone_name) {
+            snprintf(err, size, "expected p_zone[NAME] (a zone's name or index, closed by ']') in '%s'", text);
+            return -1;
+        }
+        memcpy(t->zone_name, p + 1, nl);
+        t->zone_name[nl] = '\0';
+        p = skip_space(close + 1);
+    }
     if (*p != ')') {
         snprintf(err, size, "expected ')' after se(%s in '%s'", stats[k].name, text);
         return -1;
@@ -129,12 +163,52 @@ int until_parse(const char *text, until_target *t, char *err, size_t size)
         }
     }
     t->stat = k, t->target = v, t->inclusive = inclusive;
+    t->zone = 0, t->bound = 0;
     return 0;
+}
+
+const char *until_stat_name(const until_target *t) { return stats[t->stat].name; }
+int until_is_zone(const until_target *t) { return stats[t->stat].eval == eval_zone; }
+
+int until_bind(until_target *t, const cli_config *cfg)
+{
+    t->bound = 1;
+    if (!until_is_zone(t)) return 0;
+    char d[160];
+    until_describe(t, d, sizeof d);
+    const size_t nz = cfg->plan.nzones;
+    if (nz == 0) {
+        fprintf(stderr, "chute mc: --until: %s: the config has no drop zone (give one under zones:)\n", d);
+        return -1;
+    }
+    if (t->stat == STAT_P_ANY) {
+        t->zone = -1;
+        snprintf(t->zone_label, sizeof t->zone_label, "any");
+        return 0;
+    }
+    char name[96];
+    int found = -1;
+    for (size_t i = 0; i < nz && found < 0; i++)
+        if (!t->zone_name[0] || strcmp(plan_zone_name(cfg, i, name, sizeof name), t->zone_name) == 0) found = (int)i;
+    char *end = NULL;
+    unsigned long idx = isdigit((unsigned char)t->zone_name[0]) ? strtoul(t->zone_name, &end, 10) : nz;
+    if (found < 0 && idx < nz && *end == '\0') found = (int)idx;
+    if (found >= 0) {
+        t->zone = found;
+        plan_zone_name(cfg, (size_t)found, t->zone_label, sizeof t->zone_label);
+        return 0;
+    }
+    fprintf(stderr, "chute mc: --until: %s: no zone '%s' in the config (its zones:", d, t->zone_name);
+    for (size_t i = 0; i < nz; i++) fprintf(stderr, "%s '%s'", i ? "," : "", plan_zone_name(cfg, i, name, sizeof name));
+    fprintf(stderr, "; or an index 0 .. %zu)\n", nz - 1);
+    return -1;
 }
 
 void until_describe(const until_target *t, char *buf, size_t size)
 {
-    snprintf(buf, size, "se(%s) %s %g%s%s", stats[t->stat].name, t->inclusive ? "<=" : "<", t->target,
+    char zn[100] = "";
+    if (t->zone_name[0]) snprintf(zn, sizeof zn, "[%s]", t->zone_name);
+    snprintf(buf, size, "se(%s%s) %s %g%s%s", stats[t->stat].name, zn, t->inclusive ? "<=" : "<", t->target,
              stats[t->stat].unit[0] ? " " : "", stats[t->stat].unit);
 }
 
@@ -150,7 +224,7 @@ static int evaluate(const mc_results *r, size_t n, const cli_config *cfg, const 
     chute_stats_summary s = CHUTE_STATS_SUMMARY_INIT;
     const double target[2] = {cfg->target.x_m, cfg->target.y_m};
     if (chute_stats_summarize(m, okx, oky, target, &s) != CHUTE_OK) return -1;
-    until_ctx c = {&s};
+    until_ctx c = {&s, cfg, m, okx, oky, t->zone};
     return stats[t->stat].eval(&c, stats[t->stat].arg, v, se);
 }
 
@@ -187,6 +261,10 @@ int until_run(chute_mc *mc, mc_results *r, cli_config *cfg, const until_target *
     memset(out, 0, sizeof *out);
     out->se = out->value = out->prev_se = NAN;
     const size_t cap = r->n;
+    out->cap = cap;
+    until_target bound = *t; /* a caller that did not bind it: bound here (refused before any sample) */
+    if (!bound.bound && until_bind(&bound, cfg) != 0) return CHUTE_E_INVALID_ARG;
+    t = &bound;
     double *okx = malloc((cap ? cap : 1) * sizeof *okx), *oky = malloc((cap ? cap : 1) * sizeof *oky);
     if (!okx || !oky) {
         free(okx), free(oky);
@@ -248,14 +326,39 @@ int until_run(chute_mc *mc, mc_results *r, cli_config *cfg, const until_target *
     return rc;
 }
 
+void until_json(json_w *w, const until_target *t, const until_outcome *o)
+{
+    char d[160];
+    until_describe(t, d, sizeof d);
+    json_object(w, "until");
+    json_string(w, "expression", d);
+    json_string(w, "statistic", stats[t->stat].name);
+    if (until_is_zone(t)) {
+        if (t->zone >= 0) json_int(w, "zone", t->zone);
+        else json_null(w, "zone");
+        json_string(w, "zone_name", t->zone_label);
+    }
+    json_number(w, "target", t->target);
+    json_bool(w, "inclusive", t->inclusive);
+    json_bool(w, "met", o->met);
+    json_uint(w, "samples", o->n);
+    json_uint(w, "cap", o->cap);
+    json_number(w, "value", o->value);
+    json_number(w, "se", o->se);
+    if (o->prev_n > 0) json_uint(w, "previous_samples", o->prev_n), json_number(w, "previous_se", o->prev_se);
+    else json_null(w, "previous_samples"), json_null(w, "previous_se");
+    json_uint(w, "blocks", o->blocks);
+    json_end(w);
+}
+
 void until_report(FILE *f, const until_target *t, const until_outcome *o)
 {
-    char d[96];
+    char d[160], u[8] = "";
     until_describe(t, d, sizeof d);
-    const char *u = stats[t->stat].unit;
-    if (o->met) fprintf(f, "until         %s met at N = %zu: %s = %.6g, se %.4g %s", d, o->n, stats[t->stat].name, o->value, o->se, u);
-    else fprintf(f, "until         %s NOT met: stopped at N = %zu (the cap, --samples, or an interrupt): se %.4g %s", d,
+    if (stats[t->stat].unit[0]) snprintf(u, sizeof u, " %s", stats[t->stat].unit);
+    if (o->met) fprintf(f, "until         %s met at N = %zu: %s = %.6g, se %.4g%s", d, o->n, stats[t->stat].name, o->value, o->se, u);
+    else fprintf(f, "until         %s NOT met: stopped at N = %zu (the cap, --samples, or an interrupt): se %.4g%s", d,
                  o->n, o->se, u);
-    if (o->prev_n > 0) fprintf(f, " (at N = %zu: se %.4g %s)", o->prev_n, o->prev_se, u);
+    if (o->prev_n > 0) fprintf(f, " (at N = %zu: se %.4g%s)", o->prev_n, o->prev_se, u);
     fprintf(f, ", %zu block%s\n", o->blocks, o->blocks == 1 ? "" : "s");
 }

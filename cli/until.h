@@ -10,12 +10,17 @@
 #include <stdio.h>
 #include <chute/chute.h>
 #include "config.h"
+#include "json.h"
 #include "results.h"
 
 typedef struct until_target {
     int stat;          /* index in until.c's table of statistics */
     double target;     /* the se must be below this */
     int inclusive;     /* "<=" */
+    char zone_name[96];/* p_zone[NAME] as given ("" for p_zone, p_any) */
+    int zone;          /* the zone of a P(in zone) statistic, once bound: its index, -1 any zone */
+    int bound;         /* until_bind ran (needed by the zone statistics) */
+    char zone_label[96]; /* the bound zone's name ("any" for p_any) */
 } until_target;
 
 typedef struct until_outcome {
@@ -25,10 +30,19 @@ typedef struct until_outcome {
     size_t prev_n;            /* the previous check (0 if none) and its se */
     double prev_se;
     size_t blocks;
+    size_t cap;               /* the sample cap (--samples) */
 } until_outcome;
 
 /* Parses text; 0, or -1 with a message in err naming what was expected. */
 int until_parse(const char *text, until_target *t, char *err, size_t size);
+/*
+ * Resolves what needs the config (the zone of se(p_zone[NAME]), se(p_any)): 0, or -1 with
+ * "chute mc: --until: ..." printed (a config without zones, an unknown zone name).
+ */
+int until_bind(until_target *t, const cli_config *cfg);
+/* The statistic's name ("cep", "p_zone"), and whether it is a P(in zone). */
+const char *until_stat_name(const until_target *t);
+int until_is_zone(const until_target *t);
 /* "se(cep) < 1 m" as it will be printed. */
 void until_describe(const until_target *t, char *buf, size_t size);
 /*
@@ -38,6 +52,8 @@ void until_describe(const until_target *t, char *buf, size_t size);
  * mcexec_run does (CHUTE_OK, CHUTE_E_CANCELLED, or an error, printed).
  */
 int until_run(chute_mc *mc, mc_results *r, cli_config *cfg, const until_target *t, int quiet, until_outcome *out);
+/* summary.json's "until": {expression, statistic, zone, target, inclusive, met, samples, cap, value, se, ...}. */
+void until_json(json_w *w, const until_target *t, const until_outcome *o);
 /* The line printed after the run. */
 void until_report(FILE *f, const until_target *t, const until_outcome *o);
 
