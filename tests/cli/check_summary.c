@@ -468,6 +468,73 @@ static int print_param(const char *name)
     return 0;
 }
 
+
+/* 1 when the value at path is the JSON string want (no escapes in the names compared). */
+static int json_is_string(const char *doc, const char *path, const char *want)
+{
+    const char *p = json_at(doc, path);
+    size_t n = strlen(want);
+    return p && *p == '"' && strncmp(p + 1, want, n) == 0 && p[n + 1] == '"';
+}
+
+/*
+ * "sets" is a list (the --set options); "until", when present, stopped at the run's own N,
+ * and its se is the statistic's, recomputed here: from the landings for mean/std/CEP, from
+ * the zone's count for P(in zone) (the binomial sqrt(p (1 - p) / n)); met means below target.
+ */
+static void check_until(const char *doc, const chute_stats_summary *s)
+{
+    const char *sets = json_at(doc, "sets");
+    if (!sets || *sets != '[') {
+        fprintf(stderr, "summary.json: no \"sets\" list\n");
+        failures++;
+    }
+    if (!json_at(doc, "until")) return;
+    int found;
+    same(doc, "until.samples", json_number(doc, "run.samples", &found));
+    same(doc, "until.samples", json_number(doc, "counts.requested", &found));
+    static const struct { const char *name; int which; } map[] = {
+        {"mean_x", 0}, {"mean_y", 1}, {"std_x", 2}, {"std_y", 3}, {"cep", 4}, {"cep_target", 5},
+        {"mean", 6}, {"std", 7}, {"p_zone", 8}, {"p_any", 9},
+    };
+    int which = -1;
+    for (size_t i = 0; i < sizeof map / sizeof map[0]; i++)
+        if (json_is_string(doc, "until.statistic", map[i].name)) which = map[i].which;
+    double se = NAN;
+    switch (which) {
+    case 0: case 1: se = s->se_mean[which]; break;
+    case 2: case 3: se = s->se_std[which - 2]; break;
+    case 4: se = s->se_cep_mean; break;
+    case 5: se = s->se_cep_target; break;
+    case 6: se = s->se_mean[0] > s->se_mean[1] ? s->se_mean[0] : s->se_mean[1]; break;
+    case 7: se = s->se_std[0] > s->se_std[1] ? s->se_std[0] : s->se_std[1]; break;
+    case 8: case 9: {
+        char key[64];
+        double z = json_number(doc, "until.zone", &found);
+        if (which == 8) snprintf(key, sizeof key, "zones[%d]", (int)z);
+        else snprintf(key, sizeof key, "in_any_zone");
+        char kk[80], kn[80];
+        snprintf(kk, sizeof kk, "%s.inside", key);
+        snprintf(kn, sizeof kn, "%s.n", key);
+        double k = json_number(doc, kk, &found), n = json_number(doc, kn, &found);
+        double p = k / n;
+        se = sqrt(p * (1 - p) / n);
+        break;
+    }
+    default:
+        fprintf(stderr, "summary.json: until.statistic is none this check knows\n");
+        failures++;
+        return;
+    }
+    same(doc, "until.se", se);
+    const char *met = json_at(doc, "until.met");
+    double target = json_number(doc, "until.target", &found);
+    if (met && strncmp(met, "true", 4) == 0 && !(se <= target)) {
+        fprintf(stderr, "summary.json: until.met but se %.17g is above the target %.17g\n", se, target);
+        failures++;
+    }
+}
+
 int main(int argc, char **argv)
 {
     if (argc == 3 && strcmp(argv[1], "--param") == 0) return print_param(argv[2]);
@@ -527,6 +594,7 @@ int main(int argc, char **argv)
     same(doc, "stats.se_cep_mean", s.se_cep_mean);
     same(doc, "stats.cep_target", s.cep_target);
     same(doc, "stats.se_cep_target", s.se_cep_target);
+    check_until(doc, &s);
 
     /* Ellipses: whatever probabilities the summary lists, recomputed from the covariance. */
     int ne = 0;

@@ -86,6 +86,7 @@ pse=$(until_of z/summary.json | awk '$1 == "\"previous_se\":" { v = $2; sub(/,/,
 awk -v k="$k" -v n="$nz" -v se="$se" -v pse="$pse" 'BEGIN { p = k / n; want = sqrt(p * (1 - p) / n)
     exit !(k > 0 && k < n && (se - want) ^ 2 <= (1e-12 * want) ^ 2 && se < 0.025 && pse >= 0.025) }' ||
     fail "se $se: expected sqrt(p (1 - p) / n) of $k of $nz, below 0.025, the previous ($pse) not"
+"$CHECK" z || fail "p_zone: summary.json (its until.se among them) does not match landings.csv"
 until_of z/summary.json | grep -q '"zone_name": "U"' || fail "summary.json until.zone_name: $(until_of z/summary.json)"
 run 0 "$CHUTE" mc zz.yaml --samples "$n" --threads 1 --out zf --quiet
 cmp z/landings.csv zf/landings.csv || fail "p_zone: landings.csv differs from --samples $n"
