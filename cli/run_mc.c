@@ -44,7 +44,7 @@ static void usage(FILE *f)
             "                default half the physical memory\n"
             "  --until \"se(STAT) < VALUE [m]\"  run in blocks until the standard error of STAT is below\n"
             "                VALUE (--samples is then the cap); STAT: mean, mean_x, mean_y, std, std_x,\n"
-            "                std_y, cep, cep_target. The output is that of --samples N_final, to the bit\n"
+            "                std_y, cep, cep_target, p_zone, p_zone[NAME], p_any. Output = --samples N_final\n"
             "\n"
             "Writes landings.csv, summary.json, convergence.csv, scatter.svg, convergence.svg and, with a\n"
             "geographic release point, landings.geojson and landings.kml, all renamed into place together\n"

@@ -12,7 +12,7 @@
  *   cep   from the order-statistic (binomial) 95 % interval of the median radial distance:
  *         half its width / 1.96 (about the mean: cep; about the target: cep_target).
  *   p_zone  P(in zone) of the landed samples (zone.c, as summary.json's): the binomial
- *         sqrt(p (1 - p) / n), 0 at p = 0 or 1 (docs/cli.md says why that is a trap).
+ *         sqrt(p (1 - p) / n); none (never met) while all or none of them are inside.
  *         p_zone is the config's first zone, p_zone[NAME] the zone NAME (or index), p_any
  *         their union.
  */
@@ -66,7 +66,9 @@ static int eval_zone(const until_ctx *c, int arg, double *v, double *se)
                          : zone_probability(c->cfg, (size_t)c->zone, c->n, c->okx, c->oky, 0, 0, &q);
     if (rc != 0 || q.n == 0) return -1;
     *v = q.p;
-    *se = sqrt(q.p * (1 - q.p) / (double)q.n); /* the binomial standard error of a proportion */
+    /* The binomial standard error of a proportion. It is 0 when every sample so far is in
+     * (or none is), which says nothing about the next ones: no se then (NaN, never met). */
+    *se = q.k == 0 || q.k == q.n ? NAN : sqrt(q.p * (1 - q.p) / (double)q.n);
     return 0;
 }
 

@@ -480,7 +480,8 @@ static int json_is_string(const char *doc, const char *path, const char *want)
 /*
  * "sets" is a list (the --set options); "until", when present, stopped at the run's own N,
  * and its se is the statistic's, recomputed here: from the landings for mean/std/CEP, from
- * the zone's count for P(in zone) (the binomial sqrt(p (1 - p) / n)); met means below target.
+ * the zone's count for P(in zone) (the binomial sqrt(p (1 - p) / n), none at p = 0 or 1);
+ * met means below target.
  */
 static void check_until(const char *doc, const chute_stats_summary *s)
 {
@@ -518,7 +519,7 @@ static void check_until(const char *doc, const chute_stats_summary *s)
         snprintf(kn, sizeof kn, "%s.n", key);
         double k = json_number(doc, kk, &found), n = json_number(doc, kn, &found);
         double p = k / n;
-        se = sqrt(p * (1 - p) / n);
+        se = k == 0 || k == n ? NAN : sqrt(p * (1 - p) / n); /* none while all or none are in */
         break;
     }
     default:

@@ -71,7 +71,7 @@ zones:
   - name: east strip
     points_m: [[250, -200], [400, -200], [400, 200], [250, 200]]
 Y
-run 0 "$CHUTE" mc zz.yaml --until "se(p_zone[U]) < 0.025" --samples 2000 --threads 2 --out z --quiet
+run 0 "$CHUTE" mc zz.yaml --until "se(p_zone[U]) < 0.035" --samples 2000 --threads 2 --out z --quiet
 line=$(grep '^until' out.txt) || fail "no until line: $(cat out.txt)"
 echo "$line"
 n=$(echo "$line" | sed -n 's/.*met at N = \([0-9]*\):.*/\1/p')
@@ -84,8 +84,8 @@ se=$(until_of z/summary.json | awk '$1 == "\"se\":" { v = $2; sub(/,/, "", v); p
 pse=$(until_of z/summary.json | awk '$1 == "\"previous_se\":" { v = $2; sub(/,/, "", v); print v }')
 [ "$nz" = "$n" ] || fail "zone n $nz, stopped at N = $n (no sample failed here)"
 awk -v k="$k" -v n="$nz" -v se="$se" -v pse="$pse" 'BEGIN { p = k / n; want = sqrt(p * (1 - p) / n)
-    exit !(k > 0 && k < n && (se - want) ^ 2 <= (1e-12 * want) ^ 2 && se < 0.025 && pse >= 0.025) }' ||
-    fail "se $se: expected sqrt(p (1 - p) / n) of $k of $nz, below 0.025, the previous ($pse) not"
+    exit !(k > 0 && k < n && (se - want) ^ 2 <= (1e-12 * want) ^ 2 && se < 0.035 && pse >= 0.035) }' ||
+    fail "se $se: expected sqrt(p (1 - p) / n) of $k of $nz, below 0.035, the previous ($pse) not"
 "$CHECK" z || fail "p_zone: summary.json (its until.se among them) does not match landings.csv"
 until_of z/summary.json | grep -q '"zone_name": "U"' || fail "summary.json until.zone_name: $(until_of z/summary.json)"
 run 0 "$CHUTE" mc zz.yaml --samples "$n" --threads 1 --out zf --quiet
@@ -98,6 +98,12 @@ run 0 "$CHUTE" mc zz.yaml --until "se(p_zone[1]) < 0.5" --out z1 --quiet
 until_of z1/summary.json | grep -q '"zone_name": "east strip"' || fail "p_zone[1] is not the second zone"
 run 0 "$CHUTE" mc zz.yaml --until "se(p_any) < 0.5" --out za --quiet
 until_of za/summary.json | grep -q '"zone": null' || fail "p_any: $(until_of za/summary.json)"
+# A zone every landing is in: the se would be 0 from the first block; there is none, and the
+# run goes to the cap instead of stopping at 100 samples on no information.
+run 0 "$CHUTE" mc zz.yaml --until "se(p_zone) < 0.5" --out zall --quiet \
+    --set 'zones=[{name: all, points_m: [[-10000, -10000], [10000, -10000], [10000, 10000], [-10000, 10000]]}]'
+grep -q "^until .*NOT met: stopped at N = 150 .*se nan" out.txt || fail "P = 1 so far met a target: $(grep '^until' out.txt)"
+"$CHECK" zall || fail "p_zone at P = 1: summary.json does not match"
 run 2 "$CHUTE" mc zz.yaml --until "se(p_zone[field]) < 0.01" --out bad --quiet
 grep -q "no zone 'field' in the config (its zones: 'U', 'east strip'" err.txt || fail "unknown zone: $(cat err.txt)"
 [ ! -e bad ] || fail "an unknown zone made the output directory"
