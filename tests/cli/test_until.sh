@@ -94,15 +94,15 @@ strip z/summary.json > z.json
 strip zf/summary.json > zf.json
 cmp z.json zf.json || { diff z.json zf.json >&2; fail "p_zone: summary.json differs from --samples $n"; }
 # By index, and the union: the same machinery; a missing name lists the zones.
-run 0 "$CHUTE" mc zz.yaml --until "se(p_zone[1]) < 0.5" --out z1 --quiet
+run 0 "$CHUTE" mc zz.yaml --until "se(p_zone[1]) < 0.5" --samples 100 --out z1 --quiet
 until_of z1/summary.json | grep -q '"zone_name": "east strip"' || fail "p_zone[1] is not the second zone"
-run 0 "$CHUTE" mc zz.yaml --until "se(p_any) < 0.5" --out za --quiet
+run 0 "$CHUTE" mc zz.yaml --until "se(p_any) < 0.5" --samples 100 --out za --quiet
 until_of za/summary.json | grep -q '"zone": null' || fail "p_any: $(until_of za/summary.json)"
 # A zone every landing is in: the se would be 0 from the first block; there is none, and the
 # run goes to the cap instead of stopping at 100 samples on no information.
-run 0 "$CHUTE" mc zz.yaml --until "se(p_zone) < 0.5" --out zall --quiet \
+run 0 "$CHUTE" mc zz.yaml --until "se(p_zone) < 0.5" --samples 110 --out zall --quiet \
     --set 'zones=[{name: all, points_m: [[-10000, -10000], [10000, -10000], [10000, 10000], [-10000, 10000]]}]'
-grep -q "^until .*NOT met: stopped at N = 150 .*se nan" out.txt || fail "P = 1 so far met a target: $(grep '^until' out.txt)"
+grep -q "^until .*NOT met: stopped at N = 110 .*se nan" out.txt || fail "P = 1 so far met a target: $(grep '^until' out.txt)"
 "$CHECK" zall || fail "p_zone at P = 1: summary.json does not match"
 run 2 "$CHUTE" mc zz.yaml --until "se(p_zone[field]) < 0.01" --out bad --quiet
 grep -q "no zone 'field' in the config (its zones: 'U', 'east strip'" err.txt || fail "unknown zone: $(cat err.txt)"
