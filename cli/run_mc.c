@@ -47,7 +47,7 @@ static void usage(FILE *f)
             "                default half the physical memory\n"
             "  --until \"se(STAT) < VALUE [m]\"  run in blocks until the standard error of STAT is below\n"
             "                VALUE (--samples is then the cap); STAT: mean, mean_x, mean_y, std, std_x,\n"
-            "                std_y, cep, cep_target. The output is that of --samples N_final, to the bit\n"
+            "                std_y, cep, cep_target, p_zone, p_zone[NAME], p_any. Output = --samples N_final\n"
             "  --shard K/N   run only shard K of N (contiguous sample ranges) into DIR/shard-K-of-N.samples;\n"
             "                `chute merge` makes the outputs of the whole run from all N (docs/cli.md)\n"
             "  --checkpoint FILE  append the finished samples to FILE as the run goes (FILE must not exist)\n"
@@ -145,7 +145,7 @@ static void explain_no_stats(const chute_mc *mc, const mc_results *r, const cli_
     }
 }
 
-int mc_write_all(out_dir *d, mc_results *r, const cli_config *cfg, const chute_mc *mc, int threads, int run_rc)
+int mc_write_all(out_dir *d, mc_results *r, const cli_config *cfg, const chute_mc *mc, const run_info *info)
 {
     if (results_compute(r, cfg) != 0) return EXIT_RUN_FAILED;
     geo_origin geo;
@@ -156,10 +156,10 @@ int mc_write_all(out_dir *d, mc_results *r, const cli_config *cfg, const chute_m
     config_describe(cfg, desc, sizeof desc);
     snprintf(title, sizeof title, "Landing sites: %zu samples, %s", r->nok, desc);
     snprintf(ctitle, sizeof ctitle, "Convergence with N: %s", desc);
-    run_info info = {"mc", threads, run_rc};
-    mc_outputs out = {r, cfg, &info, cfg->release.has_geo ? &geo : NULL, title, ctitle};
+    const int run_rc = info->run_status;
+    mc_outputs out = {r, cfg, info, cfg->release.has_geo ? &geo : NULL, title, ctitle};
     int write_rc = write_outputs(d, &out);
-    report_text(stdout, r, cfg, &info, d);
+    report_text(stdout, r, cfg, info, d);
     if (write_rc == 0 && run_rc == CHUTE_OK && r->have_stats) return EXIT_OK;
     if (!r->have_stats) explain_no_stats(mc, r, cfg);
     return EXIT_RUN_FAILED;
@@ -193,7 +193,7 @@ int cmd_mc(int argc, char **argv)
     }
     until_outcome until_out;
     cli_config cfg;
-    if (args_load_config(&o, &cfg) != 0) {
+    if (args_load_config(&o, &cfg) != 0 || (o.until && until_bind(&until, &cfg) != 0)) {
         config_free(&cfg);
         return EXIT_USAGE;
     }
@@ -237,7 +237,8 @@ int cmd_mc(int argc, char **argv)
     }
     int threads = 0; /* the threads the run used: the setting, or the processors for 0 */
     chute_mc_get_effective_threads(m.mc, &threads);
-    exit_code = mc_write_all(&d, &r, &cfg, m.mc, threads, run_rc);
+    run_info info = {"mc", threads, run_rc, &o, o.until ? &until : NULL, &until_out};
+    exit_code = mc_write_all(&d, &r, &cfg, m.mc, &info);
     if (o.until) until_report(stdout, &until, &until_out);
 done_model:
     out_dir_close(&d);

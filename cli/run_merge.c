@@ -196,7 +196,9 @@ int cmd_merge(int argc, char **argv)
     if (interrupt_before_run("merge") || mc_open_outputs(&d, args_out_dir(&o, &cfg)) != 0) goto done_model;
     int threads = 0;
     chute_mc_get_effective_threads(m.mc, &threads);
-    exit_code = mc_write_all(&d, &r, &cfg, m.mc, threads, CHUTE_OK);
+    /* The shards ran without --set (merge refuses a config that differs from theirs). */
+    run_info info = {"mc", threads, CHUTE_OK, NULL, NULL, NULL};
+    exit_code = mc_write_all(&d, &r, &cfg, m.mc, &info);
 done_model:
     out_dir_close(&d);
     results_free(&r);

@@ -12,10 +12,13 @@
 #include "config.h"
 #include "mcexec.h"
 #include "outfile.h"
+#include "report.h"
 #include "results.h"
 
-/* The outputs of a finished (or interrupted) run: statistics, every file, the text summary. Exit code. */
-int mc_write_all(out_dir *d, mc_results *r, const cli_config *cfg, const chute_mc *mc, int threads, int run_rc);
+/* The outputs of a finished (or interrupted) run: statistics, every file, the text summary.
+ * info: the command, threads used, the run's status, the options (their --set list goes into
+ * summary.json; NULL: none) and --until (NULL without). Exit code. */
+int mc_write_all(out_dir *d, mc_results *r, const cli_config *cfg, const chute_mc *mc, const run_info *info);
 /* Opens DIR for `chute mc`'s set of files. 0 or -1 (printed). */
 int mc_open_outputs(out_dir *d, const char *dir);
 /* landings.csv has the step and stage columns. */
