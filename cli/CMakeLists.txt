@@ -42,6 +42,8 @@ add_library(chute_cli_core STATIC
   checkpoint.c
   run_scale.c
   run_merge.c
+  stream.c
+  stream_stats.c
   mpi_env.c)
 # POSIX for fsync, isatty, sigaction, clock_gettime, mkdir. CHUTE_EXPERIMENTAL: the case-P
 # fixtures (the defaults and `chute study` are reference case P).

@@ -58,6 +58,7 @@ static const struct opt_def {
     {"--memory-limit", OPT_MEMORY, 1}, {"--method", OPT_METHOD, 1},   {"--until", OPT_UNTIL, 1},
     {"--set", OPT_SET, 1},             {"--sweep", OPT_SWEEP, 1},     {"--shard", OPT_SHARD, 1},
     {"--checkpoint", OPT_CHECKPOINT, 1}, {"--resume", OPT_CHECKPOINT, 0},
+    {"--stream", OPT_STREAM, 0}, {"--stream-block", OPT_STREAM, 1}, {"--subsample", OPT_STREAM, 1},
 };
 
 int args_parse(const char *cmd, int argc, char **argv, unsigned allowed, usage_fn usage, cli_opts *o)
@@ -169,6 +170,20 @@ int args_parse(const char *cmd, int argc, char **argv, unsigned allowed, usage_f
             o->checkpoint = val;
         } else if (strcmp(d->name, "--resume") == 0) {
             o->resume = 1;
+        } else if (strcmp(d->name, "--stream") == 0) {
+            o->stream = 1;
+        } else if (strcmp(d->name, "--stream-block") == 0 || strcmp(d->name, "--subsample") == 0) {
+            /* Whole numbers: a block of 1 .. 2^24 samples, a subsample of 0 .. 10^8. */
+            int block = d->name[3] == 't';
+            char *end;
+            errno = 0;
+            unsigned long long v = val[0] >= '0' && val[0] <= '9' ? strtoull(val, &end, 10) : 0;
+            if (!(val[0] >= '0' && val[0] <= '9') || *end != '\0' || errno == ERANGE ||
+                (block ? v < 1 || v > 16777216ULL : v > 100000000ULL))
+                return bad(cmd, d->name, block ? "a block size 1 .. 16777216 samples" : "a sample count 0 .. 100000000", val);
+            if (block) o->stream_block = (size_t)v;
+            else o->subsample = (size_t)v, o->has_subsample = 1;
+            o->stream = 1; /* either implies --stream */
         } else if (strcmp(d->name, "--from") == 0) {
             if (to_double(val, &o->from) != 0) return bad(cmd, d->name, "an altitude in metres", val);
             o->has_from = 1;

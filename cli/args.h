@@ -27,7 +27,8 @@ enum {
     OPT_SET = 1 << 12,     /* --set key=value, repeatable (allowed wherever CONFIG is) */
     OPT_SWEEP = 1 << 13,   /* --sweep key=v1,v2,... (chute study), up to ARGS_MAX_SWEEPS */
     OPT_SHARD = 1 << 14,   /* --shard K/N (issue 14) */
-    OPT_CHECKPOINT = 1 << 15 /* --checkpoint FILE, --resume (issue 14) */
+    OPT_CHECKPOINT = 1 << 15, /* --checkpoint FILE, --resume (issue 14) */
+    OPT_STREAM = 1 << 16   /* --stream, --stream-block B, --subsample K (issue 14: cli/stream.h) */
 };
 
 #define ARGS_MAX_SETS 64
@@ -53,6 +54,9 @@ typedef struct cli_opts {
     int has_shard, resume;
     size_t shard_k, shard_n;
     const char *checkpoint;
+    /* Issue 14: a streamed run (stream.h): its block size and plot subsample (0 / has_subsample 0: defaults). */
+    int stream, has_subsample;
+    size_t stream_block, subsample;
 } cli_opts;
 
 typedef void (*usage_fn)(FILE *f);

@@ -4,6 +4,7 @@
 #include <string.h>
 #include "configjson.h"
 #include "json.h"
+#include "stream.h"
 #include "utm.h"
 #include "zone.h"
 
@@ -16,13 +17,23 @@ void report_csv_number(FILE *f, double v)
 
 void report_landings_csv(FILE *f, const mc_results *r, const geo_origin *geo)
 {
+    report_landings_header(f, r, geo);
+    report_landings_rows(f, r, geo, 0);
+}
+
+void report_landings_header(FILE *f, const mc_results *r, const geo_origin *geo)
+{
     fputs("index,x_m,y_m,t_land_s,impact_speed_m_s,max_alpha_deg,status", f);
     if (geo) fputs(",lat_deg,lon_deg", f);
     if (r->extra_columns) fputs(",step_s,t_drogue_s,t_deploy_s,t_line_stretch_s,t_full_open_s,max_riser_tension_N", f);
     fputc('\n', f);
+}
+
+void report_landings_rows(FILE *f, const mc_results *r, const geo_origin *geo, size_t index0)
+{
     for (size_t i = 0; i < r->n; i++) {
         if (r->status[i] == CHUTE_SAMPLE_NOT_RUN) continue;
-        fprintf(f, "%zu,", i);
+        fprintf(f, "%zu,", index0 + i);
         const double v[5] = {r->x[i], r->y[i], r->t[i], r->speed[i], r->alpha[i]};
         for (int k = 0; k < 5; k++) {
             report_csv_number(f, v[k]);
@@ -52,6 +63,10 @@ void report_landings_csv(FILE *f, const mc_results *r, const geo_origin *geo)
 static void step_stats(const mc_results *r, const cli_config *cfg, double *lo, double *hi, size_t *retried)
 {
     *lo = INFINITY, *hi = -INFINITY, *retried = 0;
+    if (r->stream) { /* a streamed run (stream.h) kept them as it went */
+        *lo = r->stream->step_lo, *hi = r->stream->step_hi, *retried = r->stream->step_retried;
+        return;
+    }
     for (size_t i = 0; i < r->n; i++) {
         if (r->status[i] == CHUTE_SAMPLE_NOT_RUN || !isfinite(r->step[i])) continue;
         if (r->step[i] < *lo) *lo = r->step[i];
@@ -195,6 +210,7 @@ void report_summary_json(FILE *f, const mc_results *r, const cli_config *cfg, co
         json_null(&w, "within_target");
     }
     zone_json(&w, r, cfg); /* drop zones (issue 11), when the config has any */
+    stream_json(&w, r);    /* a streamed run (issue 14): its blocks and the subsample of the plots */
 
     if (geo) {
         json_object(&w, "geo");

@@ -18,6 +18,10 @@ typedef struct run_info {
 
 /* One row per sample that ran (not_run rows are left out); lat/lon columns when geo != NULL. */
 void report_landings_csv(FILE *f, const mc_results *r, const geo_origin *geo);
+/* The same file in pieces (a streamed run, stream.h): the header line, then r's rows with
+ * indices index0 + i (r holds a block of the run). */
+void report_landings_header(FILE *f, const mc_results *r, const geo_origin *geo);
+void report_landings_rows(FILE *f, const mc_results *r, const geo_origin *geo, size_t index0);
 void report_summary_json(FILE *f, const mc_results *r, const cli_config *cfg, const run_info *info,
                          const geo_origin *geo);
 void report_convergence_csv(FILE *f, const mc_results *r);

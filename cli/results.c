@@ -6,7 +6,7 @@
 #include <string.h>
 #include "interrupt.h"
 
-static const double ellipse_p[RES_NELLIPSES] = {0.50, 0.90, 0.95, 0.99};
+const double results_ellipse_p[RES_NELLIPSES] = {0.50, 0.90, 0.95, 0.99};
 
 int results_alloc(mc_results *r, size_t n)
 {
@@ -148,7 +148,7 @@ int results_count(mc_results *r, const chute_mc *mc)
 }
 
 /* Every number the reports print must be a number: inf or NaN is said here, never printed as a result. */
-static int check_finite(const mc_results *r)
+int results_check_finite(const mc_results *r)
 {
     const chute_stats_summary *s = &r->sum;
     struct { const char *name; double v; } q[] = {
@@ -185,7 +185,7 @@ int results_compute(mc_results *r, const cli_config *cfg)
     if (rc != CHUTE_OK) return lib_error("chute_stats_summarize", rc);
     for (int k = 0; k < RES_NELLIPSES; k++) {
         res_ellipse *e = &r->ell[k];
-        e->p = ellipse_p[k];
+        e->p = results_ellipse_p[k];
         rc = chute_stats_ellipse(r->sum.cov, e->p, &e->semi_major_m, &e->semi_minor_m, &e->angle_rad);
         if (rc != CHUTE_OK) return lib_error("chute_stats_ellipse", rc);
     }
@@ -212,5 +212,5 @@ int results_compute(mc_results *r, const cli_config *cfg)
     rc = chute_stats_convergence(r->nok, r->okx, r->oky, r->nconv, r->conv_n, r->conv_mean_x, r->conv_mean_y,
                                  r->conv_std_x, r->conv_std_y);
     if (rc != CHUTE_OK) return lib_error("chute_stats_convergence", rc);
-    return check_finite(r);
+    return results_check_finite(r);
 }

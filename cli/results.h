@@ -41,6 +41,9 @@ typedef struct mc_results {
     size_t nconv;                   /* convergence: running statistics after conv_n[k] points */
     size_t *conv_n;
     double *conv_mean_x, *conv_mean_y, *conv_std_x, *conv_std_y;
+    /* Issue 14: a streamed run (stream.h) has no per-sample arrays of the whole run, only
+     * this; NULL otherwise. */
+    const struct stream_info *stream;
 } mc_results;
 
 /* Bytes results_alloc takes per sample: 11 result columns, the status, the landed x, y. */
@@ -71,6 +74,10 @@ int results_is_failure(int sample_status);
  */
 int results_compute(mc_results *r, const cli_config *cfg);
 void results_free(mc_results *r);
+/* The probabilities of the confidence ellipses reported (0.5, 0.9, 0.95, 0.99). */
+extern const double results_ellipse_p[RES_NELLIPSES];
+/* 0, or -1 when a reported statistic of r is not finite (printed, naming it). */
+int results_check_finite(const mc_results *r);
 
 /* Sample counts at which convergence is reported: about m log-spaced values in [2, n], ending at n. */
 size_t results_convergence_counts(size_t n, size_t m, size_t *counts);

@@ -15,6 +15,7 @@
 #include "until.h"
 #include "mpi_env.h"
 #include "run_scale.h"
+#include "stream.h"
 
 static void usage(FILE *f)
 {
@@ -29,6 +30,7 @@ static void usage(FILE *f)
             "usage: chute mc [CONFIG] [--out DIR] [--samples N] [--seed S] [--threads T] [--quiet]\n"
             "                [--memory-limit SIZE] [--set KEY=VALUE]... [--until \"se(STAT) < VALUE [m]\"]\n"
             "                [--shard K/N] [--checkpoint FILE [--resume]]\n"
+            "                [--stream [--stream-block B] [--subsample K]]\n"
             "\n"
             "Monte Carlo landing-dispersion study: runs N descents, each with its own random gust\n"
             "profile (and uncertain inputs), and writes the landing points and their statistics.\n"
@@ -52,12 +54,16 @@ static void usage(FILE *f)
             "                `chute merge` makes the outputs of the whole run from all N (docs/cli.md)\n"
             "  --checkpoint FILE  append the finished samples to FILE as the run goes (FILE must not exist)\n"
             "  --resume      continue the run kept in the --checkpoint FILE; outputs as an uninterrupted run's\n"
+            "  --stream      memory flat in N: run in blocks of B samples (--stream-block, default %d), write\n"
+            "                landings.csv as they come, statistics from the streamed landings (the same bits);\n"
+            "                scatter.svg and the geo files show the first K samples (--subsample, default %d)\n"
             "\n"
             "Writes landings.csv, summary.json, convergence.csv, scatter.svg, convergence.svg and, with a\n"
             "geographic release point, landings.geojson and landings.kml, all renamed into place together\n"
             "once all are written. Ctrl-C (or SIGTERM, SIGHUP) stops early and saves the finished samples.\n"
             "Exit status: 0 success, 1 run failed or interrupted, 2 bad usage or config.\n",
-            samples, seed, samples_range, seed_range, threads_range, (double)RESULTS_BYTES_PER_SAMPLE);
+            samples, seed, samples_range, seed_range, threads_range, (double)RESULTS_BYTES_PER_SAMPLE,
+            STREAM_BLOCK_DEFAULT, STREAM_SUBSAMPLE_DEFAULT);
 }
 
 static int write_file(out_dir *d, const char *name, void (*write)(FILE *, const void *), const void *arg)
@@ -173,7 +179,7 @@ int cmd_mc(int argc, char **argv)
     cli_opts o;
     int rc = args_parse("mc", argc, argv,
                         OPT_CONFIG | OPT_OUT | OPT_SAMPLES | OPT_SEED | OPT_THREADS | OPT_QUIET | OPT_MEMORY |
-                            OPT_UNTIL | OPT_SHARD | OPT_CHECKPOINT,
+                            OPT_UNTIL | OPT_SHARD | OPT_CHECKPOINT | OPT_STREAM,
                         usage, &o);
     if (rc >= 0) return rc;
     if (o.resume && !o.checkpoint) {
@@ -210,13 +216,21 @@ int cmd_mc(int argc, char **argv)
                 cfg.samples);
         goto done_model;
     }
+    /* Issue 14: memory flat in N (stream.c). */
+    if (o.stream) {
+        exit_code = stream_run(&o, &cfg, &m, dir);
+        goto done_model;
+    }
     /* Sharded, checkpointed and MPI runs: run_scale.c. */
     if (o.has_shard || o.checkpoint || mpi_env_size() > 1) {
         exit_code = mc_run_scaled(&o, &cfg, &m, dir);
         goto done_model;
     }
     /* Before allocating: 10^8 samples would take gigabytes up front. */
-    if (limit_check_memory(&cfg, (double)RESULTS_BYTES_PER_SAMPLE, o.memory_limit) != 0) goto done_model;
+    if (limit_check_memory(&cfg, (double)RESULTS_BYTES_PER_SAMPLE, o.memory_limit) != 0) {
+        fprintf(stderr, "chute mc: or stream it with --stream: memory flat in N (docs/cli.md, \"Large runs\")\n");
+        goto done_model;
+    }
     exit_code = EXIT_RUN_FAILED;
     if (interrupt_before_run("mc")) goto done_model;
     if (results_alloc(&r, cfg.samples) != 0) {

@@ -1,0 +1,363 @@
+/* `chute mc --stream`: a run in memory flat in N (stream.h). */
+#include "stream.h"
+#include <errno.h>
+#include <fcntl.h>
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+#include <unistd.h>
+#include "figures.h"
+#include "geofile.h"
+#include "interrupt.h"
+#include "mpi_env.h"
+#include "progress.h"
+#include "report.h"
+#include "run_scale.h"
+
+typedef struct stream_progress {
+    progress *prog;
+    size_t before, total;
+} stream_progress;
+
+static int stream_update(void *user, size_t done, size_t total)
+{
+    (void)total;
+    stream_progress *sp = user;
+    return progress_update(sp->prog, sp->before + done, sp->total);
+}
+
+/* A scratch file in the output directory (not /tmp, which may be memory), unlinked at once. */
+static FILE *scratch_open(const out_dir *d)
+{
+    char name[64];
+    snprintf(name, sizeof name, ".chute-stream.%ld.scratch", (long)getpid());
+    int fd = openat(d->dfd, name, O_RDWR | O_CREAT | O_EXCL | O_NOFOLLOW, 0600);
+    if (fd < 0) {
+        fprintf(stderr, "chute mc: cannot create the scratch file %s/%s: %s\n", d->path, name, strerror(errno));
+        return NULL;
+    }
+    unlinkat(d->dfd, name, 0);
+    FILE *f = fdopen(fd, "w+b");
+    if (!f) close(fd);
+    return f;
+}
+
+/* Entries 0 .. n-1 of a block as results_alloc leaves them: not run, no values. */
+static void block_reset(mc_results *b, size_t n)
+{
+    double *cols[] = {b->x, b->y, b->t, b->speed, b->alpha, b->step, b->t_drogue, b->t_deploy, b->t_ls, b->t_full,
+                      b->riser};
+    for (size_t c = 0; c < sizeof cols / sizeof cols[0]; c++)
+        for (size_t i = 0; i < n; i++) cols[c][i] = NAN;
+    for (size_t i = 0; i < n; i++) b->status[i] = CHUTE_SAMPLE_NOT_RUN;
+}
+
+/* Copies block entry i to the subsample's entry j. */
+static void sub_copy(mc_results *s, size_t j, const mc_results *b, size_t i)
+{
+    s->x[j] = b->x[i], s->y[j] = b->y[i], s->t[j] = b->t[i], s->speed[j] = b->speed[i], s->alpha[j] = b->alpha[i];
+    s->step[j] = b->step[i], s->t_drogue[j] = b->t_drogue[i], s->t_deploy[j] = b->t_deploy[i];
+    s->t_ls[j] = b->t_ls[i], s->t_full[j] = b->t_full[i], s->riser[j] = b->riser[i];
+    s->status[j] = b->status[i];
+}
+
+void stream_json(json_w *w, const mc_results *r)
+{
+    const stream_info *si = r->stream;
+    if (!si) return;
+    json_object(w, "stream");
+    json_uint(w, "block", si->block);
+    json_string(w, "statistics", "all samples, from the landings as they were streamed, by the library's "
+                                 "arithmetic in index order: the in-memory run's figures to the bit");
+    json_object(w, "subsample");
+    json_string(w, "rule", "the first samples by index");
+    json_uint(w, "samples", si->subsample);
+    json_uint(w, "landed", si->sub_landed);
+    json_array(w, "files");
+    json_string(w, NULL, "scatter.svg");
+    json_string(w, NULL, "landings.geojson");
+    json_string(w, NULL, "landings.kml");
+    json_end(w);
+    json_end(w);
+    json_end(w);
+}
+
+static int write_file(out_dir *d, const char *name, void (*write)(FILE *, const void *), const void *arg)
+{
+    out_file of;
+    FILE *f = out_begin(d, &of, name);
+    if (!f) return -1;
+    write(f, arg);
+    return out_end(d, &of);
+}
+
+typedef struct stream_outputs {
+    const mc_results *all, *sub;
+    const cli_config *cfg;
+    const run_info *info;
+    const geo_origin *geo;
+    const char *title, *convergence_title;
+} stream_outputs;
+
+static void w_summary(FILE *f, const void *a)
+{
+    const stream_outputs *o = a;
+    report_summary_json(f, o->all, o->cfg, o->info, o->geo);
+}
+static void w_convergence(FILE *f, const void *a) { report_convergence_csv(f, ((const stream_outputs *)a)->all); }
+static void w_scatter(FILE *f, const void *a)
+{
+    const stream_outputs *o = a;
+    figure_scatter_zones(f, o->sub, o->cfg, o->title);
+}
+static void w_convergence_svg(FILE *f, const void *a)
+{
+    const stream_outputs *o = a;
+    figure_convergence(f, o->all, o->convergence_title);
+}
+static void w_geojson(FILE *f, const void *a)
+{
+    const stream_outputs *o = a;
+    geofile_geojson(f, o->sub, o->cfg, o->geo);
+}
+static void w_kml(FILE *f, const void *a)
+{
+    const stream_outputs *o = a;
+    geofile_kml(f, o->sub, o->cfg, o->geo);
+}
+
+/* The files after landings.csv, in run_mc.c's order, then the set renamed into place. */
+static int write_rest(out_dir *d, const stream_outputs *o)
+{
+    struct { const char *name; void (*write)(FILE *, const void *); int wanted; } files[] = {
+        {"summary.json", w_summary, 1},
+        {"convergence.csv", w_convergence, o->all->have_stats},
+        {"scatter.svg", w_scatter, o->all->have_stats && o->cfg->outputs.plots},
+        {"convergence.svg", w_convergence_svg, o->all->have_stats && o->cfg->outputs.plots},
+        {"landings.geojson", w_geojson, o->geo != NULL},
+        {"landings.kml", w_kml, o->geo != NULL},
+    };
+    for (size_t i = 0; i < sizeof files / sizeof files[0]; i++)
+        if (files[i].wanted && write_file(d, files[i].name, files[i].write, o) != 0) break;
+    return out_commit(d);
+}
+
+/* The state of the pass over the blocks. */
+typedef struct stream_pass {
+    mc_results blk, sub, all;
+    stream_info info;
+    FILE *scratch;
+    size_t nok, *first_of;      /* landed; the first sample of each status (SIZE_MAX: none) */
+    double sx, sy;              /* chute_stats_mean_cov's first-pass sums, in index order */
+} stream_pass;
+
+/* One finished block (samples base .. base + n - 1) into every sink. 0 or -1 (printed). */
+static int take_block(stream_pass *p, FILE *landings, const geo_origin *geo, const cli_config *cfg, size_t base,
+                      size_t n)
+{
+    mc_results *b = &p->blk;
+    b->n = n;
+    report_landings_rows(landings, b, geo, base);
+    b->n = p->info.block;
+    for (size_t i = 0; i < n; i++) {
+        const int st = b->status[i];
+        if (st >= 0 && (size_t)st < p->all.nstatus) {
+            p->all.by_status[st]++;
+            if (p->first_of[st] == SIZE_MAX) p->first_of[st] = base + i;
+        }
+        if (base + i < p->sub.n) sub_copy(&p->sub, base + i, b, i);
+        if (st == CHUTE_SAMPLE_NOT_RUN) continue;
+        /* report.c's step_stats, sample by sample. */
+        if (isfinite(b->step[i])) {
+            if (b->step[i] < p->info.step_lo) p->info.step_lo = b->step[i];
+            if (b->step[i] > p->info.step_hi) p->info.step_hi = b->step[i];
+            if (!cfg->deploy.step_auto && b->step[i] < cfg->step_s) p->info.step_retried++;
+        }
+        if (st == CHUTE_SAMPLE_OK && isfinite(b->x[i]) && isfinite(b->y[i])) {
+            const double xy[2] = {b->x[i], b->y[i]};
+            if (fwrite(xy, sizeof xy, 1, p->scratch) != 1) {
+                fprintf(stderr, "chute mc: cannot write the scratch file: %s\n", strerror(errno));
+                return -1;
+            }
+            p->sx += xy[0];
+            p->sy += xy[1];
+            p->nok++;
+        }
+    }
+    return 0;
+}
+
+/* The samples of one block, or of the plan so far, from the library. Returns chute_mc_run_range's status. */
+static int run_blocks(stream_pass *p, chute_mc *mc, FILE *landings, const geo_origin *geo, const cli_config *cfg,
+                      int quiet)
+{
+    const size_t total = cfg->samples;
+    progress prog;
+    progress_init(&prog, quiet, "mc ");
+    stream_progress sp = {&prog, 0, total};
+    chute_mc_set_progress(mc, stream_update, &sp, 0.2);
+    interrupt_watch(mc);
+    double t0 = now_s();
+    int rc = CHUTE_OK;
+    for (size_t base = 0; base < total && rc == CHUTE_OK; base += p->info.block) {
+        if (interrupt_requested()) {
+            rc = CHUTE_E_CANCELLED;
+            break;
+        }
+        size_t n = total - base < p->info.block ? total - base : p->info.block;
+        block_reset(&p->blk, n);
+        if (results_bind_range(&p->blk, mc, 0, n) != 0) {
+            rc = -1;
+            break;
+        }
+        rc = chute_mc_run_range(mc, base, n);
+        if (rc != CHUTE_OK && rc != CHUTE_E_CANCELLED) {
+            fprintf(stderr, "chute: the Monte Carlo run failed: %s\n", chute_mc_last_error(mc));
+            break;
+        }
+        if (take_block(p, landings, geo, cfg, base, n) != 0) rc = -1;
+        sp.before += n;
+    }
+    p->all.wall_s = now_s() - t0;
+    interrupt_watch(NULL);
+    progress_finish(&prog);
+    chute_mc_set_progress(mc, NULL, NULL, 0.2);
+    p->all.cancelled = rc == CHUTE_E_CANCELLED;
+    /* The samples never reached are not run. */
+    size_t seen = 0;
+    for (size_t s = 0; s < p->all.nstatus; s++) seen += p->all.by_status[s];
+    p->all.by_status[CHUTE_SAMPLE_NOT_RUN] += total - seen;
+    p->all.ok = p->all.by_status[CHUTE_SAMPLE_OK];
+    p->all.finished = total - p->all.by_status[CHUTE_SAMPLE_NOT_RUN];
+    p->all.failed = p->all.finished - p->all.ok;
+    return rc;
+}
+
+/* run_mc.c's explain_no_stats from the first sample of each status kept by the pass. */
+static void explain(const chute_mc *mc, const stream_pass *p, const cli_config *cfg)
+{
+    const mc_results *r = &p->all;
+    fprintf(stderr, "chute mc: fewer than 2 samples landed (%zu ok of %zu finished%s): no statistics\n", r->ok,
+            r->finished, r->cancelled ? ", interrupted" : "");
+    for (size_t s = 0; s < r->nstatus; s++) {
+        if (!results_is_failure((int)s) || r->by_status[s] == 0 || p->first_of[s] == SIZE_MAX) continue;
+        char err[256] = "";
+        chute_mc_run_sample(mc, p->first_of[s], NULL, 0, NULL, err, sizeof err);
+        fprintf(stderr, "  %s: %zu sample%s; the first: %s\n    replay it: chute sim %s%s--sample %zu\n",
+                chute_sample_status_name((int)s), r->by_status[s], r->by_status[s] == 1 ? "" : "s",
+                err[0] ? err : "(no message)", cfg->path ? cfg->path : "", cfg->path ? " " : "", p->first_of[s]);
+    }
+}
+
+static int refused(const char *why)
+{
+    fprintf(stderr, "chute mc: --stream %s\n", why);
+    return EXIT_USAGE;
+}
+
+int stream_run(const cli_opts *o, cli_config *cfg, cli_model *m, const char *dir)
+{
+    if (o->until) return refused("runs a fixed N: not with --until (give --samples N)");
+    if (o->has_shard || o->checkpoint || mpi_env_size() > 1)
+        return refused("runs in one process: not with --shard, --checkpoint or MPI ranks (their writers hold the "
+                       "run's arrays; see docs/cli.md, \"Large runs\")");
+    if (cfg->plan.nzones > 0)
+        return refused("does not compute the drop zones' probabilities yet: run with zones in memory (without "
+                       "--stream)");
+    stream_pass p;
+    memset(&p, 0, sizeof p);
+    out_dir d;
+    memset(&d, 0, sizeof d);
+    int exit_code = EXIT_RUN_FAILED;
+    size_t total = cfg->samples;
+    p.info.block = o->stream_block ? o->stream_block : STREAM_BLOCK_DEFAULT;
+    if (p.info.block > total) p.info.block = total ? total : 1;
+    p.info.subsample = o->has_subsample ? o->subsample : STREAM_SUBSAMPLE_DEFAULT;
+    if (p.info.subsample > total) p.info.subsample = total;
+    p.info.step_lo = INFINITY, p.info.step_hi = -INFINITY;
+    if (interrupt_before_run("mc")) return EXIT_RUN_FAILED;
+    if (results_alloc(&p.blk, p.info.block) != 0 || results_alloc(&p.sub, p.info.subsample) != 0) {
+        interrupt_before_run("mc");
+        goto done;
+    }
+    p.blk.extra_columns = p.sub.extra_columns = p.all.extra_columns = mc_extra_columns(cfg);
+    p.all.n = total;
+    p.all.nstatus = (size_t)chute_sample_status_count();
+    p.all.by_status = calloc(p.all.nstatus, sizeof *p.all.by_status);
+    p.first_of = malloc(p.all.nstatus * sizeof *p.first_of);
+    if (!p.all.by_status || !p.first_of) {
+        fprintf(stderr, "chute: out of memory\n");
+        goto done;
+    }
+    for (size_t s = 0; s < p.all.nstatus; s++) p.first_of[s] = SIZE_MAX;
+    p.all.stream = p.sub.stream = &p.info;
+    if (interrupt_before_run("mc") || mc_open_outputs(&d, dir) != 0) goto done;
+    if (!(p.scratch = scratch_open(&d))) goto done;
+
+    geo_origin geo;
+    if (cfg->release.has_geo)
+        geo_origin_init(&geo, cfg->release.latitude_deg, cfg->release.longitude_deg, cfg->release.position_m[0],
+                        cfg->release.position_m[1], cfg->release.ground_altitude_m);
+    const geo_origin *g = cfg->release.has_geo ? &geo : NULL;
+    out_file lf;
+    FILE *landings = out_begin(&d, &lf, "landings.csv");
+    if (!landings) goto done;
+    report_landings_header(landings, &p.blk, g);
+    int run_rc = run_blocks(&p, m->mc, landings, g, cfg, o->quiet);
+    if (run_rc != CHUTE_OK && run_rc != CHUTE_E_CANCELLED) {
+        out_cancel(&d, &lf);
+        goto done;
+    }
+    if (p.all.cancelled && p.all.finished == 0) {
+        out_cancel(&d, &lf);
+        fprintf(stderr, "chute mc: interrupted (%s) before any sample finished: nothing written\n", interrupt_name());
+        goto done;
+    }
+    int write_ok = out_end(&d, &lf) == 0;
+    if (stream_stats(p.scratch, p.nok, p.sx, p.sy, &p.all, cfg) != 0) goto done;
+
+    /* The subsample: its landed points for the scatter, the whole run's statistics on it. */
+    size_t sub_n = p.info.subsample;
+    p.sub.nok = 0;
+    for (size_t i = 0; i < sub_n; i++)
+        if (p.sub.status[i] == CHUTE_SAMPLE_OK && isfinite(p.sub.x[i]) && isfinite(p.sub.y[i])) {
+            p.sub.okx[p.sub.nok] = p.sub.x[i];
+            p.sub.oky[p.sub.nok] = p.sub.y[i];
+            p.sub.nok++;
+        }
+    p.info.sub_landed = p.sub.nok;
+    p.sub.have_stats = p.all.have_stats;
+    p.sub.sum = p.all.sum;
+    memcpy(p.sub.ell, p.all.ell, sizeof p.sub.ell);
+    p.sub.nwithin = p.all.nwithin;
+    memcpy(p.sub.within, p.all.within, sizeof p.sub.within);
+
+    int threads = 0;
+    chute_mc_get_effective_threads(m->mc, &threads);
+    char desc[128], title[320], ctitle[192];
+    config_describe(cfg, desc, sizeof desc);
+    if (p.info.subsample == total) /* the whole run: run_mc.c's title (and so its bytes) */
+        snprintf(title, sizeof title, "Landing sites: %zu samples, %s", p.sub.nok, desc);
+    else
+        snprintf(title, sizeof title, "Landing sites: the first %zu of %zu samples (%zu landed; statistics of all %zu), %s",
+                 p.info.subsample, total, p.sub.nok, p.all.nok, desc);
+    snprintf(ctitle, sizeof ctitle, "Convergence with N: %s", desc);
+    run_info info = {"mc", threads, run_rc};
+    stream_outputs out = {&p.all, &p.sub, cfg, &info, g, title, ctitle};
+    int write_rc = write_ok ? write_rest(&d, &out) : -1;
+    report_text(stdout, &p.all, cfg, &info, &d);
+    if (p.info.subsample < total)
+        fprintf(stdout, "  streamed      %zu blocks of %zu; scatter.svg%s show the first %zu samples\n",
+                (total + p.info.block - 1) / p.info.block, p.info.block, g ? " and the geo files" : "",
+                p.info.subsample);
+    if (write_rc == 0 && run_rc == CHUTE_OK && p.all.have_stats) exit_code = EXIT_OK;
+    else if (!p.all.have_stats) explain(m->mc, &p, cfg);
+done:
+    if (p.scratch) fclose(p.scratch);
+    out_dir_close(&d);
+    results_free(&p.blk);
+    results_free(&p.sub);
+    results_free(&p.all);
+    free(p.first_of);
+    return exit_code;
+}

@@ -1,0 +1,54 @@
+/*
+ * Issue 14: `chute mc --stream`, a Monte Carlo run in memory flat in N (docs/cli.md, "Large
+ * runs"; docs/performance.md, "Memory").
+ *
+ * The samples run in blocks in index order (chute_mc_run_range into block-sized arrays: the
+ * same bits as a whole run); each block's rows go straight to landings.csv (the same bytes
+ * as the in-memory run's file), its landed x, y to a scratch file (16 bytes a sample, in the
+ * output directory, unlinked at once), its statuses and steps into counts. The statistics
+ * are then computed from the scratch file by the library's own arithmetic in the same order
+ * (stream_stats.c): mean, covariance, convergence, fractions within radii and the CEPs with
+ * their order-statistic standard errors are equal to the in-memory run's to the bit. The
+ * scatter plot and the geo files show a subsample: the first K samples by index (samples are
+ * independent draws of (seed, index), so the first K are as random as any K), said in the
+ * plot's title and in summary.json's "stream" object.
+ */
+#ifndef CLI_STREAM_H
+#define CLI_STREAM_H
+#include <stdio.h>
+#include "args.h"
+#include "build.h"
+#include "json.h"
+#include "results.h"
+
+/* The default K of --subsample: the plot and geo files' samples in a streamed run. */
+#define STREAM_SUBSAMPLE_DEFAULT 20000
+/* The default --stream-block: samples a block (block arrays of 108 bytes a sample: 1.8 MB). */
+#define STREAM_BLOCK_DEFAULT 16384
+
+typedef struct stream_info {
+    size_t block;                   /* samples a block */
+    size_t subsample;               /* K: the plots and geo files have samples 0 .. K-1 */
+    size_t sub_landed;              /* of those, landed */
+    double step_lo, step_hi;        /* the steps the finished samples used (report.c's step_stats) */
+    size_t step_retried;            /* finished at less than a fixed step_s */
+} stream_info;
+
+/* The "stream" object of summary.json (nothing for a run in memory). */
+void stream_json(json_w *w, const mc_results *r);
+
+/*
+ * `chute mc --stream`: runs cfg's samples with the model m into dir. Returns the exit code.
+ * Refused (EXIT_USAGE) with --until, --shard, --checkpoint, MPI ranks or drop zones.
+ */
+int stream_run(const cli_opts *o, cli_config *cfg, cli_model *m, const char *dir);
+
+/*
+ * The statistics of the landed points in the scratch file f (nok pairs of doubles x, y, in
+ * index order) into r (sum, ell, within, convergence; have_stats), the library's arithmetic
+ * in the library's order. sx, sy: the plain sums of x and y in that order (the first pass
+ * of the mean, taken as the points were written). 0, or -1 (printed).
+ */
+int stream_stats(FILE *f, size_t nok, double sx, double sy, mc_results *r, const cli_config *cfg);
+
+#endif
