@@ -35,6 +35,26 @@ no_temporaries str
 [ -z "$(ls -A str | grep scratch)" ] || fail "the scratch file was left in str/"
 "$CHECK" str > /dev/null || fail "the streamed summary does not match its landings (check_summary)"
 
+# 1b. Failed samples (a time limit at the median landing time): the same counts, rows and
+#     statistics of the landed half.
+T=$(cut -d, -f4 mem/landings.csv | sed 1d | sort -g | sed -n 121p)
+run 0 "$CHUTE" mc quick.yaml --samples 241 --set time_limit_s=$T --out memf --quiet
+grep -q "failed (time_limit" out.txt || fail "no failed samples at time_limit_s $T: $(cat out.txt)"
+run 0 "$CHUTE" mc quick.yaml --samples 241 --set time_limit_s=$T --out strf --quiet --stream --stream-block 10
+cmp memf/landings.csv strf/landings.csv >&2 || fail "streamed landings.csv with failures differs"
+same_summary memf strf
+
+# 1c. Ctrl-C: the finished blocks' samples are written as one consistent set (exit 1).
+"$CHUTE" mc quick.yaml --set release.altitude_m=2 --samples 3000000 --out strc --quiet --stream > /dev/null 2> err.txt &
+pid=$!
+sleep 1
+kill -INT $pid
+wait $pid
+[ $? = 1 ] || fail "an interrupted streamed run did not exit with 1: $(cat err.txt)"
+grep -q '"cancelled": true' strc/summary.json || fail "the interrupted run's summary.json is not marked cancelled"
+"$CHECK" strc > /dev/null || fail "the interrupted streamed summary does not match its landings"
+no_temporaries strc
+
 # 2. N = 240 (even: the CEP is the mean of the two middle radii) with a subsample of 50:
 #    landings.csv and the statistics are still the whole run's; the scatter and geo files show
 #    samples 0 .. 49 and say so.
