@@ -347,9 +347,11 @@ int stream_run(const cli_opts *o, cli_config *cfg, cli_model *m, const char *dir
     int write_rc = write_ok ? write_rest(&d, &out) : -1;
     report_text(stdout, &p.all, cfg, &info, &d);
     if (p.info.subsample < total)
-        fprintf(stdout, "  streamed      %zu blocks of %zu; scatter.svg%s show the first %zu samples\n",
-                (total + p.info.block - 1) / p.info.block, p.info.block, g ? " and the geo files" : "",
-                p.info.subsample);
+    {
+        const size_t nblocks = (total + p.info.block - 1) / p.info.block;
+        fprintf(stdout, "  streamed      %zu block%s of %zu; scatter.svg%s show the first %zu samples\n", nblocks,
+                nblocks == 1 ? "" : "s", p.info.block, g ? " and the geo files" : "", p.info.subsample);
+    }
     if (write_rc == 0 && run_rc == CHUTE_OK && p.all.have_stats) exit_code = EXIT_OK;
     else if (!p.all.have_stats) explain(m->mc, &p, cfg);
 done:
