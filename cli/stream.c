@@ -346,8 +346,7 @@ int stream_run(const cli_opts *o, cli_config *cfg, cli_model *m, const char *dir
     stream_outputs out = {&p.all, &p.sub, cfg, &info, g, title, ctitle};
     int write_rc = write_ok ? write_rest(&d, &out) : -1;
     report_text(stdout, &p.all, cfg, &info, &d);
-    if (p.info.subsample < total)
-    {
+    if (p.info.subsample < total) {
         const size_t nblocks = (total + p.info.block - 1) / p.info.block;
         fprintf(stdout, "  streamed      %zu block%s of %zu; scatter.svg%s show the first %zu samples\n", nblocks,
                 nblocks == 1 ? "" : "s", p.info.block, g ? " and the geo files" : "", p.info.subsample);
