@@ -342,7 +342,7 @@ int stream_run(const cli_opts *o, cli_config *cfg, cli_model *m, const char *dir
         snprintf(title, sizeof title, "Landing sites: the first %zu of %zu samples (%zu landed; statistics of all %zu), %s",
                  p.info.subsample, total, p.sub.nok, p.all.nok, desc);
     snprintf(ctitle, sizeof ctitle, "Convergence with N: %s", desc);
-    run_info info = {"mc", threads, run_rc};
+    run_info info = {"mc", threads, run_rc, o, NULL, NULL}; /* --set options into summary.json, as run_mc.c */
     stream_outputs out = {&p.all, &p.sub, cfg, &info, g, title, ctitle};
     int write_rc = write_ok ? write_rest(&d, &out) : -1;
     report_text(stdout, &p.all, cfg, &info, &d);
