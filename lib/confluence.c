@@ -212,21 +212,34 @@ static int solve3(const double A_[9], const double b_[3], double x[3])
  * LDL^T, stable without pivoting for such matrices and half the work of solve3; falls back
  * to solve3 when a pivot is not positive.
  */
-static int solve3_spd(const double A[9], const double b[3], double x[3])
+static inline int ldl_solve(const double f[6], const double b[3], double x[3])
 {
-    double d0 = A[0];
-    if (!(d0 > 0.0)) return solve3(A, b, x);
-    double l10 = A[3] / d0, l20 = A[6] / d0;
-    double d1 = A[4] - l10 * l10 * d0;
-    if (!(d1 > 0.0)) return solve3(A, b, x);
-    double l21 = (A[7] - l20 * l10 * d0) / d1;
-    double d2 = A[8] - l20 * l20 * d0 - l21 * l21 * d1;
-    if (!(d2 > 0.0)) return solve3(A, b, x);
-    double y0 = b[0], y1 = b[1] - l10 * y0, y2 = b[2] - l20 * y0 - l21 * y1;
-    x[2] = y2 / d2;
-    x[1] = y1 / d1 - l21 * x[2];
-    x[0] = y0 / d0 - l10 * x[1] - l20 * x[2];
+    double y0 = b[0], y1 = b[1] - f[1] * y0, y2 = b[2] - f[2] * y0 - f[4] * y1;
+    x[2] = y2 / f[5];
+    x[1] = y1 / f[3] - f[4] * x[2];
+    x[0] = y0 / f[0] - f[1] * x[1] - f[2] * x[2];
     return isfinite(x[0]) && isfinite(x[1]) && isfinite(x[2]);
+}
+
+/* ... and LD (may be NULL) receives the factors (LD[6] = 1) or LD[6] = 0 after a fallback,
+ * so that the predictor solves with the same matrix without factoring it again. */
+static int solve3_spd(const double A[9], const double b[3], double x[3], double *LD)
+{
+    double f[6];
+    if (LD) LD[6] = 0.0;
+    f[0] = A[0];
+    if (!(f[0] > 0.0)) return solve3(A, b, x);
+    f[1] = A[3] / f[0], f[2] = A[6] / f[0];
+    f[3] = A[4] - f[1] * f[1] * f[0];
+    if (!(f[3] > 0.0)) return solve3(A, b, x);
+    f[4] = (A[7] - f[2] * f[1] * f[0]) / f[3];
+    f[5] = A[8] - f[2] * f[2] * f[0] - f[4] * f[4] * f[3];
+    if (!(f[5] > 0.0)) return solve3(A, b, x);
+    if (LD) {
+        memcpy(LD, f, sizeof f);
+        LD[6] = 1.0;
+    }
+    return ldl_solve(f, b, x);
 }
 
 /*
@@ -285,7 +298,8 @@ static int newton(const chute_i_conf_line *lines, size_t n, double force_tol, do
         H[4] += shift;
         H[8] += shift;
         double dx[3];
-        if (!(node_vel ? solve3(H, F, dx) : solve3_spd(H, F, dx))) {
+        double LD[7] = {0, 0, 0, 0, 0, 0, 0};
+        if (!(node_vel ? solve3(H, F, dx) : solve3_spd(H, F, dx, LD))) {
             /* no Newton direction (H singular or not finite): this iteration is the last */
             *iters += it + 1;
             return CHUTE_E_SOLVER;
@@ -293,6 +307,7 @@ static int newton(const chute_i_conf_line *lines, size_t n, double force_tol, do
         if (cache) {
             /* the linearisation at the latest evaluated point: next call's predictor */
             memcpy(cache->H, H, sizeof H);
+            memcpy(cache->LD, LD, sizeof LD);
             cache->valid = 1;
         }
         double dxn = v3_norm(dx);
@@ -362,7 +377,8 @@ int chute_i_confluence_predict(const chute_i_conf_cache *cache, const chute_i_co
         KV[2] += li[0] * li[4] * ud + li[1] * da[2];
     }
     double dx[3];
-    if (!solve3_spd(cache->H, KV, dx)) return 0; /* the cache holds the undamped, symmetric H */
+    /* the cache holds the undamped, symmetric H, factored when it was solved with */
+    if (!(cache->LD[6] == 1.0 ? ldl_solve(cache->LD, KV, dx) : solve3_spd(cache->H, KV, dx, NULL))) return 0;
     v3_add(x, x, dx);
     return 1;
 }

@@ -26,6 +26,7 @@ typedef struct chute_i_conf_cache {
     double xtol;
     int valid;
     double H[9];   /* -dF/dx at the last solve */
+    double LD[7];  /* its LDL^T factors d0 l10 l20 d1 l21 d2 (solve3_spd), LD[6] = 1 when they hold */
     double *lin;   /* 5 per line: a_i = f'_i - T_i/L_i, t_i = T_i/L_i, u_i (0 for slack lines) */
     double *ends;  /* 3 per line: the ends at the last solve */
 } chute_i_conf_cache;

@@ -78,7 +78,7 @@ typedef struct chute_i_snapshot {
     double max_riser, max_riser_t, canopy_force2;
     chute_i_stage_state st; /* copied only for a staged simulation */
     int cache_valid;
-    double cache_H[9];
+    double cache_H[9], cache_LD[7];
     double *cache_lin, *cache_ends, *tension;
 } chute_i_snapshot;
 
@@ -104,6 +104,7 @@ struct chute_sim {
     chute_i_conf_line *cl;
     chute_i_conf_cache cache;  /* linearisation of the last confluence solve: the next one's predictor */
     double *tension;      /* per line, at the last evaluation */
+    size_t coef_hint[2];          /* C_T/C_N table interval of the last call, payload and canopy (a cache only) */
     double node[3];       /* confluence point at the last evaluation (warm start) */
     double ends_centroid[3]; /* mean of the line ends at the last solve: the warm start's predictor */
     int centroid_valid;      /* ends_centroid belongs to the current trajectory */

@@ -48,7 +48,7 @@ void chute_i_sim_sync_zones(chute_sim *s)
  * Tangent/normal aerodynamic force (Eqs. 8-12, conventions of docs/reference-cases.md) on a
  * body with axis e_A = -z_b: F = -C_T q S e_A - C_N q S n. Returns alpha in degrees.
  */
-static double axial_normal_force(const chute_i_table *coef, double ct_scale, double cn_scale, double S, double rho,
+static double axial_normal_force(const chute_i_table *coef, size_t *hint, double ct_scale, double cn_scale, double S, double rho,
                                  const double *R, const double vair[3], double F[3])
 {
     double V = v3_norm(vair);
@@ -63,7 +63,7 @@ static double axial_normal_force(const chute_i_table *coef, double ct_scale, dou
     double ln = v3_norm(lat);
     double qS = 0.5 * rho * V * V * S;
     double ct, cn;
-    chute_i_table_eval_hold2(coef, alpha, &ct, &cn);
+    chute_i_table_eval_hold2_hint(coef, alpha, hint, &ct, &cn);
     ct *= ct_scale;
     cn *= cn_scale;
     v3_scale(F, eA, -ct * qS);
@@ -143,7 +143,7 @@ static inline int payload_aero(chute_sim *s, const double *P, const double *Rp, 
     v3_sub(vair, P + 3, w);
     if (pl->coef.n) {
         double Fa[3];
-        axial_normal_force(&pl->coef, 1.0, 1.0, pl->area, *rho, Rp, vair, Fa);
+        axial_normal_force(&pl->coef, &s->coef_hint[0], 1.0, 1.0, pl->area, *rho, Rp, vair, Fa);
         v3_add(Fp, Fp, Fa);
     } else {
         v3_axpy(Fp, -0.5 * *rho * pl->c_d * pl->area * v3_norm(vair), vair);
@@ -303,7 +303,7 @@ static inline int rhs_open(chute_sim *s, double t, const double *y, double *dy, 
         /* While it inflates (stages), the canopy's drag area is f S0 and its enclosed air
          * f^1.5 of the full (~ D^3); fully open (always without stages) f = 1. */
         double f = ext && s->staged ? chute_i_area_fraction(s, t) : 1.0;
-        s->alpha_deg = axial_normal_force(&cp->coef, cp->ct_scale, cp->cn_scale, ext ? f * cp->S0 : cp->S0, rc_, Rc,
+        s->alpha_deg = axial_normal_force(&cp->coef, &s->coef_hint[1], cp->ct_scale, cp->cn_scale, ext ? f * cp->S0 : cp->S0, rc_, Rc,
                                           va, Fa);
         if (ext && s->step_control) s->canopy_force2 = v3_dot(Fa, Fa);
         v3_add(F, F, Fa);

@@ -86,6 +86,7 @@ void chute_i_sim_save_to(chute_sim *s, chute_i_snapshot *p)
     v3_copy(p->wind_payload, s->wind_payload);
     p->cache_valid = s->cache.valid;
     memcpy(p->cache_H, s->cache.H, sizeof p->cache_H);
+    memcpy(p->cache_LD, s->cache.LD, sizeof p->cache_LD);
     memcpy(p->cache_lin, s->cache.lin, 5 * n * sizeof *p->cache_lin);
     memcpy(p->cache_ends, s->cache.ends, 3 * n * sizeof *p->cache_ends);
     memcpy(p->tension, s->tension, n * sizeof *p->tension);
@@ -122,6 +123,7 @@ void chute_i_sim_restore_from(chute_sim *s, const chute_i_snapshot *p, int exact
     v3_copy(s->wind_payload, p->wind_payload);
     s->cache.valid = p->cache_valid;
     memcpy(s->cache.H, p->cache_H, sizeof p->cache_H);
+    memcpy(s->cache.LD, p->cache_LD, sizeof p->cache_LD);
     memcpy(s->cache.lin, p->cache_lin, 5 * n * sizeof *s->cache.lin);
     memcpy(s->cache.ends, p->cache_ends, 3 * n * sizeof *s->cache.ends);
     memcpy(s->tension, p->tension, n * sizeof *s->tension);

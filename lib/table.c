@@ -85,6 +85,22 @@ void chute_i_table_eval_hold2(const chute_i_table *t, double v, double *c0, doub
     *c1 = y1[i] + s * (y1[i + 1] - y1[i]);
 }
 
+void chute_i_table_eval_hold2_hint(const chute_i_table *t, double v, size_t *hint, double *c0, double *c1)
+{
+    size_t i = *hint;
+    /* the interval holding an interior v is unique (x strictly increasing): the hint, when it
+     * holds v, is the one the search would find, and the value is the same to the bit */
+    if (t->n < 2 || i + 1 >= t->n || !(v > t->x[0] && v < t->x[t->n - 1] && t->x[i] <= v && v < t->x[i + 1])) {
+        chute_i_table_eval_hold2(t, v, c0, c1);
+        if (t->n >= 2 && v > t->x[0] && v < t->x[t->n - 1]) *hint = chute_i_table_find(t, v);
+        return;
+    }
+    const double *y0 = t->y, *y1 = t->y + t->n;
+    double s = (v - t->x[i]) / (t->x[i + 1] - t->x[i]);
+    *c0 = y0[i] + s * (y0[i + 1] - y0[i]);
+    *c1 = y1[i] + s * (y1[i + 1] - y1[i]);
+}
+
 double chute_i_table_eval_extrap(const chute_i_table *t, size_t c, double v, double *slope)
 {
     const double *y = t->y + c * t->n;

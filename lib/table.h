@@ -25,6 +25,8 @@ size_t chute_i_table_find(const chute_i_table *t, double v);
 double chute_i_table_eval_hold(const chute_i_table *t, size_t c, double v);
 /* Columns 0 and 1 at v with one search (coefficient tables: C_T and C_N at alpha). */
 void chute_i_table_eval_hold2(const chute_i_table *t, double v, double *c0, double *c1);
+/* The same, starting from *hint (the interval of the last call; updated): the same value. */
+void chute_i_table_eval_hold2_hint(const chute_i_table *t, double v, size_t *hint, double *c0, double *c1);
 /* Column c at v and its slope: linear inside, extrapolated with the end slope beyond the last row,
  * held below the first. Used by the line laws. */
 double chute_i_table_eval_extrap(const chute_i_table *t, size_t c, double v, double *slope);
