@@ -113,9 +113,13 @@ chute_resolve_auto(CHUTE_BUILD_CLI ${chute_have_yaml} "libyaml (the chute tool's
 
 add_subdirectory(lib)
 if(CHUTE_FUZZ AND CHUTE_SANITIZE)
-  # clang keeps the sanitizer runtime out of shared libraries: libchute.so's references to it
-  # are resolved by the (fuzzer) executable, so its --no-undefined is lifted, last on the line.
+  # clang keeps the sanitizer runtime out of shared libraries: libchute.so's (and
+  # libchute_config.so's) references to it are resolved by the (fuzzer) executable, so their
+  # --no-undefined is lifted, last on the line.
   target_link_libraries(chute PRIVATE "-Wl,-z,undefs")
+  if(TARGET chute_config)
+    target_link_libraries(chute_config PRIVATE "-Wl,-z,undefs")
+  endif()
 endif()
 if(CHUTE_BUILD_CLI AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/cli/CMakeLists.txt)
   add_subdirectory(cli)

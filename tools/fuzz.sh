@@ -73,6 +73,8 @@ wait
 
 status=0
 report="$b/fuzz-report.txt"
+# The table goes to the report file, not through a pipe: a pipeline would run this block in a
+# subshell, and its status=1 would never reach the exit below (a failure passed as success).
 {
     printf 'libFuzzer, %s s per harness, %s at a time (%s)\n' "$secs" "$jobs" "$(date -u +%Y-%m-%dT%H:%MZ)"
     printf '%-16s %12s %10s %8s %8s  %s\n' harness executions exec/s corpus cov result
@@ -90,7 +92,8 @@ report="$b/fuzz-report.txt"
         fi
         printf '%-16s %12s %10s %8s %8s  %s\n' "$name" "${execs:-?}" "${rate:-?}" "$size" "${cov:-?}" "$result"
     done
-} | tee "$report"
+} > "$report"
+cat "$report"
 if [ $status != 0 ]; then
     echo "fuzzing found a failure: inputs in $b/crashes/, logs in $b/logs/ (replay one: $b/fuzz/fuzz_NAME FILE)" >&2
     ls "$b/crashes" >&2 || true

@@ -41,10 +41,11 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
     if (rc != -1) return 0;
     o.config = NULL;
     cli_config cfg;
+    /* As the commands do: the config is freed whether or not it loaded (a refused --set). */
     if (args_load_config(&o, &cfg) == 0) {
         const char *out = args_out_dir(&o, &cfg);
         if (!out || !*out) abort();
-        config_free(&cfg);
     }
+    config_free(&cfg);
     return 0;
 }
