@@ -386,3 +386,12 @@ int out_commit(out_dir *d)
     fsync(d->dfd);
     return rc;
 }
+
+int out_write_file(out_dir *d, const char *name, void (*write)(FILE *, const void *), const void *arg)
+{
+    out_file of;
+    FILE *f = out_begin(d, &of, name);
+    if (!f) return -1;
+    write(f, arg);
+    return out_end(d, &of);
+}

@@ -57,6 +57,8 @@ void out_dir_close(out_dir *d);
 FILE *out_begin(out_dir *d, out_file *of, const char *name);
 /* Flushes, syncs and closes it: it is then part of the run's set. 0, or -1 (printed; the temporary is removed). */
 int out_end(out_dir *d, out_file *of);
+/* One whole file of the set: out_begin, write(f, arg), out_end. 0 or -1 (printed). */
+int out_write_file(out_dir *d, const char *name, void (*write)(FILE *, const void *), const void *arg);
 /* Drops a file being written (used on errors). */
 void out_cancel(out_dir *d, out_file *of);
 /*

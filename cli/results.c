@@ -147,6 +147,22 @@ int results_count(mc_results *r, const chute_mc *mc)
     return 0;
 }
 
+/* The convergence arrays for m counts (freed first: results_compute may run twice on one r). */
+int results_alloc_convergence(mc_results *r, size_t m)
+{
+    free(r->conv_n), free(r->conv_mean_x), free(r->conv_mean_y), free(r->conv_std_x), free(r->conv_std_y);
+    r->conv_n = malloc(m * sizeof *r->conv_n);
+    r->conv_mean_x = malloc(m * sizeof(double));
+    r->conv_mean_y = malloc(m * sizeof(double));
+    r->conv_std_x = malloc(m * sizeof(double));
+    r->conv_std_y = malloc(m * sizeof(double));
+    if (!r->conv_n || !r->conv_mean_x || !r->conv_mean_y || !r->conv_std_x || !r->conv_std_y) {
+        fprintf(stderr, "chute: out of memory\n");
+        return -1;
+    }
+    return 0;
+}
+
 /* Every number the reports print must be a number: inf or NaN is said here, never printed as a result. */
 int results_check_finite(const mc_results *r)
 {
@@ -199,15 +215,7 @@ int results_compute(mc_results *r, const cli_config *cfg)
     }
 
     size_t m = cfg->outputs.convergence_points + 1;
-    r->conv_n = malloc(m * sizeof *r->conv_n);
-    r->conv_mean_x = malloc(m * sizeof(double));
-    r->conv_mean_y = malloc(m * sizeof(double));
-    r->conv_std_x = malloc(m * sizeof(double));
-    r->conv_std_y = malloc(m * sizeof(double));
-    if (!r->conv_n || !r->conv_mean_x || !r->conv_mean_y || !r->conv_std_x || !r->conv_std_y) {
-        fprintf(stderr, "chute: out of memory\n");
-        return -1;
-    }
+    if (results_alloc_convergence(r, m) != 0) return -1;
     r->nconv = results_convergence_counts(r->nok, cfg->outputs.convergence_points, r->conv_n);
     rc = chute_stats_convergence(r->nok, r->okx, r->oky, r->nconv, r->conv_n, r->conv_mean_x, r->conv_mean_y,
                                  r->conv_std_x, r->conv_std_y);

@@ -72,6 +72,8 @@ int results_is_failure(int sample_status);
  * Filters the landed samples and computes every statistic. 0, or -1 (library error, or a
  * statistic that is not finite, e.g. a target so far away that distances overflow: printed).
  */
+/* The convergence arrays for m counts, freed first. 0 or -1 (printed). */
+int results_alloc_convergence(mc_results *r, size_t m);
 int results_compute(mc_results *r, const cli_config *cfg);
 void results_free(mc_results *r);
 /* The probabilities of the confidence ellipses reported (0.5, 0.9, 0.95, 0.99). */

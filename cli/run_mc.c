@@ -66,15 +66,6 @@ static void usage(FILE *f)
             STREAM_BLOCK_DEFAULT, STREAM_SUBSAMPLE_DEFAULT);
 }
 
-static int write_file(out_dir *d, const char *name, void (*write)(FILE *, const void *), const void *arg)
-{
-    out_file of;
-    FILE *f = out_begin(d, &of, name);
-    if (!f) return -1;
-    write(f, arg);
-    return out_end(d, &of);
-}
-
 typedef struct mc_outputs {
     const mc_results *r;
     const cli_config *cfg;
@@ -119,7 +110,7 @@ static int write_outputs(out_dir *d, const mc_outputs *o)
         {"landings.kml", w_kml, o->geo != NULL},
     };
     for (size_t i = 0; i < sizeof files / sizeof files[0]; i++)
-        if (files[i].wanted && write_file(d, files[i].name, files[i].write, o) != 0) break;
+        if (files[i].wanted && out_write_file(d, files[i].name, files[i].write, o) != 0) break;
     return out_commit(d);
 }
 

@@ -82,15 +82,6 @@ void stream_json(json_w *w, const mc_results *r)
     json_end(w);
 }
 
-static int write_file(out_dir *d, const char *name, void (*write)(FILE *, const void *), const void *arg)
-{
-    out_file of;
-    FILE *f = out_begin(d, &of, name);
-    if (!f) return -1;
-    write(f, arg);
-    return out_end(d, &of);
-}
-
 typedef struct stream_outputs {
     const mc_results *all, *sub;
     const cli_config *cfg;
@@ -138,7 +129,7 @@ static int write_rest(out_dir *d, const stream_outputs *o)
         {"landings.kml", w_kml, o->geo != NULL},
     };
     for (size_t i = 0; i < sizeof files / sizeof files[0]; i++)
-        if (files[i].wanted && write_file(d, files[i].name, files[i].write, o) != 0) break;
+        if (files[i].wanted && out_write_file(d, files[i].name, files[i].write, o) != 0) break;
     return out_commit(d);
 }
 

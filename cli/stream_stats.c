@@ -171,15 +171,7 @@ int stream_stats(FILE *f, size_t nok, double sx, double sy, mc_results *r, const
 
     /* Convergence counts (results_compute's). */
     size_t m = cfg->outputs.convergence_points + 1;
-    r->conv_n = malloc(m * sizeof *r->conv_n);
-    r->conv_mean_x = malloc(m * sizeof(double));
-    r->conv_mean_y = malloc(m * sizeof(double));
-    r->conv_std_x = malloc(m * sizeof(double));
-    r->conv_std_y = malloc(m * sizeof(double));
-    if (!r->conv_n || !r->conv_mean_x || !r->conv_mean_y || !r->conv_std_x || !r->conv_std_y) {
-        fprintf(stderr, "chute: out of memory\n");
-        return -1;
-    }
+    if (results_alloc_convergence(r, m) != 0) return -1;
     r->nconv = results_convergence_counts(nok, cfg->outputs.convergence_points, r->conv_n);
 
     /* The second pass: deviations from the first pass's mean, within-radius counts, Welford. */
