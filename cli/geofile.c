@@ -96,7 +96,7 @@ void geofile_gj_zones(json_w *w, const cli_config *cfg, const geo_origin *g, con
         json_string(w, "name", plan_zone_name(cfg, i, name, sizeof name));
         json_number(w, "area_m2", z->area_m2);
         zone_p q;
-        if (r && r->have_stats && zone_probability(cfg, i, r->nok, r->okx, r->oky, 0, 0, &q) == 0) {
+        if (r && r->have_stats && zone_of_results(cfg, r, i, &q) == 0) {
             json_number(w, "p_in_zone", q.p);
             json_number(w, "p_lo", q.lo);
             json_number(w, "p_hi", q.hi);
@@ -221,7 +221,7 @@ void geofile_kml_zones(FILE *f, const cli_config *cfg, const geo_origin *g, cons
         char name[96], desc[256];
         plan_zone_name(cfg, i, name, sizeof name);
         zone_p q;
-        if (r && r->have_stats && zone_probability(cfg, i, r->nok, r->okx, r->oky, 0, 0, &q) == 0)
+        if (r && r->have_stats && zone_of_results(cfg, r, i, &q) == 0)
             snprintf(desc, sizeof desc, "drop zone, %.0f m^2; P(in zone) %.1f %% (%zu of %zu landings; 95 %% Wilson "
                      "interval %.1f - %.1f %%)", z->area_m2, 100 * q.p, q.k, q.n, 100 * q.lo, 100 * q.hi);
         else

@@ -44,6 +44,10 @@ typedef struct mc_results {
     /* Issue 14: a streamed run (stream.h) has no per-sample arrays of the whole run, only
      * this; NULL otherwise. */
     const struct stream_info *stream;
+    /* A streamed run's drop-zone counts (zone.h): landed samples inside zone i, and last inside
+     * any zone, of zone_n landed (borrowed, not freed here); NULL: counted from okx, oky. */
+    const size_t *zone_inside;
+    size_t zone_n;
 } mc_results;
 
 /* Bytes results_alloc takes per sample: 11 result columns, the status, the landed x, y. */

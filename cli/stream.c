@@ -13,6 +13,7 @@
 #include "progress.h"
 #include "report.h"
 #include "run_scale.h"
+#include "zone.h"
 
 typedef struct stream_progress {
     progress *prog;
@@ -139,6 +140,7 @@ typedef struct stream_pass {
     stream_info info;
     FILE *scratch;
     size_t nok, *first_of;      /* landed; the first sample of each status (SIZE_MAX: none) */
+    size_t *zone_in;            /* landed inside each drop zone, then inside any (zone.h); NULL without zones */
     double sx, sy;              /* chute_stats_mean_cov's first-pass sums, in index order */
 } stream_pass;
 
@@ -173,6 +175,10 @@ static int take_block(stream_pass *p, FILE *landings, const geo_origin *geo, con
             p->sx += xy[0];
             p->sy += xy[1];
             p->nok++;
+            if (p->zone_in && zone_count_point(cfg, xy[0], xy[1], p->zone_in) != 0) {
+                fprintf(stderr, "chute mc: a landing point or a zone vertex is not finite\n");
+                return -1;
+            }
         }
     }
     return 0;
@@ -252,9 +258,6 @@ int stream_run(const cli_opts *o, cli_config *cfg, cli_model *m, const char *dir
     if (o->has_shard || o->checkpoint || mpi_env_size() > 1)
         return refused("runs in one process: not with --shard, --checkpoint or MPI ranks (their writers hold the "
                        "run's arrays; see docs/cli.md, \"Large runs\")");
-    if (cfg->plan.nzones > 0)
-        return refused("does not compute the drop zones' probabilities yet: run with zones in memory (without "
-                       "--stream)");
     stream_pass p;
     memset(&p, 0, sizeof p);
     out_dir d;
@@ -276,7 +279,8 @@ int stream_run(const cli_opts *o, cli_config *cfg, cli_model *m, const char *dir
     p.all.nstatus = (size_t)chute_sample_status_count();
     p.all.by_status = calloc(p.all.nstatus, sizeof *p.all.by_status);
     p.first_of = malloc(p.all.nstatus * sizeof *p.first_of);
-    if (!p.all.by_status || !p.first_of) {
+    if (cfg->plan.nzones > 0) p.zone_in = calloc(cfg->plan.nzones + 1, sizeof *p.zone_in);
+    if (!p.all.by_status || !p.first_of || (cfg->plan.nzones > 0 && !p.zone_in)) {
         fprintf(stderr, "chute: out of memory\n");
         goto done;
     }
@@ -306,6 +310,9 @@ int stream_run(const cli_opts *o, cli_config *cfg, cli_model *m, const char *dir
     }
     int write_ok = out_end(&d, &lf) == 0;
     if (stream_stats(p.scratch, p.nok, p.sx, p.sy, &p.all, cfg) != 0) goto done;
+    /* The drop zones' counts of the whole run, for summary.json, the text and the geo files. */
+    p.all.zone_inside = p.sub.zone_inside = p.zone_in;
+    p.all.zone_n = p.sub.zone_n = p.nok;
 
     /* The subsample: its landed points for the scatter, the whole run's statistics on it. */
     size_t sub_n = p.info.subsample;
@@ -351,5 +358,6 @@ done:
     results_free(&p.sub);
     results_free(&p.all);
     free(p.first_of);
+    free(p.zone_in);
     return exit_code;
 }

@@ -35,6 +35,24 @@ no_temporaries str
 [ -z "$(ls -A str | grep scratch)" ] || fail "the scratch file was left in str/"
 "$CHECK" str > /dev/null || fail "the streamed summary does not match its landings (check_summary)"
 
+# 1a. Drop zones (two, one concave) are counted as the blocks pass: P(in zone), its interval
+#     and P(in any zone) are the in-memory run's, in summary.json and the geo files.
+cp quick.yaml zones.yaml
+cat >> zones.yaml <<'EOF'
+zones:
+  - name: east
+    points_m: [[0, -30], [40, -30], [40, 30], [0, 30]]
+  - name: notch
+    points_m: [[-40, -40], [10, -40], [10, 40], [-40, 40], [-40, 10], [-15, 0], [-40, -10]]
+EOF
+run 0 "$CHUTE" mc zones.yaml --samples 97 --out zmem --quiet
+run 0 "$CHUTE" mc zones.yaml --samples 97 --out zstr --quiet --stream --stream-block 10
+grep -q '"in_any_zone"' zstr/summary.json || fail "the streamed summary lacks in_any_zone"
+same_summary zmem zstr
+for f in landings.csv landings.geojson landings.kml scatter.svg; do
+    cmp zmem/$f zstr/$f >&2 || fail "streamed $f with zones differs from the in-memory run's"
+done
+
 # 1b. Failed samples (a time limit at the median landing time): the same counts, rows and
 #     statistics of the landed half.
 T=$(cut -d, -f4 mem/landings.csv | sed 1d | sort -g | sed -n 121p)
