@@ -35,18 +35,6 @@ size_t mcexec_block_size(size_t count, int threads)
     return b;
 }
 
-typedef struct plan_progress {
-    progress *prog;
-    size_t before, total;
-} plan_progress;
-
-static int plan_update(void *user, size_t done, size_t total)
-{
-    (void)total;
-    plan_progress *pp = user;
-    return progress_update(pp->prog, pp->before + done, pp->total);
-}
-
 int mcexec_run_plan(chute_mc *mc, mc_results *r, const mcexec_plan *p, int quiet, const char *label)
 {
     int threads = 1;
@@ -56,8 +44,8 @@ int mcexec_run_plan(chute_mc *mc, mc_results *r, const mcexec_plan *p, int quiet
     for (size_t i = p->from; i < p->from + p->count; i++) todo += !(p->skip && p->skip[i]);
     progress prog;
     progress_init(&prog, quiet, label);
-    plan_progress pp = {&prog, 0, todo};
-    chute_mc_set_progress(mc, plan_update, &pp, 0.2);
+    progress_offset pp = {&prog, 0, todo};
+    chute_mc_set_progress(mc, progress_offset_update, &pp, 0.2);
     interrupt_install();
     interrupt_watch(mc);
     double t0 = now_s();

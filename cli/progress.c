@@ -57,3 +57,10 @@ void progress_finish(progress *p)
     }
     p->drawn = 0;
 }
+
+int progress_offset_update(void *user, size_t done, size_t total)
+{
+    (void)total;
+    const progress_offset *po = user;
+    return progress_update(po->prog, po->before + done, po->total);
+}

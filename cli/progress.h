@@ -23,4 +23,13 @@ int progress_update(void *user, size_t done, size_t total);
 /* Removes the bar from the screen. */
 void progress_finish(progress *p);
 
+/* A bar over several runs of the library: `done` of the current run counts after `before`
+ * samples of the earlier ones, of `total` in all (runs in blocks, streamed runs). */
+typedef struct progress_offset {
+    progress *prog;
+    size_t before, total;
+} progress_offset;
+/* A chute_mc_progress_fn for a progress_offset (user). */
+int progress_offset_update(void *user, size_t done, size_t total);
+
 #endif

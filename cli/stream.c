@@ -15,18 +15,6 @@
 #include "run_scale.h"
 #include "zone.h"
 
-typedef struct stream_progress {
-    progress *prog;
-    size_t before, total;
-} stream_progress;
-
-static int stream_update(void *user, size_t done, size_t total)
-{
-    (void)total;
-    stream_progress *sp = user;
-    return progress_update(sp->prog, sp->before + done, sp->total);
-}
-
 /* A scratch file in the output directory (not /tmp, which may be memory), unlinked at once. */
 static FILE *scratch_open(const out_dir *d)
 {
@@ -191,8 +179,8 @@ static int run_blocks(stream_pass *p, chute_mc *mc, FILE *landings, const geo_or
     const size_t total = cfg->samples;
     progress prog;
     progress_init(&prog, quiet, "mc ");
-    stream_progress sp = {&prog, 0, total};
-    chute_mc_set_progress(mc, stream_update, &sp, 0.2);
+    progress_offset sp = {&prog, 0, total};
+    chute_mc_set_progress(mc, progress_offset_update, &sp, 0.2);
     interrupt_watch(mc);
     double t0 = now_s();
     int rc = CHUTE_OK;

@@ -9,6 +9,7 @@
 #include "args.h"
 #include "config.h"
 #include "fuzz_util.h"
+#include "until.h"
 
 int LLVMFuzzerInitialize(int *argc, char ***argv)
 {
@@ -23,12 +24,13 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
 {
     if (size < 1) return 0;
     static const struct { const char *name; unsigned allowed; } cmds[] = {
-        {"mc", OPT_CONFIG | OPT_OUT | OPT_SAMPLES | OPT_SEED | OPT_THREADS | OPT_QUIET},
+        {"mc", OPT_CONFIG | OPT_OUT | OPT_SAMPLES | OPT_SEED | OPT_THREADS | OPT_QUIET | OPT_MEMORY | OPT_UNTIL |
+                   OPT_SHARD | OPT_CHECKPOINT | OPT_STREAM},
         {"sim", OPT_CONFIG | OPT_OUT | OPT_SAMPLE | OPT_QUIET},
         {"study", OPT_OUT | OPT_SAMPLES | OPT_SEED | OPT_THREADS | OPT_QUIET},
         {"atmosphere", OPT_CONFIG | OPT_STEP | OPT_RANGE},
         {"wind", OPT_CONFIG | OPT_STEP | OPT_RANGE | OPT_SAMPLE},
-        {"all", 0x1ff},
+        {"all", ~0u}, /* every option, new ones included */
     };
     const size_t k = data[0] % (sizeof cmds / sizeof cmds[0]);
     char *argv[66];
@@ -39,6 +41,11 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
     memset(&o, 0, sizeof o);
     int rc = args_parse(cmds[k].name, argc, argv, cmds[k].allowed, usage, &o);
     if (rc != -1) return 0;
+    if (o.until) { /* the --until expression's own parser (until.c) */
+        until_target t;
+        char err[256];
+        (void)until_parse(o.until, &t, err, sizeof err);
+    }
     o.config = NULL;
     cli_config cfg;
     /* As the commands do: the config is freed whether or not it loaded (a refused --set). */
