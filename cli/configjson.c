@@ -1,5 +1,6 @@
 /* Resolved configuration as JSON: see configjson.h. Keys mirror the YAML schema. */
 #include "configjson.h"
+#include "deploy_rules.h"
 #include "plan_rules.h"
 
 const char *config_distribution_name(int d)
@@ -33,7 +34,108 @@ static void line(json_w *w, const char *key, const cfg_line *l, int bridle)
 
 static const char *atmosphere_name(int m)
 {
-    return m == CHUTE_ATMOSPHERE_CONSTANT ? "constant" : m == CHUTE_ATMOSPHERE_TABLE ? "table" : "us1976";
+    return m == CHUTE_ATMOSPHERE_CONSTANT ? "constant"
+           : m == CHUTE_ATMOSPHERE_TABLE  ? "table"
+           : m == CHUTE_ATMOSPHERE_PROFILE ? "profile"
+                                           : "us1976";
+}
+
+/* The key a profile source was given under (profile.csv, ensemble[i].wyoming, ...). */
+static const char *source_key(int kind)
+{
+    switch (kind) {
+    case CFG_SRC_CSV: return "csv";
+    case CFG_SRC_WYOMING: return "wyoming";
+    case CFG_SRC_IGRA2: return "igra2";
+    case CFG_SRC_GRIB: return "grib";
+    case CFG_SRC_ROWS: return "rows";
+    default: return NULL;
+    }
+}
+
+/* One source's own keys: its file under its kind's key, and the IGRA 2 date. */
+static void source_keys(json_w *w, const cfg_source *src)
+{
+    const char *k = source_key(src->kind);
+    if (k && src->kind != CFG_SRC_ROWS) json_string(w, k, src->path);
+    if (src->kind == CFG_SRC_IGRA2) {
+        if (src->date[0] > 0.0) json_numbers(w, "date", 4, src->date);
+        else json_null(w, "date"); /* the file's first sounding */
+    }
+}
+
+/* profile: (when given) and ensemble: (when it has members), as the file gave them resolved. */
+static void weather_write_json(json_w *w, const cli_config *cfg)
+{
+    const cfg_weather *we = &cfg->weather;
+    if (we->profile.kind != CFG_SRC_NONE) {
+        json_object(w, "profile");
+        source_keys(w, &we->profile);
+        if (we->profile.kind == CFG_SRC_ROWS) {
+            rows(w, "rows", &we->rows);
+            json_string(w, "row_columns", we->row_columns == CFG_ROWS_U_V ? "u_v" : "direction_speed");
+        }
+        json_object(w, "units");
+        for (int q = 0; q < CFG_NQUANTITIES; q++)
+            if (we->units[q][0]) json_string(w, weather_quantities[q], we->units[q]);
+        json_end(w);
+        json_number(w, "ground_altitude_m", we->ground_altitude_m); /* null: the release's */
+        if (we->profile.kind == CFG_SRC_GRIB) {
+            json_number(w, "latitude_deg", we->latitude_deg);
+            json_number(w, "longitude_deg", we->longitude_deg);
+            json_string(w, "grib_next", we->grib_next);
+            json_number(w, "time_fraction", we->time_fraction);
+            json_bool(w, "grib_3d", we->grib_3d);
+        }
+        json_bool(w, "wind", !we->no_wind);
+        json_end(w);
+    }
+    if (we->nmembers) {
+        json_array(w, "ensemble");
+        for (size_t i = 0; i < we->nmembers; i++) {
+            json_object(w, NULL);
+            source_keys(w, &we->members[i]);
+            json_number(w, "weight", we->members[i].weight);
+            json_end(w);
+        }
+        json_end(w);
+    }
+}
+
+/* deployment: (when given): each stage with the trigger it was given, inflation, reefing. */
+static void deploy_write_json(json_w *w, const cli_config *cfg)
+{
+    if (!deploy_given(cfg)) return;
+    const cfg_deploy *d = &cfg->deploy;
+    json_object(w, "deployment");
+    for (int s = 0; s < CFG_NSTAGES; s++) {
+        int t = deploy_trigger_of(cfg, s);
+        char key[64];
+        snprintf(key, sizeof key, "deployment.%s", deploy_stage_keys[s]);
+        if (t < 0 && !(s == CFG_STAGE_DROGUE && config_find_mark(cfg, key))) continue;
+        json_object(w, deploy_stage_keys[s]);
+        if (s == CFG_STAGE_DROGUE) {
+            json_number(w, "cd_area_m2", d->drogue_cd_area_m2);
+            json_number(w, "fill_time_s", d->drogue_fill_time_s);
+            json_numbers(w, "attach_m", 3, d->drogue_attach_m);
+        }
+        if (t >= 0) json_number(w, chute_trigger_kind_name(t), d->trigger[s][t]);
+        json_end(w);
+    }
+    json_object(w, "inflation");
+    if (config_find_mark(cfg, "deployment.inflation.fill_time_s")) json_number(w, "fill_time_s", d->fill_time_s);
+    else if (config_find_mark(cfg, "deployment.inflation.fill_distance")) json_number(w, "fill_distance", d->fill_distance);
+    else json_null(w, "fill_time_s"); /* opens at once */
+    json_number(w, "exponent", d->exponent);
+    json_end(w);
+    if (d->reef_fraction.n) {
+        json_object(w, "reefing");
+        json_numbers(w, "fractions", d->reef_fraction.n, d->reef_fraction.v);
+        json_numbers(w, "fill_times_s", d->reef_fill_time_s.n, d->reef_fill_time_s.v);
+        json_numbers(w, "disreef_after_s", d->reef_after_s.n, d->reef_after_s.v);
+        json_end(w);
+    }
+    json_end(w);
 }
 
 void config_write_json(json_w *w, const char *key, const cli_config *cfg)
@@ -100,6 +202,8 @@ void config_write_json(json_w *w, const char *key, const cli_config *cfg)
         json_string(w, "table_csv", cfg->atmosphere.table_csv);
         rows(w, "table", &cfg->atmosphere.table);
     }
+    if (cfg->atmosphere.model == CHUTE_ATMOSPHERE_US1976)
+        json_number(w, "temperature_offset_K", cfg->weather.temperature_offset_K);
     json_end(w);
 
     json_object(w, "wind");
@@ -116,8 +220,17 @@ void config_write_json(json_w *w, const char *key, const cli_config *cfg)
     json_number(w, "zone_thickness_m", cfg->wind.zone_thickness_m);
     json_number(w, "z_top_m", cfg->wind.z_top_m);
     json_number(w, "azimuth_deg", cfg->wind.azimuth_deg);
+    json_bool(w, "extend_to_release", cfg->weather.extend_gusts);
+    json_end(w);
+    json_number(w, "direction_offset_deg", cfg->weather.direction_offset_deg);
+    json_number(w, "speed_factor", cfg->weather.speed_factor);
+    json_object(w, "perturbation");
+    json_number(w, "sd_m_s", cfg->weather.pert_sd_m_s);
+    json_number(w, "correlation_length_m", cfg->weather.pert_correlation_m);
+    json_number(w, "spacing_m", cfg->weather.pert_spacing_m);
     json_end(w);
     json_end(w);
+    weather_write_json(w, cfg);
 
     json_object(w, "uncertain");
     for (size_t i = 0; i < cfg->ninputs; i++) {
@@ -150,8 +263,14 @@ void config_write_json(json_w *w, const char *key, const cli_config *cfg)
     }
     json_end(w);
 
+    deploy_write_json(w, cfg);
+
+    json_string(w, "model", chute_model_name(cfg->model));
     json_number(w, "gravity_m_s2", cfg->gravity_m_s2);
-    json_number(w, "step_s", cfg->step_s);
+    /* as the file gave it: the step a run took is in summary.json's "run" */
+    if (cfg->deploy.step_auto) json_string(w, "step_s", "auto");
+    else json_number(w, "step_s", cfg->step_s);
+    json_int(w, "step_retries", cfg->deploy.retries);
     json_number(w, "time_limit_s", cfg->time_limit_s);
     json_uint(w, "max_steps", (unsigned long long)cfg->max_steps);
     json_uint(w, "samples", cfg->samples);

@@ -16,6 +16,13 @@ awk -F, 'NR > 1 { if ($7 != "ok" || ($11 - 1.0) ^ 2 > 1e-18 || !($12 > $11) || !
 grep -q '"step_mode": "auto"' air/summary.json || fail "summary.json lacks the step mode"
 grep -q '"min_s": 0.01' air/summary.json || fail "summary.json: the airdrop's auto step is not 0.01 s"
 grep -q '"warnings": \[\]' air/summary.json || fail "summary.json warns about a run without failures"
+# The resolved config in summary.json records the deployment as the file gave it (trigger,
+# fill law) and the step as auto, so that a run can be told from its summary alone.
+cfgjson=$(awk '/^  "config": \{/ { c = 1 } c { print } c && /^  \}/ { exit }' air/summary.json | tr -d ' \n')
+for want in '"deployment":{"line_stretch":{"time_s":1},"inflation":{"fill_distance":8,"exponent":1}}' \
+            '"model":"6dof"' '"step_s":"auto"' '"step_retries":3'; do
+    case "$cfgjson" in *"$want"*) ;; *) fail "summary.json config lacks $want" ;; esac
+done
 
 # Sample 3 alone lands where row 3 says, and its trajectory shows the stages.
 run 0 "$CHUTE" sim "$EX/airdrop.yaml" --sample 3 --out sim3

@@ -21,6 +21,12 @@ cp "$EX/sounding-wyoming.txt" .
 run 0 "$CHUTE" mc sounding.yaml --out out-sounding --quiet
 need_file out-sounding/landings.csv out-sounding/summary.json
 [ "$(wc -l < out-sounding/landings.csv)" -eq 13 ] || fail "12 landings expected"
+# The resolved config in summary.json names the sounding and the wind perturbation.
+cfgjson=$(awk '/^  "config": \{/ { c = 1 } c { print } c && /^  \}/ { exit }' out-sounding/summary.json | tr -d ' \n')
+for want in '"profile":{"wyoming":"' 'sounding-wyoming.txt","units":{},"ground_altitude_m":null,"wind":true}' \
+            '"perturbation":{"sd_m_s":1,"correlation_length_m":300,"spacing_m":50}' '"atmosphere":{"model":"profile"}'; do
+    case "$cfgjson" in *"$want"*) ;; *) fail "summary.json config lacks $want" ;; esac
+done
 
 # --- inline rows in feet above the ground and knots
 cat > rows.yaml <<'YAML'
