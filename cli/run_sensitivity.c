@@ -40,7 +40,8 @@ static void usage(FILE *f)
             "                         [--threads T] [--quiet] [--memory-limit SIZE]\n"
             "\n"
             "Which uncertain input drives the landing scatter: the share of the variance of landing x,\n"
-            "landing y and the radial miss from the target due to each input of the config's uncertain\n"
+            "landing y, the radial miss from the target and, when the config has zones, of landing in one\n"
+            "(0/1: the share of P(in zone)'s variance) due to each input of the config's uncertain\n"
             "table with a spread, and to the random wind (gusts, perturbation, ensemble member) as one\n"
             "group \"gusts\".\n"
             "\n"
@@ -106,14 +107,30 @@ static int run_matrix(chute_mc *mc, mc_results *r, int quiet, const char *label,
     return CHUTE_OK;
 }
 
-/* Output o (0 x, 1 y, 2 miss) of the used rows of matrix (x, y). */
+/* 1 if (x, y) is inside any of the study's zones (the even-odd rule of summary.json's counts). */
+static double in_zone(const sens_study *s, double x, double y)
+{
+    for (size_t z = 0; z < s->nzones; z++) {
+        size_t k = 0;
+        if (chute_stats_count_in_polygon(1, &x, &y, s->zones[z].n, s->zones[z].x, s->zones[z].y, 0.0, 0.0, &k) ==
+                CHUTE_OK &&
+            k)
+            return 1.0;
+    }
+    return 0.0;
+}
+
+/* Output o (0 x, 1 y, 2 miss, 3 in a zone) of the used rows of matrix (x, y). */
 static void output_of(const sens_study *s, size_t n, const double *x, const double *y, const unsigned char *ok,
                       int o, double *out)
 {
     size_t j = 0;
     for (size_t i = 0; i < n; i++) {
         if (!ok[i]) continue;
-        out[j++] = o == 0 ? x[i] : o == 1 ? y[i] : hypot(x[i] - s->target[0], y[i] - s->target[1]);
+        out[j++] = o == 0   ? x[i]
+                   : o == 1 ? y[i]
+                   : o == 2 ? hypot(x[i] - s->target[0], y[i] - s->target[1])
+                            : in_zone(s, x[i], y[i]);
     }
 }
 
@@ -168,7 +185,7 @@ static int sobol(chute_mc *mc, sens_study *s, const plan *p, int quiet)
     size_t rows = 0;
     for (size_t i = 0; i < n; i++) rows += ok[i];
     s->rows = rows;
-    for (int o = 0; o < SENS_NOUT; o++) {
+    for (int o = 0; o < s->nout; o++) {
         if (rows < 2) break;
         output_of(s, n, x, y, ok, o, fa);
         output_of(s, n, x + n, y + n, ok, o, fb);
@@ -221,7 +238,7 @@ static int src(chute_mc *mc, sens_study *s, const plan *p, int quiet)
         rows++;
     }
     s->rows = rows;
-    for (int o = 0; o < SENS_NOUT && ncols > 0; o++) {
+    for (int o = 0; o < s->nout && ncols > 0; o++) {
         output_of(s, n, x, y, ok, o, out);
         if (rows < 2) break;
         mean_var(rows, out, NULL, &s->mean[o], &s->variance[o]);
@@ -270,6 +287,9 @@ int cmd_sensitivity(int argc, char **argv)
     s.seed_a = cfg.seed;
     s.seed_b = cfg.seed + SEED_B_OFFSET;
     s.target[0] = cfg.target.x_m, s.target[1] = cfg.target.y_m;
+    s.nzones = cfg.plan.nzones;
+    s.zones = cfg.plan.zones;
+    s.nout = s.nzones ? SENS_NOUT : SENS_IN_ZONE;
     plan p = {0, {0}};
     if (wind_is_random(&m)) {
         s.g[p.n].name = "gusts";

@@ -8,7 +8,11 @@
 #include <stdint.h>
 #include <stdio.h>
 
-#define SENS_NOUT 3       /* outputs: landing x, landing y, radial miss from the target */
+/* Outputs: landing x, landing y, radial miss from the target, and with zones in the config
+ * whether the landing is inside any of them (0 or 1: its Sobol indices split P(in zone)'s
+ * variance p (1 - p) among the inputs). s->nout of them are used. */
+#define SENS_NOUT 4
+#define SENS_IN_ZONE 3
 #define SENS_MAX_GROUPS 32
 
 enum { SENS_SOBOL = 0, SENS_SRC = 1 };
@@ -28,6 +32,9 @@ typedef struct sens_study {
     size_t descents;        /* samples run: (k + 2) N for Sobol, N for SRC */
     uint64_t seed_a, seed_b;
     double target[2];
+    int nout;               /* 3, or 4 with the in-zone output */
+    size_t nzones;          /* the config's zones (the in-zone output: inside any of them) */
+    const struct cfg_zone *zones;
     int ngroups;
     sens_group g[SENS_MAX_GROUPS];
     int ok[SENS_NOUT];      /* the estimator gave indices (not a constant output) */
@@ -37,7 +44,7 @@ typedef struct sens_study {
     const char *desc;       /* config description for titles */
 } sens_study;
 
-extern const char *const sens_output_names[SENS_NOUT]; /* "x_m", "y_m", "miss_m" */
+extern const char *const sens_output_names[SENS_NOUT]; /* "x_m", "y_m", "miss_m", "in_zone" */
 
 void sens_print_table(FILE *f, const sens_study *s);
 void sens_write_json(FILE *f, const void *study);

@@ -6,9 +6,9 @@
 #include "sensitivity.h"
 #include "svg.h"
 
-const char *const sens_output_names[SENS_NOUT] = {"x_m", "y_m", "miss_m"};
+const char *const sens_output_names[SENS_NOUT] = {"x_m", "y_m", "miss_m", "in_zone"};
 static const char *const output_titles[SENS_NOUT] = {"landing x (east)", "landing y (north)",
-                                                      "radial miss from the target"};
+                                                      "radial miss from the target", "lands in a zone"};
 
 /* SRC: the variance share of the linear fit for a column is SRC^2 (independent inputs). */
 static double src_share(const sens_group *g, int o) { return g->first[o] * g->first[o]; }
@@ -26,17 +26,17 @@ void sens_print_table(FILE *f, const sens_study *s)
                 (unsigned long long)s->seed_a);
     }
     fprintf(f, "%-26s", "input");
-    for (int o = 0; o < SENS_NOUT; o++)
+    for (int o = 0; o < s->nout; o++)
         fprintf(f, s->method == SENS_SOBOL ? "  %-29s" : "  %-15s", sens_output_names[o]);
     fprintf(f, "\n%-26s", "");
-    for (int o = 0; o < SENS_NOUT; o++)
+    for (int o = 0; o < s->nout; o++)
         fprintf(f, s->method == SENS_SOBOL ? "  %-14s %-14s" : "  %-15s", s->method == SENS_SOBOL ? "first" : "SRC",
                 "total");
     fprintf(f, "\n");
     for (int g = 0; g < s->ngroups; g++) {
         const sens_group *G = &s->g[g];
         fprintf(f, "%-26s", G->name);
-        for (int o = 0; o < SENS_NOUT; o++) {
+        for (int o = 0; o < s->nout; o++) {
             if (!s->ok[o]) fprintf(f, s->method == SENS_SOBOL ? "  %-29s" : "  %-15s", "-");
             else if (s->method == SENS_SOBOL)
                 fprintf(f, "  %6.3f +-%5.3f %6.3f +-%5.3f", G->first[o], G->first_se[o], G->total[o], G->total_se[o]);
@@ -49,19 +49,23 @@ void sens_print_table(FILE *f, const sens_study *s)
     }
     if (s->method == SENS_SRC) {
         fprintf(f, "%-26s", "R^2 of the linear fit");
-        for (int o = 0; o < SENS_NOUT; o++) fprintf(f, "  %7.3f        ", s->ok[o] ? s->r2[o] : NAN);
+        for (int o = 0; o < s->nout; o++) fprintf(f, "  %7.3f        ", s->ok[o] ? s->r2[o] : NAN);
         fprintf(f, "\n%-26s", "1 - R^2 (gusts, nonlinear)");
-        for (int o = 0; o < SENS_NOUT; o++) fprintf(f, "  %7.3f        ", s->ok[o] ? 1 - s->r2[o] : NAN);
+        for (int o = 0; o < s->nout; o++) fprintf(f, "  %7.3f        ", s->ok[o] ? 1 - s->r2[o] : NAN);
         fprintf(f, "\n");
     }
     if (s->rows < s->samples)
         fprintf(f, "warning: %zu of %zu rows left out (a sample failed in %s): the indices are those of the inputs "
                    "restricted to what lands, biased if failures depend on the inputs\n",
                 s->samples - s->rows, s->samples, s->method == SENS_SOBOL ? "some matrix" : "the run");
-    fprintf(f, "%-26s", "std of the output, m");
-    for (int o = 0; o < SENS_NOUT; o++)
+    fprintf(f, "%-26s", "std of the output (m; 1)");
+    for (int o = 0; o < s->nout; o++)
         fprintf(f, s->method == SENS_SOBOL ? "  %-29.3f" : "  %-15.3f", sqrt(s->variance[o]));
     fprintf(f, "\n");
+    if (s->nout > SENS_IN_ZONE)
+        fprintf(f, "in_zone: 1 if the landing is inside any of the %zu zone%s, else 0; its mean %.4f is P(in zone) "
+                   "over the matrices' rows\n",
+                s->nzones, s->nzones == 1 ? "" : "s", s->mean[SENS_IN_ZONE]);
 }
 
 void sens_write_json(FILE *f, const void *study)
@@ -84,9 +88,10 @@ void sens_write_json(FILE *f, const void *study)
     json_numbers(&w, "target_m", 2, s->target);
     json_number(&w, "wall_s", s->wall_s);
     json_object(&w, "outputs");
-    for (int o = 0; o < SENS_NOUT; o++) {
+    for (int o = 0; o < s->nout; o++) {
         json_object(&w, sens_output_names[o]);
         json_string(&w, "description", output_titles[o]);
+        if (o == SENS_IN_ZONE) json_uint(&w, "zones", s->nzones);
         json_number(&w, "mean", s->mean[o]);
         json_number(&w, "variance", s->variance[o]);
         if (s->method == SENS_SRC && s->ok[o]) json_number(&w, "r2", s->r2[o]);
@@ -129,14 +134,14 @@ void sens_write_svg(FILE *f, const void *study)
     const sens_study *s = study;
     const int rows = s->ngroups + (s->method == SENS_SRC);
     const double left = 190, bar_w = 230, gap = 40, top = 70, row_h = 30;
-    const double W = left + SENS_NOUT * (bar_w + gap) + 20, H = top + rows * row_h + 70;
+    const double W = left + s->nout * (bar_w + gap) + 20, H = top + rows * row_h + 70;
     svg_begin(f, W, H);
     char t[192];
     snprintf(t, sizeof t, "%s: %s", s->method == SENS_SOBOL ? "Sobol indices" : "Regression screening (SRC^2)",
              s->desc ? s->desc : "");
     svg_text(f, W / 2, 24, 15, "middle", 0, "black", t);
     const double lo = -0.1, hi = 1.0;
-    for (int o = 0; o < SENS_NOUT; o++) {
+    for (int o = 0; o < s->nout; o++) {
         const double x0 = left + o * (bar_w + gap);
 #define XS(v) (x0 + bar_w * ((fmax(lo, fmin(hi, (v))) - lo) / (hi - lo)))
         svg_text(f, x0 + bar_w / 2, top - 26, 13, "middle", 0, "black", output_titles[o]);

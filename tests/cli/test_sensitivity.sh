@@ -68,6 +68,26 @@ src=$(get s3/sensitivity.json x_m wind_scale src)
 awk -v r="$r2" -v s="$src" 'BEGIN { exit !(r > 0.99 && s > 0.99 && s < 1.01) }' || fail "SRC: R^2 $r2, SRC $src"
 grep -q '"descents": 150,' s3/sensitivity.json || fail "SRC runs N descents"
 
+# Lands in a zone: a zone from the nominal landing (scale 1) 500 m downwind. Inside iff the
+# wind scale is above ~1 (the mass moves x by ~1e-5 of it), so the indicator is a function of
+# the scale alone: its first-order and total indices ~1, the mass's ~0, the tilt's 0 exactly;
+# its mean is P(in zone) ~ 1/2 (binomial sd 0.03 over the 300 rows of A and B).
+run 0 "$CHUTE" sim windy.yaml --out nominal
+x0=$(sim_value x_m)
+[ -n "$x0" ] || fail "no nominal landing x: $(cat out.txt)"
+{ cat windy.yaml; awk -v x="$x0" 'BEGIN { printf "zones:\n  - name: downwind\n    points_m: [[%s, -500], [%s, -500], [%s, 500], [%s, 500]]\n", x, x + 500, x + 500, x }'; } > zoned.yaml
+run 0 "$CHUTE" sensitivity zoned.yaml --out s5 --quiet
+grep -q '"in_zone": {' s5/sensitivity.json || fail "no in_zone output with a zone"
+grep -q '"in_zone": {' s1/sensitivity.json && fail "an in_zone output without zones"
+grep -q "^in_zone: .* 1 zone, " out.txt || fail "the table does not explain in_zone: $(cat out.txt)"
+zs_w=$(get s5/sensitivity.json in_zone wind_scale first); zt_w=$(get s5/sensitivity.json in_zone wind_scale total)
+zt_m=$(get s5/sensitivity.json in_zone payload_mass_kg total); zt_t=$(get s5/sensitivity.json in_zone tilt_x_deg total)
+pz=$(awk '/"in_zone": {/ { z = 1 } z && /"mean": / { v = $0; sub(/.*": /, "", v); sub(/,$/, "", v); print v; exit }' s5/sensitivity.json)
+echo "in_zone: P $pz; wind_scale S $zs_w ST $zt_w; mass ST $zt_m; tilt ST $zt_t"
+awk -v s="$zs_w" -v t="$zt_w" -v tm="$zt_m" -v p="$pz" 'BEGIN { exit !(s > 0.8 && t > 0.8 && tm < 0.05 && p > 0.35 && p < 0.65) }' ||
+    fail "in_zone: the wind scale does not decide it, or P is not ~1/2"
+[ "$zt_t" = 0 ] || fail "in_zone: the zero-spread tilt got $zt_t"
+
 # Failed samples: a mass N(1000, 600) draws masses <= 0 (invalid_input). Only the mass makes
 # a sample fail, so a row is used iff its sample lands in A (seed 1) and in B (AB_mass
 # fails with B's mass): the count of both from two plain runs, and a warning.
