@@ -16,7 +16,7 @@ static void ellipse_extent(double a, double b, double t, double *hx, double *hy)
 void figure_scatter(FILE *f, const mc_results *r, const char *title) { figure_scatter_zones(f, r, NULL, title); }
 
 /* The zones' colours: after the palette entries the scatter uses. */
-static const char *zone_color(size_t i) { return plot_color(3 + i % 6); }
+static const char *zone_color(size_t i) { return plot_color(3 + i % 7); }
 
 void figure_scatter_zones(FILE *f, const mc_results *r, const cli_config *cfg, const char *title)
 {

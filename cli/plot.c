@@ -9,7 +9,10 @@
 
 const char *plot_color(size_t i)
 {
-    static const char *const palette[] = {"#1f77b4", "#d62728", "#2ca02c", "#ff7f0e", "#9467bd", "#8c564b"};
+    /* Ten distinguishable colours (the first six as before): a two-key sweep of up to ten
+     * lines, or ten zones, needs no repeat. */
+    static const char *const palette[] = {"#1f77b4", "#d62728", "#2ca02c", "#ff7f0e", "#9467bd",
+                                          "#8c564b", "#e377c2", "#7f7f7f", "#bcbd22", "#17becf"};
     return palette[i % (sizeof palette / sizeof palette[0])];
 }
 
@@ -240,7 +243,10 @@ void plot_cross(plot *p, double x, double y, const char *color, double size_px)
 
 void plot_legend(plot *p, const char *label, const char *color, int kind)
 {
-    if (p->nlegend >= PLOT_MAX_LEGEND) return;
+    if (p->nlegend >= PLOT_MAX_LEGEND) {
+        p->legend_dropped++; /* said under the legend: "+ N more" */
+        return;
+    }
     snprintf(p->legend[p->nlegend].label, sizeof p->legend[0].label, "%s", label);
     snprintf(p->legend[p->nlegend].color, sizeof p->legend[0].color, "%s", color);
     p->legend[p->nlegend].kind = kind;
@@ -254,7 +260,7 @@ void plot_end(plot *p)
     if (p->nlegend > 0) {
         /* Legend column right of the plot area, top-aligned with it. */
         double w = p->legend_w - 20;
-        double h = 18.0 * (double)p->nlegend + 10;
+        double h = 18.0 * (double)(p->nlegend + (p->legend_dropped > 0)) + 10;
         double x = p->px + p->pw + 12, y = p->py;
         fprintf(f, "<rect x=\"%.2f\" y=\"%.2f\" width=\"%.2f\" height=\"%.2f\" fill=\"white\" stroke=\"#888888\"/>\n", x,
                 y, w, h);
@@ -276,6 +282,11 @@ void plot_end(plot *p)
                 svg_line(f, x + 11, yy + 1, x + 21, yy - 9, c, 2.5, NULL);
             }
             svg_text(f, x + 36, yy, 11, "start", 0, "black", p->legend[i].label);
+        }
+        if (p->legend_dropped > 0) {
+            char more[64];
+            snprintf(more, sizeof more, "+ %zu more not listed", p->legend_dropped);
+            svg_text(f, x + 6, y + 14 + 18.0 * (double)p->nlegend, 11, "start", 0, "#444444", more);
         }
     }
     svg_end(f);

@@ -9,7 +9,7 @@
 #include <stddef.h>
 #include <stdio.h>
 
-#define PLOT_MAX_LEGEND 12
+#define PLOT_MAX_LEGEND 16
 
 enum plot_legend_kind { LEG_POINT, LEG_RING, LEG_LINE, LEG_DASH, LEG_CROSS, LEG_AREA, LEG_DOT };
 
@@ -27,7 +27,7 @@ typedef struct plot {
     double x0, x1, y0, y1;          /* data range of the area */
     int log_x;
     double legend_w;
-    size_t nlegend;
+    size_t nlegend, legend_dropped; /* entries beyond PLOT_MAX_LEGEND are counted, not drawn */
     struct { char label[96]; char color[24]; int kind; } legend[PLOT_MAX_LEGEND];
 } plot;
 

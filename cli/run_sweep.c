@@ -344,6 +344,14 @@ static double legend_width(size_t nlabels, char (*labels)[100])
  * two: a colour per value of the second key, a line style per statistic (per zone), and a
  * legend that names each once (so that labels stay short).
  */
+
+/* Legend entry idx of a panel whose first nl labels (at most PLOT_MAX_LEGEND) are in leg: the
+ * entries past them are counted by the plot and said as "+ N more" (plot_end). */
+static void legend_entry(plot *p, char (*leg)[100], size_t nl, size_t idx, const char *color, int kind)
+{
+    plot_legend(p, idx < nl ? leg[idx] : "", color, kind);
+}
+
 static void write_svg(FILE *f, const sweep_axis *ax, size_t nax, const sweep_point *pts, size_t np,
                       const sweep_zones *z)
 {
@@ -380,10 +388,10 @@ static void write_svg(FILE *f, const sweep_axis *ax, size_t nax, const sweep_poi
         snprintf(leg2[nl2++], sizeof leg2[0], "P(in %.90s)", i < z->n ? z->name[i] : "any zone");
     if (nax > 1) {
         snprintf(leg1[nl1++], sizeof leg1[0], "%.90s:", ax[1].key);
-        if (nzc > 0 && nl2 < PLOT_MAX_LEGEND) snprintf(leg2[nl2++], sizeof leg2[0], "%.90s:", ax[1].key);
+        if (nzc > 0 && nl2 == nzc && nl2 < PLOT_MAX_LEGEND) snprintf(leg2[nl2++], sizeof leg2[0], "%.90s:", ax[1].key);
         for (size_t j = 0; j < n2; j++) {
             if (nl1 < PLOT_MAX_LEGEND) value_label(leg1[nl1++], sizeof leg1[0], &ax[1], j);
-            if (nzc > 0 && nl2 < PLOT_MAX_LEGEND) value_label(leg2[nl2++], sizeof leg2[0], &ax[1], j);
+            if (nzc > 0 && nl2 == nzc + 1 + j && nl2 < PLOT_MAX_LEGEND) value_label(leg2[nl2++], sizeof leg2[0], &ax[1], j);
         }
     }
     double lw1 = legend_width(nl1, leg1), lw2 = legend_width(nl2, leg2), lw = lw1 > lw2 ? lw1 : lw2;
@@ -409,10 +417,10 @@ static void write_svg(FILE *f, const sweep_axis *ax, size_t nax, const sweep_poi
         }
     }
     size_t l = 0;
-    for (int s = 0; s < 3; s++, l++) plot_legend(&p, leg1[l], nax > 1 ? "black" : plot_color((size_t)s), kinds[s]);
+    for (int s = 0; s < 3; s++, l++) legend_entry(&p, leg1, nl1, l, nax > 1 ? "black" : plot_color((size_t)s), kinds[s]);
     if (nax > 1) {
-        plot_legend(&p, leg1[l++], "white", LEG_POINT);
-        for (size_t j = 0; l < nl1; j++, l++) plot_legend(&p, leg1[l], plot_color(j), LEG_LINE);
+        legend_entry(&p, leg1, nl1, l++, "white", LEG_POINT);
+        for (size_t j = 0; j < n2; j++, l++) legend_entry(&p, leg1, nl1, l, plot_color(j), LEG_LINE);
     }
     plot_end(&p);
 
@@ -443,10 +451,10 @@ static void write_svg(FILE *f, const sweep_axis *ax, size_t nax, const sweep_poi
         }
         l = 0;
         for (size_t c = 0; c < nzc; c++, l++)
-            plot_legend(&p, leg2[l], nax > 1 ? "black" : plot_color(c), nax > 1 ? zkind[c % 3] : LEG_LINE);
+            legend_entry(&p, leg2, nl2, l, nax > 1 ? "black" : plot_color(c), nax > 1 ? zkind[c % 3] : LEG_LINE);
         if (nax > 1) {
-            plot_legend(&p, leg2[l++], "white", LEG_POINT);
-            for (size_t j = 0; l < nl2; j++, l++) plot_legend(&p, leg2[l], plot_color(j), LEG_LINE);
+            legend_entry(&p, leg2, nl2, l++, "white", LEG_POINT);
+            for (size_t j = 0; j < n2; j++, l++) legend_entry(&p, leg2, nl2, l, plot_color(j), LEG_LINE);
         }
         plot_end(&p);
     }

@@ -133,6 +133,18 @@ run 0 "$CHUTE" mc "$EX/quick.yaml" --samples 10 --out mc10 --quiet
 [ "$(awk -F, '$1 == "3d" && $2 == 8 { print $11 }' grid/study.csv)" = "$(stat_of mc10/summary.json cep_mean)" ] \
     || fail "grid point 3d/8 differs from the plain run"
 
+# A second key with more values than the legend holds (16 entries: 3 statistics, the key's
+# name, 12 values): 14 values list the first 12 and say "+ 2 more not listed"; the first ten
+# lines have ten colours.
+run 0 "$CHUTE" study "$EX/quick.yaml" --samples 4 --sweep release.altitude_m=60,100 --sweep wind.gust.psi_m_s=1:14:14 --out many --quiet
+grep -q ">= 12<" many/study.svg || fail "the 12th value is not in the legend"
+grep -q ">= 13<" many/study.svg && fail "the 13th value is listed beyond the legend's 16 entries"
+grep -q ">+ 2 more not listed<" many/study.svg || fail "the legend does not say that 2 values are left out"
+colours=$(grep -o '<polyline fill="none" stroke="#[0-9a-f]*" stroke-width="2.00"' many/study.svg | sort -u | wc -l)
+[ "$colours" -eq 10 ] || fail "$colours line colours for 14 lines (10 expected: the palette)"
+run 0 "$CHUTE" study "$EX/quick.yaml" --samples 4 --sweep release.altitude_m=60,100 --sweep wind.gust.psi_m_s=1:12:12 --out fits --quiet
+grep -q "more not listed" fits/study.svg && fail "a legend of 16 entries says some are left out"
+
 # Refused sweeps, before anything runs.
 run 2 "$CHUTE" study "$EX/quick.yaml" --sweep wind.gust.psi_m_s=4,-1 --out badsw
 [ "$(cat err.txt)" = "--sweep wind.gust.psi_m_s=-1: wind.gust.psi_m_s: must be >= 0, got -1" ] || fail "bad sweep value: $(cat err.txt)"
