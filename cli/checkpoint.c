@@ -70,15 +70,18 @@ int checkpoint_open(checkpoint *c, const char *path, int resume, const shard_hea
                 got.first, got.first + got.count - 1, h->first, h->first + h->count - 1);
         same = -1;
     }
-    shard_header_free(&got);
     if (same != 0) {
+        shard_header_free(&got);
         fprintf(stderr, "chute mc: the checkpoint %s is of another run: remove it or give its config and options\n",
                 path);
         *usage = 1;
         return -1;
     }
+    /* The file's header (of h's range, checked above): its line count numbers the records. */
     shard_read rd;
-    if (shard_read_records(c->f, path, h, r, base, done, &rd) != 0) return -1;
+    int read_rc = shard_read_records(c->f, path, &got, r, base, done, &rd);
+    shard_header_free(&got);
+    if (read_rc != 0) return -1;
     *loaded = rd.records;
     if (rd.torn) {
         /* Cut the torn record off, so that the appends continue after a whole one. */

@@ -2,8 +2,9 @@
  * `chute merge SHARD...` (issue 14): the outputs of a whole Monte Carlo run from the shard
  * files of `chute mc --shard K/N` (shard.h). The shards must be of one run (the same
  * fingerprint, seed and sample count: fingerprint.h) and together hold every sample exactly
- * once; the config is read again (from the path the shards name, or --config) and must still
- * give the shards' fingerprint. The result arrays are then those of the single run, and the
+ * once; the config is read again (from the path the shards name, or --config), the --set
+ * options the shards record are applied to it again in their order, and it must still give
+ * the shards' fingerprint. The result arrays are then those of the single run, and the
  * same writer as `chute mc` (mc_write_all) makes the same files.
  */
 #include <stdio.h>
@@ -16,6 +17,8 @@
 #include "interrupt.h"
 #include "run_scale.h"
 #include "shard.h"
+
+_Static_assert(SHARD_MAX_SETS == ARGS_MAX_SETS, "a shard records every --set a command takes");
 
 static void usage(FILE *f)
 {
@@ -30,7 +33,8 @@ static void usage(FILE *f)
           "                (relative to where they ran) does not lead to it from here\n"
           "  --quiet       accepted for symmetry with chute mc (merging draws no progress bar)\n"
           "\n"
-          "Refuses shards of different runs (config, seed, sample count, library: the fingerprint),\n"
+          "The --set options the shards were run with (recorded in them) are applied again.\n"
+          "Refuses shards of different runs (config, --set, seed, sample count, library: the fingerprint),\n"
           "overlapping shards and missing samples, naming the files. Exit status: 0 success,\n"
           "1 the merged run has no statistics or a file could not be written, 2 bad usage or shards.\n",
           f);
@@ -142,9 +146,14 @@ int cmd_merge(int argc, char **argv)
     }
     if (check_ranges(s, n, s[0].h.samples) != 0) goto done;
 
-    /* The config, read again: it must be the shards' (the same fingerprint). */
+    /* The config, read again with the shards' --set options: it must be the shards' (the same
+     * fingerprint). Format-1 shards do not record them: none is applied. */
     cli_opts o;
     memset(&o, 0, sizeof o);
+    const shard_header *with_sets = NULL;
+    for (size_t i = 0; i < n && !with_sets; i++)
+        if (shard_has_sets(&s[i].h)) with_sets = &s[i].h;
+    for (size_t i = 0; with_sets && i < with_sets->nsets && i < ARGS_MAX_SETS; i++) o.sets[o.nsets++] = with_sets->sets[i];
     o.config = config ? config : s[0].h.config;
     o.samples = s[0].h.samples, o.has_samples = 1;
     o.seed = s[0].h.seed, o.has_seed = 1;
@@ -164,9 +173,14 @@ int cmd_merge(int argc, char **argv)
     if (build_model(&cfg, 1, &m) != 0) goto done_cfg;
     if (fingerprint_compute(&cfg, m.mc, fp) != 0) goto done_model;
     if (strcmp(fp, s[0].h.fingerprint) != 0) {
-        fprintf(stderr, "chute merge: the config %s gives the fingerprint %s here, the shards were run with %s: it, "
-                        "a file it names or chute changed since (or give the shards' config with --config)\n",
-                config_name(&cfg), fp, s[0].h.fingerprint);
+        fprintf(stderr, "chute merge: the config %s with ", config_name(&cfg));
+        if (with_sets) shard_print_sets(stderr, with_sets);
+        else fputs("no --set", stderr);
+        fprintf(stderr, " gives the fingerprint %s here, the shards were run with %s: it, a file it names or chute "
+                        "changed since (or give the shards' config with --config)%s\n",
+                fp, s[0].h.fingerprint,
+                with_sets ? "" : "; these shard files are of format 1 (chute-samples 1), which does not record the "
+                                 "--set options: shards run with --set must be run again with this chute");
         goto done_model;
     }
     exit_code = EXIT_RUN_FAILED;
@@ -196,8 +210,8 @@ int cmd_merge(int argc, char **argv)
     if (interrupt_before_run("merge") || mc_open_outputs(&d, args_out_dir(&o, &cfg)) != 0) goto done_model;
     int threads = 0;
     chute_mc_get_effective_threads(m.mc, &threads);
-    /* The shards ran without --set (merge refuses a config that differs from theirs). */
-    run_info info = {"mc", threads, CHUTE_OK, NULL, NULL, NULL};
+    /* The shards' --set options go into summary.json, as a one-shot run's do. */
+    run_info info = {"mc", threads, CHUTE_OK, &o, NULL, NULL};
     exit_code = mc_write_all(&d, &r, &cfg, m.mc, &info);
 done_model:
     out_dir_close(&d);

@@ -12,9 +12,13 @@
 
 const mc_mpi_ops *mc_mpi = NULL;
 
-static void fill_header(shard_header *h, const cli_config *cfg, const char *fp, size_t first, size_t count)
+static void fill_header(shard_header *h, const cli_config *cfg, const cli_opts *o, const char *fp, size_t first,
+                        size_t count)
 {
     memset(h, 0, sizeof *h);
+    /* The --set options, so that chute merge applies them again and a resume is compared with them. */
+    h->nsets = o->nsets;
+    h->sets = o->sets; /* borrowed, as the config's path */
     snprintf(h->fingerprint, sizeof h->fingerprint, "%s", fp);
     snprintf(h->library, sizeof h->library, "%s", chute_version());
     h->config = cfg->path; /* borrowed: never freed here */
@@ -83,7 +87,7 @@ int mc_run_scaled(const cli_opts *o, cli_config *cfg, cli_model *m, const char *
     }
     r.extra_columns = mc_extra_columns(cfg);
     shard_header h;
-    fill_header(&h, cfg, fp, first, count);
+    fill_header(&h, cfg, o, fp, first, count);
     size_t loaded = 0;
     if (o->checkpoint) {
         int usage = 0;

@@ -5,7 +5,9 @@
 #include <stdlib.h>
 #include <string.h>
 
-#define SHARD_MAGIC "chute-samples 1"
+#define SHARD_MAGIC_1 "chute-samples 1"
+#define SHARD_MAGIC "chute-samples 2"
+#define SHARD_LINE_MAX (1 << 20) /* the longest header line read (a --set of a long list) */
 #define SHARD_NCOL 11 /* the value columns of mc_results, in chute_mc_column order */
 
 static double *column(const mc_results *r, int c)
@@ -22,24 +24,92 @@ void shard_range(size_t samples, size_t k, size_t n, size_t *first, size_t *coun
     *count = q + (i < rem ? 1 : 0);
 }
 
-/* The header lines but "end", as written and as checked. */
-static int header_text(const shard_header *h, char *buf, size_t size)
+int shard_has_sets(const shard_header *h) { return h->version != 1; }
+
+void shard_escape(FILE *f, const char *s)
 {
-    int n = snprintf(buf, size,
-                     SHARD_MAGIC "\nfingerprint %s\nlibrary %s\nconfig %s\nsamples %zu\nseed %llu\nrange %zu %zu\n"
-                                 "extra_columns %d\ncolumns %zu\n",
-                     h->fingerprint, h->library, h->config ? h->config : "-", h->samples, (unsigned long long)h->seed,
-                     h->first, h->count, h->extra_columns, h->columns);
-    return n > 0 && (size_t)n < size ? n : -1;
+    for (const unsigned char *p = (const unsigned char *)s; *p; p++) {
+        if (*p == '\\') fputs("\\\\", f);
+        else if (*p < 0x20 || *p == 0x7f) fprintf(f, "\\x%02x", (unsigned)*p);
+        else fputc(*p, f);
+    }
+}
+
+static int hex_digit(char c) { return c >= '0' && c <= '9' ? c - '0' : c >= 'a' && c <= 'f' ? c - 'a' + 10 : -1; }
+
+int shard_unescape(char *s)
+{
+    char *w = s;
+    for (const char *p = s; *p; p++) {
+        if (*p != '\\') {
+            *w++ = *p;
+        } else if (p[1] == '\\') {
+            *w++ = '\\', p++;
+        } else if (p[1] == 'x' && hex_digit(p[2]) >= 0 && hex_digit(p[3]) >= 0) {
+            int c = hex_digit(p[2]) * 16 + hex_digit(p[3]);
+            if (c == 0) return -1;
+            *w++ = (char)c, p += 3;
+        } else {
+            return -1;
+        }
+    }
+    *w = '\0';
+    return 0;
+}
+
+void shard_print_sets(FILE *f, const shard_header *h)
+{
+    if (h->nsets == 0) fputs("no --set", f);
+    for (size_t i = 0; i < h->nsets; i++) {
+        /* Single-quoted as a shell takes it (' as '\''), a control byte as \xhh: the message
+         * stays one line. */
+        fputs(i ? " --set '" : "--set '", f);
+        for (const unsigned char *p = (const unsigned char *)h->sets[i]; *p; p++) {
+            if (*p == '\'') fputs("'\\''", f);
+            else if (*p < 0x20 || *p == 0x7f) fprintf(f, "\\x%02x", (unsigned)*p);
+            else fputc(*p, f);
+        }
+        fputc('\'', f);
+    }
+}
+
+/* The header lines but "end", as written and as checked (format h->version, 0: the current);
+ * malloc'ed into *text, its length into *len. 0, or -1 (out of memory). */
+static int header_text(const shard_header *h, char **text, size_t *len)
+{
+    *len = 0;
+    *text = NULL;
+    FILE *f = open_memstream(text, len);
+    if (!f) return -1;
+    fprintf(f, "%s\nfingerprint %s\nlibrary %s\nconfig %s\n", h->version == 1 ? SHARD_MAGIC_1 : SHARD_MAGIC,
+            h->fingerprint, h->library, h->config ? h->config : "-");
+    if (shard_has_sets(h)) {
+        fprintf(f, "sets %zu\n", h->nsets);
+        for (size_t i = 0; i < h->nsets; i++) {
+            fputs("set ", f);
+            shard_escape(f, h->sets[i]);
+            fputc('\n', f);
+        }
+    }
+    fprintf(f, "samples %zu\nseed %llu\nrange %zu %zu\nextra_columns %d\ncolumns %zu\n", h->samples,
+            (unsigned long long)h->seed, h->first, h->count, h->extra_columns, h->columns);
+    int bad = ferror(f);
+    if (fclose(f) != 0 || bad) {
+        free(*text);
+        *text = NULL;
+        return -1;
+    }
+    return 0;
 }
 
 int shard_write_header(FILE *f, const shard_header *h)
 {
-    char buf[8192];
-    int n = header_text(h, buf, sizeof buf);
-    if (n < 0) return -1;
-    fputs(buf, f);
-    fprintf(f, "end %08x\n", (unsigned)fingerprint_fnv32(buf, (size_t)n));
+    char *text;
+    size_t n;
+    if (header_text(h, &text, &n) != 0) return -1;
+    fputs(text, f);
+    fprintf(f, "end %08x\n", (unsigned)fingerprint_fnv32(text, n));
+    free(text);
     return ferror(f) ? -1 : 0;
 }
 
@@ -64,6 +134,11 @@ void shard_header_free(shard_header *h)
 {
     free(h->config);
     h->config = NULL;
+    /* Owned when read: the strings and the array were malloc'ed by shard_read_header. */
+    for (size_t i = 0; h->sets && i < h->nsets; i++) free((void *)h->sets[i]);
+    free((void *)h->sets);
+    h->sets = NULL;
+    h->nsets = 0;
 }
 
 /* One line into buf (without its newline). 1: a full line, 0: EOF, 2: a last line without newline, -1 too long. */
@@ -79,9 +154,9 @@ static int get_line(FILE *f, char *buf, size_t size)
     return 2;
 }
 
-static int bad_header(const char *name, int line, const char *what)
+static int bad_header(const char *name, size_t line, const char *what)
 {
-    fprintf(stderr, "chute: %s:%d: not a chute sample file (shard or checkpoint): %s\n", name, line, what);
+    fprintf(stderr, "chute: %s:%zu: not a chute sample file (shard or checkpoint): %s\n", name, line, what);
     return -1;
 }
 
@@ -96,21 +171,61 @@ static int parse_size(const char *s, size_t *out)
     return 0;
 }
 
+/*
+ * One header line of any length up to SHARD_LINE_MAX into *buf (grown; *cap its size),
+ * without its newline: 1 a full line, 0 EOF, 2 a last line without newline, -1 too long or
+ * not text (a NUL byte: /dev/zero must not be read forever).
+ */
+static int get_long_line(FILE *f, char **buf, size_t *cap)
+{
+    size_t len = 0;
+    for (;;) {
+        if (*cap - len < 2) {
+            if (*cap >= SHARD_LINE_MAX) return -1;
+            size_t grown = *cap ? 2 * *cap : 4096;
+            char *b = realloc(*buf, grown);
+            if (!b) return -1;
+            *buf = b, *cap = grown;
+        }
+        size_t room = *cap - len;
+        if (!fgets(*buf + len, (int)room, f)) return len ? 2 : 0;
+        size_t k = strlen(*buf + len);
+        if (k == 0) return -1; /* a NUL first */
+        len += k;
+        if ((*buf)[len - 1] == '\n') {
+            (*buf)[len - 1] = '\0';
+            return 1;
+        }
+        if (k < room - 1) return feof(f) ? 2 : -1; /* short of a full buffer: the end, or a NUL */
+    }
+}
+
 int shard_read_header(FILE *f, const char *name, shard_header *h)
 {
     memset(h, 0, sizeof *h);
-    static const char *const keys[] = {"fingerprint", "library", "config", "samples", "seed", "range",
+    static const char *const keys[] = {"fingerprint", "library", "config", "sets", "samples", "seed", "range",
                                        "extra_columns", "columns"};
-    char line[4096];
-    if (get_line(f, line, sizeof line) != 1 || strcmp(line, SHARD_MAGIC) != 0)
-        return bad_header(name, 1, "the first line is not '" SHARD_MAGIC "'");
-    for (int k = 0; k < 8; k++) {
-        if (get_line(f, line, sizeof line) != 1) return bad_header(name, k + 2, "the header ends early");
+    char *line = NULL, **sets = NULL;
+    size_t cap = 0, lineno = 1;
+    int rc = -1;
+    char what[160];
+    if (get_long_line(f, &line, &cap) != 1 || (strcmp(line, SHARD_MAGIC) != 0 && strcmp(line, SHARD_MAGIC_1) != 0)) {
+        bad_header(name, 1, "the first line is not '" SHARD_MAGIC "' (or '" SHARD_MAGIC_1 "')");
+        goto done;
+    }
+    h->version = strcmp(line, SHARD_MAGIC) == 0 ? 2 : 1;
+    for (int k = 0; k < 9; k++) {
+        if (k == 3 && h->version == 1) continue; /* format 1 has no sets */
+        lineno++;
+        if (get_long_line(f, &line, &cap) != 1) {
+            bad_header(name, lineno, "the header ends early (or a line is too long)");
+            goto done;
+        }
         size_t kl = strlen(keys[k]);
         if (strncmp(line, keys[k], kl) != 0 || line[kl] != ' ') {
-            char what[96];
             snprintf(what, sizeof what, "expected the key '%s'", keys[k]);
-            return bad_header(name, k + 2, what);
+            bad_header(name, lineno, what);
+            goto done;
         }
         const char *v = line + kl + 1;
         size_t a = 0, b = 0;
@@ -119,39 +234,68 @@ int shard_read_header(FILE *f, const char *name, shard_header *h)
         case 0: ok = strlen(v) == FINGERPRINT_HEX - 1; if (ok) memcpy(h->fingerprint, v, FINGERPRINT_HEX); break;
         case 1: snprintf(h->library, sizeof h->library, "%s", v); break;
         case 2:
-            if (strcmp(v, "-") != 0) {
-                h->config = malloc(strlen(v) + 1);
-                if (!h->config) return bad_header(name, k + 2, "out of memory");
-                strcpy(h->config, v);
+            if (strcmp(v, "-") != 0 && !(h->config = strdup(v))) {
+                bad_header(name, lineno, "out of memory");
+                goto done;
             }
             break;
-        case 3: ok = parse_size(v, &h->samples) == 0; break;
-        case 4: ok = parse_size(v, &a) == 0; h->seed = a; break;
-        case 5: {
+        case 3:
+            ok = parse_size(v, &a) == 0 && a <= SHARD_MAX_SETS && (sets = calloc(a ? a : 1, sizeof *sets));
+            if (!ok) break;
+            h->sets = (const char *const *)sets;
+            for (size_t j = 0; j < a; j++) {
+                lineno++;
+                int g = get_long_line(f, &line, &cap);
+                char *eq = g == 1 && strncmp(line, "set ", 4) == 0 && shard_unescape(line + 4) == 0
+                               ? strchr(line + 4, '=') : NULL;
+                if (!eq || eq == line + 4) {
+                    bad_header(name, lineno, g == 1 ? "expected 'set KEY=VALUE' (escaped)" : "the header ends early");
+                    goto done;
+                }
+                if (!(sets[j] = strdup(line + 4))) {
+                    bad_header(name, lineno, "out of memory");
+                    goto done;
+                }
+                h->nsets = j + 1;
+            }
+            break;
+        case 4: ok = parse_size(v, &h->samples) == 0; break;
+        case 5: ok = parse_size(v, &a) == 0; h->seed = a; break;
+        case 6: {
             char first[32] = "", count[32] = "";
             ok = sscanf(v, "%31s %31s", first, count) == 2 && parse_size(first, &a) == 0 && parse_size(count, &b) == 0;
             h->first = a, h->count = b;
             break;
         }
-        case 6: ok = (strcmp(v, "0") == 0 || strcmp(v, "1") == 0); h->extra_columns = v[0] == '1'; break;
+        case 7: ok = (strcmp(v, "0") == 0 || strcmp(v, "1") == 0); h->extra_columns = v[0] == '1'; break;
         default: ok = parse_size(v, &h->columns) == 0 && h->columns == SHARD_NCOL; break;
         }
         if (!ok) {
-            char what[128];
             snprintf(what, sizeof what, "bad value of '%s': '%.60s'", keys[k], v);
-            shard_header_free(h);
-            return bad_header(name, k + 2, what);
+            bad_header(name, lineno, what);
+            goto done;
         }
     }
-    char text[8192], end[64];
-    int n = header_text(h, text, sizeof text);
-    snprintf(end, sizeof end, "end %08x", n > 0 ? (unsigned)fingerprint_fnv32(text, (size_t)n) : 0u);
-    if (get_line(f, line, sizeof line) != 1 || strcmp(line, end) != 0 || h->first > h->samples ||
+    char *text, end[64];
+    size_t n;
+    int made = header_text(h, &text, &n);
+    snprintf(end, sizeof end, "end %08x", made == 0 ? (unsigned)fingerprint_fnv32(text, n) : 0u);
+    free(text);
+    lineno++;
+    if (made != 0 || get_long_line(f, &line, &cap) != 1 || strcmp(line, end) != 0 || h->first > h->samples ||
         h->count > h->samples - h->first) {
-        shard_header_free(h);
-        return bad_header(name, 10, "the header's check line does not match (damaged header)");
+        bad_header(name, lineno, "the header's check line does not match (damaged header)");
+        goto done;
     }
-    return 0;
+    h->lines = lineno;
+    rc = 0;
+done:
+    free(line);
+    if (rc != 0) {
+        if (!h->sets) free(sets);
+        shard_header_free(h);
+    }
+    return rc;
 }
 
 /* One record line: 0 valid, -1 not. */
@@ -186,7 +330,7 @@ int shard_read_records(FILE *f, const char *name, const shard_header *h, mc_resu
     memset(out, 0, sizeof *out);
     out->good_end = ftell(f);
     char line[1024];
-    long lineno = 10;
+    size_t lineno = h->lines;
     for (;;) {
         int g = get_line(f, line, sizeof line);
         if (g == 0) break;
@@ -202,11 +346,11 @@ int shard_read_records(FILE *f, const char *name, const shard_header *h, mc_resu
                 out->torn = 1;
                 break;
             }
-            fprintf(stderr, "chute: %s:%ld: a damaged sample record before the end of the file\n", name, lineno);
+            fprintf(stderr, "chute: %s:%zu: a damaged sample record before the end of the file\n", name, lineno);
             return -1;
         }
         if (index < h->first || index - h->first >= h->count || index < base || index - base >= r->n) {
-            fprintf(stderr, "chute: %s:%ld: sample %zu is outside the file's range %zu .. %zu\n", name, lineno, index,
+            fprintf(stderr, "chute: %s:%zu: sample %zu is outside the file's range %zu .. %zu\n", name, lineno, index,
                     h->first, h->first + h->count - 1);
             return -1;
         }
@@ -242,6 +386,17 @@ int shard_same_run(const char *a_name, const shard_header *a, const char *b_name
     if (strcmp(a->library, b->library) != 0) {
         fprintf(stderr, "chute: %s was written with libchute %s, %s with %s: not the same run\n", a_name, a->library,
                 b_name, b->library);
+        return -1;
+    }
+    /* Before the fingerprint, which they change too: the options are what the user can compare. */
+    int same_sets = a->nsets == b->nsets;
+    for (size_t i = 0; same_sets && i < a->nsets; i++) same_sets = strcmp(a->sets[i], b->sets[i]) == 0;
+    if (shard_has_sets(a) && shard_has_sets(b) && !same_sets) {
+        fprintf(stderr, "chute: %s was run with ", a_name);
+        shard_print_sets(stderr, a);
+        fprintf(stderr, ", %s with ", b_name);
+        shard_print_sets(stderr, b);
+        fputs(": not the same run\n", stderr);
         return -1;
     }
     if (strcmp(a->fingerprint, b->fingerprint) != 0 || a->extra_columns != b->extra_columns) {

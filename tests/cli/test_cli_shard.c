@@ -3,8 +3,10 @@
  * exhaustively: every double (subnormals, -0, DBL_MAX, random bit patterns) comes back from
  * a shard file with the same bits (NaN as a NaN); a record cut at any byte is a torn last
  * record, never a wrong value; a changed record before the end is an error; the shard
- * ranges cover the samples exactly once; and the fingerprint changes with what changes
- * results (seed, samples, a config value) but not with the thread count.
+ * ranges cover the samples exactly once; the --set options come back as given (any byte
+ * but NUL, in order), a format-1 file (without them) is still read, and two headers whose
+ * options differ are not of one run; and the fingerprint changes with what changes results
+ * (seed, samples, a config value) but not with the thread count.
  */
 #include <float.h>
 #include <math.h>
@@ -23,6 +25,15 @@ static double *col(mc_results *r, int c)
     return cols[c];
 }
 
+/* --set options with what the escaping must carry: spaces, commas, brackets, quotes, a
+ * backslash, "\\x" as text, a newline, a tab, DEL and UTF-8. */
+static const char *const awkward_sets[] = {
+    "wind.gust.psi_m_s=4",
+    "zones=[{name: \"DZ \\\"a\\\\b\\\", 1\", points_m: [[-5, -5], [5, -5], [5, 5]]}]",
+    "wind.mean=[3,\n 1, 0]\t# \\x41 \x7f \xc3\xa9",
+    "release.position_m=[0, 0, 1500]",
+};
+
 static shard_header header(size_t first, size_t count)
 {
     shard_header h;
@@ -32,6 +43,8 @@ static shard_header header(size_t first, size_t count)
     h.config = "dir with space/run.yaml";
     h.samples = 1000, h.seed = 18446744073709551615ull, h.first = first, h.count = count, h.columns = 11;
     h.extra_columns = 1;
+    h.nsets = sizeof awkward_sets / sizeof awkward_sets[0];
+    h.sets = awkward_sets;
     return h;
 }
 
@@ -111,6 +124,10 @@ static void exact_round_trip(void **state)
     assert_string_equal(got.config, h.config);
     assert_true(got.seed == h.seed && got.first == 300 && got.count == N && got.samples == 1000);
     assert_int_equal(got.extra_columns, 1);
+    assert_int_equal(got.version, 2);
+    assert_int_equal(got.nsets, h.nsets);
+    for (size_t i = 0; i < h.nsets; i++) assert_string_equal(got.sets[i], h.sets[i]);
+    assert_int_equal(got.lines, 11 + h.nsets); /* magic .. columns, the sets, end */
     same_bits(&a, &b, N);
     shard_header_free(&got);
     free(text);
@@ -146,7 +163,7 @@ static void torn_at_any_byte(void **state)
     /* A changed character anywhere in a record before the last: an error. */
     size_t second = 0;
     for (size_t i = 0, lines = 0; i < len; i++)
-        if (text[i] == '\n' && ++lines == 11) { second = i + 1; break; }
+        if (text[i] == '\n' && ++lines == 12 + h.nsets) { second = i + 1; break; }
     assert_true(second > 0);
     for (size_t i = second; text[i] != '\n'; i++) {
         char save = text[i];
@@ -219,6 +236,111 @@ static void fingerprint_tracks_results(void **state)
     config_free(&cfg);
 }
 
+/* Every byte but NUL, alone and in runs, comes back from the escaped text; the text is one
+ * line of printable ASCII (and the bytes >= 0x80 as they are). Malformed escapes are refused. */
+static void escape_round_trip(void **state)
+{
+    (void)state;
+    char in[512];
+    size_t n = 0;
+    for (int c = 1; c < 256; c++) in[n++] = (char)c;
+    for (int c = 1; c < 256; c += 37) in[n++] = '\\', in[n++] = (char)c, in[n++] = 'x';
+    in[n] = '\0';
+    char *buf = NULL;
+    size_t len = 0;
+    FILE *f = open_memstream(&buf, &len);
+    assert_non_null(f);
+    shard_escape(f, in);
+    assert_int_equal(fclose(f), 0);
+    for (size_t i = 0; i < len; i++) {
+        unsigned char c = (unsigned char)buf[i];
+        assert_true(c >= 0x20 && c != 0x7f); /* no newline, no control byte */
+    }
+    assert_int_equal(shard_unescape(buf), 0);
+    assert_string_equal(buf, in);
+    free(buf);
+    static const char *const bad[] = {"a\\", "a\\n", "\\x4", "\\xg0", "\\x00", "\\X41", "\\q"};
+    for (size_t i = 0; i < sizeof bad / sizeof bad[0]; i++) {
+        char t[16];
+        snprintf(t, sizeof t, "%s", bad[i]);
+        if (shard_unescape(t) == 0) fail_msg("'%s' unescaped", bad[i]);
+    }
+}
+
+/* The header of chute-samples 1 (chute 1.2.0: no sets lines), made here with its check line. */
+static char *format1_file(const shard_header *h, const mc_results *r, size_t *len)
+{
+    char head[1024];
+    int n = snprintf(head, sizeof head,
+                     "chute-samples 1\nfingerprint %s\nlibrary %s\nconfig %s\nsamples %zu\nseed %llu\nrange %zu %zu\n"
+                     "extra_columns %d\ncolumns 11\n",
+                     h->fingerprint, h->library, h->config, h->samples, (unsigned long long)h->seed, h->first,
+                     h->count, h->extra_columns);
+    assert_true(n > 0 && (size_t)n < sizeof head);
+    char *buf = NULL;
+    FILE *f = open_memstream(&buf, len);
+    assert_non_null(f);
+    fprintf(f, "%send %08x\n", head, (unsigned)fingerprint_fnv32(head, (size_t)n));
+    assert_int_equal(shard_write_records(f, r, h->first, 0, r->n), 0);
+    assert_int_equal(fclose(f), 0);
+    return buf;
+}
+
+static void old_format_and_sets(void **state)
+{
+    (void)state;
+    enum { N = 7 };
+    mc_results a, b;
+    assert_int_equal(results_alloc(&a, N), 0);
+    assert_int_equal(results_alloc(&b, N), 0);
+    fill(&a, N);
+    shard_header h = header(10, N), got;
+    size_t len = 0;
+    char *text = format1_file(&h, &a, &len);
+    shard_read rd;
+    assert_int_equal(read_back(text, len, &b, &rd, &got), 0);
+    assert_int_equal(got.version, 1);
+    assert_int_equal(got.nsets, 0);
+    assert_false(shard_has_sets(&got));
+    assert_int_equal(got.lines, 10);
+    assert_int_equal(rd.records, N);
+    same_bits(&a, &b, N);
+
+    /* A format-1 header against one with options: the fingerprint decides (equal here). */
+    assert_int_equal(shard_same_run("old", &got, "new", &h), 0);
+    /* Two that record them: the lists must be equal, element by element and in order. */
+    shard_header other = h;
+    const char *swapped[] = {awkward_sets[1], awkward_sets[0], awkward_sets[2], awkward_sets[3]};
+    other.sets = swapped;
+    assert_int_equal(shard_same_run("a", &h, "b", &other), -1);
+    other.nsets = 0;
+    assert_int_equal(shard_same_run("a", &h, "b", &other), -1);
+    other = h;
+    assert_int_equal(shard_same_run("a", &h, "b", &other), 0);
+    shard_header_free(&got);
+    free(text);
+
+    /* A sets line that is not canonical (an escape of a printable byte) fails the check line;
+     * a missing "=" and a sets count the lines after it do not hold are refused. */
+    shard_header one = header(10, N);
+    const char *plain[] = {"seed=3"};
+    one.nsets = 1, one.sets = plain;
+    text = write_file(&one, &a, &len);
+    char *p = strstr(text, "set seed=3");
+    assert_non_null(p);
+    memcpy(p, "set seed 3", 10);
+    assert_int_equal(read_back(text, len, &b, &rd, &got), -1);
+    free(text);
+    text = write_file(&one, &a, &len);
+    p = strstr(text, "sets 1");
+    assert_non_null(p);
+    memcpy(p, "sets 9", 6);
+    assert_int_equal(read_back(text, len, &b, &rd, &got), -1);
+    free(text);
+    results_free(&a);
+    results_free(&b);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -226,6 +348,8 @@ int main(void)
         cmocka_unit_test(torn_at_any_byte),
         cmocka_unit_test(ranges_cover_once),
         cmocka_unit_test(fingerprint_tracks_results),
+        cmocka_unit_test(escape_round_trip),
+        cmocka_unit_test(old_format_and_sets),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

@@ -40,7 +40,14 @@ no_temporaries np3
 # With a checkpoint on rank 0: the same outputs, every sample kept.
 run 0 mpi -np 3 "$CHUTE" mc "$Q" --samples $N --out np3ck --quiet --threads 1 --checkpoint ck.samples
 same_outputs ref np3ck
-[ $(( $(wc -l < ck.samples) - 10 )) = $N ] || fail "the MPI run's checkpoint lacks samples"
+[ "$(grep -c '^[0-9]' ck.samples)" = $N ] || fail "the MPI run's checkpoint lacks samples"
+
+# With --set: every rank applies its own command line's options (the same under mpirun), so the
+# outputs are the one-shot run's with them.
+run 0 "$CHUTE" mc "$Q" --samples 100 --set wind.gust.psi_m_s=4 --set 'release.position_m=[0, 0, 160]' --out setref --quiet
+run 0 mpi -np 2 "$CHUTE" mc "$Q" --samples 100 --set wind.gust.psi_m_s=4 --set 'release.position_m=[0, 0, 160]' \
+    --out setnp2 --quiet --threads 1
+same_outputs setref setnp2
 
 # A shard over ranks: the same records as a single-process shard.
 run 0 "$CHUTE" mc "$Q" --samples $N --shard 2/3 --out s1 --quiet

@@ -9,8 +9,8 @@ N=600
 Q="$EX/quick.yaml"
 run 0 "$CHUTE" mc "$Q" --samples $N --out ref --quiet --threads 2
 
-# Records in the checkpoint (its lines after the 10 of the header).
-records() { [ -f "$1" ] && echo $(( $(wc -l < "$1") - 10 )) || echo 0; }
+# Records in the checkpoint (its lines that start with a sample index; the header's start with a key).
+records() { [ -f "$1" ] && grep -c '^[0-9]' "$1" || echo 0; }
 
 # Kill at random points: each attempt waits until it has added records to the checkpoint (so
 # that it runs as long as it must, also under sanitizers on a loaded machine), then lets it
@@ -76,6 +76,24 @@ run 2 "$CHUTE" mc "$Q" --samples $N --out again --quiet --checkpoint ck.samples
 grep -q "exists: add --resume" err.txt || fail "an existing checkpoint is overwritten"
 run 2 "$CHUTE" mc "$Q" --resume
 grep -q "needs --checkpoint" err.txt || fail "--resume without --checkpoint is not refused"
+
+# A checkpoint records the run's --set options: a resume with the same ones continues it (the
+# one-shot run's outputs), one with other options (or none) is refused, naming both lists.
+S1='wind.gust.psi_m_s=4' S2='release.position_m=[0, 0, 160]'
+run 0 "$CHUTE" mc "$Q" --samples 200 --set "$S1" --set "$S2" --out set-ref --quiet
+run 0 "$CHUTE" mc "$Q" --samples 200 --set "$S1" --set "$S2" --out set-ck --quiet --checkpoint set.samples
+grep -qFx "set $S2" set.samples || fail "the checkpoint does not record --set $S2"
+hl=$(grep -n '^end ' set.samples | head -1 | cut -d: -f1)
+head -n $((hl + 50)) set.samples > part.samples # the header and 50 records: 150 to run
+run 2 "$CHUTE" mc "$Q" --samples 200 --set "$S1" --out set-bad --quiet --checkpoint part.samples --resume
+grep -F "part.samples was run with --set '$S1' --set '$S2', this run with --set '$S1': not the same run" err.txt |
+    grep -q . || fail "a resume with other --set options is not refused with both lists: $(cat err.txt)"
+run 2 "$CHUTE" mc "$Q" --samples 200 --out set-bad --quiet --checkpoint part.samples --resume
+grep -q "this run with no --set" err.txt || fail "a resume without the --set options is not refused: $(cat err.txt)"
+[ ! -e set-bad ] || fail "a refused resume made its output directory"
+run 0 "$CHUTE" mc "$Q" --samples 200 --set "$S1" --set "$S2" --out set-ck --quiet --checkpoint part.samples --resume
+grep -q "50 of 200 samples already done" err.txt || fail "the resume did not start from 50 samples: $(cat err.txt)"
+same_outputs set-ref set-ck
 
 # A shard with a checkpoint: killed once, resumed, the same shard file as a straight one.
 run 0 "$CHUTE" mc "$Q" --samples $N --shard 2/2 --out s-ref --quiet

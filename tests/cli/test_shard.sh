@@ -64,6 +64,70 @@ grep -q "damaged.samples:20: a damaged sample record" err.txt || fail "a damaged
 run 2 "$CHUTE" merge quick.yaml --out bad7
 grep -q "quick.yaml:1: not a chute sample file" err.txt || fail "a non-shard file is not refused: $(cat err.txt)"
 
+# fnv32 FILE: FNV-1a 32-bit of FILE's bytes (a sample file's check line), in sh arithmetic.
+fnv32() {
+    h=2166136261
+    for b in $(od -An -v -tu1 "$1"); do h=$(( ((h ^ b) * 16777619) & 4294967295 )); done
+    printf '%08x' "$h"
+}
+# to_format1 IN OUT: the sample file IN as chute 1.2.0 wrote it (chute-samples 1: the header
+# without the sets lines, its check line recomputed).
+to_format1() {
+    n=$(grep -n '^end ' "$1" | head -1 | cut -d: -f1)
+    head -n $((n - 1)) "$1" | sed '1s/^chute-samples 2$/chute-samples 1/; /^sets [0-9]*$/d; /^set /d' > "$WORK/.head"
+    { cat "$WORK/.head"; echo "end $(fnv32 "$WORK/.head")"; tail -n +$((n + 1)) "$1"; } > "$2"
+    head -1 "$2" | grep -q '^chute-samples 1$' || fail "to_format1 $1: no format-1 header"
+}
+
+# Format-1 shards (no --set record) of a run without --set: merged as before, alone or mixed.
+for k in 1 2 3; do to_format1 "sh$k/shard-$k-of-3.samples" "old$k.samples"; done
+grep -q '^sets 0$' sh1/shard-1-of-3.samples || fail "a shard without --set does not record 'sets 0'"
+run 0 "$CHUTE" merge old1.samples old2.samples old3.samples --out merged-old
+same_outputs single merged-old
+run 0 "$CHUTE" merge old1.samples sh2/shard-2-of-3.samples sh3/shard-3-of-3.samples --out merged-mixed
+same_outputs single merged-mixed
+
+# Shards run with --set: the files record the options in order, escaped (the values are YAML
+# flow text: spaces, commas, brackets, quotes, a backslash, a newline), merge applies them
+# again and writes the one-shot run's files, summary.json's "sets" included.
+NL='
+'
+S1='wind.gust.psi_m_s=4'
+S2="zones=[{name: \"DZ \\\"a\\\\b\\\", 1\", points_m: [[-40, -40], [40, -40], [40, 40], [-40, 40]]}]"
+S3="wind.mean=[1,${NL} 0.5, 0]"
+run 0 "$CHUTE" mc quick.yaml --samples 60 --set "$S1" --set "$S2" --set "$S3" --out set-single --quiet
+grep -q 'psi_m_s=4' set-single/summary.json || fail "the one-shot run does not record its --set"
+grep -q 'DZ' set-single/summary.json || fail "the one-shot run has no zone (test config)"
+for k in 1 2; do
+    run 0 "$CHUTE" mc quick.yaml --samples 60 --set "$S1" --set "$S2" --set "$S3" --shard $k/2 --out "set$k" --quiet
+done
+grep -q '^sets 3$' set1/shard-1-of-2.samples || fail "the shard does not record its 3 --set options"
+[ "$(grep '^set ' set1/shard-1-of-2.samples | sed -n 3p)" = 'set wind.mean=[1,\x0a 0.5, 0]' ] ||
+    fail "the third --set is not recorded escaped: $(grep '^set ' set1/shard-1-of-2.samples)"
+run 0 "$CHUTE" merge set2/shard-2-of-2.samples set1/shard-1-of-2.samples --out set-merged
+same_outputs set-single set-merged
+"$CHECK" set-merged > /dev/null || fail "the merged summary (with --set) does not match its landings"
+
+# Shards with different --set lists: refused, both lists named.
+run 0 "$CHUTE" mc quick.yaml --samples 60 --set wind.gust.psi_m_s=5 --set "$S2" --set "$S3" --shard 2/2 \
+    --out set-other --quiet
+run 2 "$CHUTE" merge set1/shard-1-of-2.samples set-other/shard-2-of-2.samples --out bad-sets
+grep "set1/shard-1-of-2.samples was run with --set 'wind.gust.psi_m_s=4'" err.txt |
+    grep -q "set-other/shard-2-of-2.samples with --set 'wind.gust.psi_m_s=5'" ||
+    fail "shards of different --set lists are not refused with both lists: $(cat err.txt)"
+run 0 "$CHUTE" mc quick.yaml --samples 60 --shard 2/2 --out set-none --quiet
+run 2 "$CHUTE" merge set1/shard-1-of-2.samples set-none/shard-2-of-2.samples --out bad-sets2
+grep -q "set-none/shard-2-of-2.samples with no --set: not the same run" err.txt ||
+    fail "a shard without --set is not refused against one with: $(cat err.txt)"
+
+# Format-1 shards of a run with --set do not say so: the merge cannot apply them and says why.
+to_format1 set1/shard-1-of-2.samples oldset1.samples
+to_format1 set2/shard-2-of-2.samples oldset2.samples
+run 2 "$CHUTE" merge oldset1.samples oldset2.samples --out bad-sets3
+grep "with no --set gives the fingerprint" err.txt | grep -q "format 1" ||
+    fail "format-1 shards run with --set are not explained: $(cat err.txt)"
+for d in bad-sets bad-sets2 bad-sets3; do [ ! -e "$d" ] || fail "a refused merge made $d"; done
+
 # The config changed after the shards ran (another psi): the fingerprint refuses the merge.
 sed 's/psi_m_s: 8/psi_m_s: 9/' quick.yaml > q2 && mv q2 quick.yaml
 run 2 "$CHUTE" merge sh1/shard-1-of-3.samples sh2/shard-2-of-3.samples sh3/shard-3-of-3.samples --out bad8
