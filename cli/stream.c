@@ -172,52 +172,6 @@ static int take_block(stream_pass *p, FILE *landings, const geo_origin *geo, con
     return 0;
 }
 
-/* The samples of one block, or of the plan so far, from the library. Returns chute_mc_run_range's status. */
-static int run_blocks(stream_pass *p, chute_mc *mc, FILE *landings, const geo_origin *geo, const cli_config *cfg,
-                      int quiet)
-{
-    const size_t total = cfg->samples;
-    progress prog;
-    progress_init(&prog, quiet, "mc ");
-    progress_offset sp = {&prog, 0, total};
-    chute_mc_set_progress(mc, progress_offset_update, &sp, 0.2);
-    interrupt_watch(mc);
-    double t0 = now_s();
-    int rc = CHUTE_OK;
-    for (size_t base = 0; base < total && rc == CHUTE_OK; base += p->info.block) {
-        if (interrupt_requested()) {
-            rc = CHUTE_E_CANCELLED;
-            break;
-        }
-        size_t n = total - base < p->info.block ? total - base : p->info.block;
-        block_reset(&p->blk, n);
-        if (results_bind_range(&p->blk, mc, 0, n) != 0) {
-            rc = -1;
-            break;
-        }
-        rc = chute_mc_run_range(mc, base, n);
-        if (rc != CHUTE_OK && rc != CHUTE_E_CANCELLED) {
-            fprintf(stderr, "chute: the Monte Carlo run failed: %s\n", chute_mc_last_error(mc));
-            break;
-        }
-        if (take_block(p, landings, geo, cfg, base, n) != 0) rc = -1;
-        sp.before += n;
-    }
-    p->all.wall_s = now_s() - t0;
-    interrupt_watch(NULL);
-    progress_finish(&prog);
-    chute_mc_set_progress(mc, NULL, NULL, 0.2);
-    p->all.cancelled = rc == CHUTE_E_CANCELLED;
-    /* The samples never reached are not run. */
-    size_t seen = 0;
-    for (size_t s = 0; s < p->all.nstatus; s++) seen += p->all.by_status[s];
-    p->all.by_status[CHUTE_SAMPLE_NOT_RUN] += total - seen;
-    p->all.ok = p->all.by_status[CHUTE_SAMPLE_OK];
-    p->all.finished = total - p->all.by_status[CHUTE_SAMPLE_NOT_RUN];
-    p->all.failed = p->all.finished - p->all.ok;
-    return rc;
-}
-
 /* run_mc.c's explain_no_stats from the first sample of each status kept by the pass. */
 static void explain(const chute_mc *mc, const stream_pass *p, const cli_config *cfg)
 {
@@ -234,6 +188,191 @@ static void explain(const chute_mc *mc, const stream_pass *p, const cli_config *
     }
 }
 
+/* The writer of a streamed run (stream.h): the pass's sinks and the open output files. */
+struct stream_writer {
+    stream_pass p;
+    const cli_config *cfg;
+    size_t total;
+    out_dir d;
+    out_file lf;
+    FILE *landings;
+    geo_origin geo;
+    const geo_origin *g;
+};
+
+void stream_writer_close(stream_writer *w)
+{
+    if (!w) return;
+    if (w->landings) out_cancel(&w->d, &w->lf);
+    if (w->p.scratch) fclose(w->p.scratch);
+    out_dir_close(&w->d);
+    results_free(&w->p.blk);
+    results_free(&w->p.sub);
+    results_free(&w->p.all);
+    free(w->p.first_of);
+    free(w->p.zone_in);
+    free(w);
+}
+
+int stream_writer_open(stream_writer **out, const cli_opts *o, const cli_config *cfg, const char *dir)
+{
+    *out = NULL;
+    stream_writer *w = calloc(1, sizeof *w);
+    if (!w) {
+        fprintf(stderr, "chute: out of memory\n");
+        return -1;
+    }
+    stream_pass *p = &w->p;
+    w->cfg = cfg;
+    w->total = cfg->samples;
+    size_t total = w->total;
+    p->info.block = o->stream_block ? o->stream_block : STREAM_BLOCK_DEFAULT;
+    if (p->info.block > total) p->info.block = total ? total : 1;
+    p->info.subsample = o->has_subsample ? o->subsample : STREAM_SUBSAMPLE_DEFAULT;
+    if (p->info.subsample > total) p->info.subsample = total;
+    p->info.step_lo = INFINITY, p->info.step_hi = -INFINITY;
+    if (interrupt_before_run("mc")) goto fail;
+    if (results_alloc(&p->blk, p->info.block) != 0 || results_alloc(&p->sub, p->info.subsample) != 0) {
+        interrupt_before_run("mc");
+        goto fail;
+    }
+    p->blk.extra_columns = p->sub.extra_columns = p->all.extra_columns = mc_extra_columns(cfg);
+    p->all.n = total;
+    p->all.nstatus = (size_t)chute_sample_status_count();
+    p->all.by_status = calloc(p->all.nstatus, sizeof *p->all.by_status);
+    p->first_of = malloc(p->all.nstatus * sizeof *p->first_of);
+    if (cfg->plan.nzones > 0) p->zone_in = calloc(cfg->plan.nzones + 1, sizeof *p->zone_in);
+    if (!p->all.by_status || !p->first_of || (cfg->plan.nzones > 0 && !p->zone_in)) {
+        fprintf(stderr, "chute: out of memory\n");
+        goto fail;
+    }
+    for (size_t st = 0; st < p->all.nstatus; st++) p->first_of[st] = SIZE_MAX;
+    p->all.stream = p->sub.stream = &p->info;
+    if (interrupt_before_run("mc") || mc_open_outputs(&w->d, dir) != 0) goto fail;
+    if (!(p->scratch = scratch_open(&w->d))) goto fail;
+    if (cfg->release.has_geo) {
+        geo_origin_init(&w->geo, cfg->release.latitude_deg, cfg->release.longitude_deg, cfg->release.position_m[0],
+                        cfg->release.position_m[1], cfg->release.ground_altitude_m);
+        w->g = &w->geo;
+    }
+    if (!(w->landings = out_begin(&w->d, &w->lf, "landings.csv"))) goto fail;
+    report_landings_header(w->landings, &p->blk, w->g);
+    *out = w;
+    return 0;
+fail:
+    stream_writer_close(w);
+    return -1;
+}
+
+mc_results *stream_writer_block(stream_writer *w) { return &w->p.blk; }
+size_t stream_writer_block_size(const stream_writer *w) { return w->p.info.block; }
+
+void stream_writer_reset_block(stream_writer *w, size_t n) { block_reset(&w->p.blk, n); }
+
+int stream_writer_take(stream_writer *w, size_t base, size_t n)
+{
+    return take_block(&w->p, w->landings, w->g, w->cfg, base, n);
+}
+
+int stream_writer_finish(stream_writer *w, const chute_mc *mc, const run_info *info, int cancelled, double wall_s)
+{
+    stream_pass *p = &w->p;
+    const cli_config *cfg = w->cfg;
+    const size_t total = w->total;
+    p->all.wall_s = wall_s;
+    p->all.cancelled = cancelled;
+    /* The samples never reached are not run. */
+    size_t seen = 0;
+    for (size_t st = 0; st < p->all.nstatus; st++) seen += p->all.by_status[st];
+    p->all.by_status[CHUTE_SAMPLE_NOT_RUN] += total - seen;
+    p->all.ok = p->all.by_status[CHUTE_SAMPLE_OK];
+    p->all.finished = total - p->all.by_status[CHUTE_SAMPLE_NOT_RUN];
+    p->all.failed = p->all.finished - p->all.ok;
+    if (p->all.cancelled && p->all.finished == 0) {
+        fprintf(stderr, "chute mc: interrupted (%s) before any sample finished: nothing written\n", interrupt_name());
+        return EXIT_RUN_FAILED;
+    }
+    int write_ok = out_end(&w->d, &w->lf) == 0;
+    w->landings = NULL;
+    if (stream_stats(p->scratch, p->nok, p->sx, p->sy, &p->all, cfg) != 0) return EXIT_RUN_FAILED;
+    /* The drop zones' counts of the whole run, for summary.json, the text and the geo files. */
+    p->all.zone_inside = p->sub.zone_inside = p->zone_in;
+    p->all.zone_n = p->sub.zone_n = p->nok;
+
+    /* The subsample: its landed points for the scatter, the whole run's statistics on it. */
+    size_t sub_n = p->info.subsample;
+    p->sub.nok = 0;
+    for (size_t i = 0; i < sub_n; i++)
+        if (p->sub.status[i] == CHUTE_SAMPLE_OK && isfinite(p->sub.x[i]) && isfinite(p->sub.y[i])) {
+            p->sub.okx[p->sub.nok] = p->sub.x[i];
+            p->sub.oky[p->sub.nok] = p->sub.y[i];
+            p->sub.nok++;
+        }
+    p->info.sub_landed = p->sub.nok;
+    p->sub.have_stats = p->all.have_stats;
+    p->sub.sum = p->all.sum;
+    memcpy(p->sub.ell, p->all.ell, sizeof p->sub.ell);
+    p->sub.nwithin = p->all.nwithin;
+    memcpy(p->sub.within, p->all.within, sizeof p->sub.within);
+
+    char desc[128], title[320], ctitle[192];
+    config_describe(cfg, desc, sizeof desc);
+    if (p->info.subsample == total) /* the whole run: run_mc.c's title (and so its bytes) */
+        snprintf(title, sizeof title, "Landing sites: %zu samples, %s", p->sub.nok, desc);
+    else
+        snprintf(title, sizeof title, "Landing sites: the first %zu of %zu samples (%zu landed; statistics of all %zu), %s",
+                 p->info.subsample, total, p->sub.nok, p->all.nok, desc);
+    snprintf(ctitle, sizeof ctitle, "Convergence with N: %s", desc);
+    stream_outputs out = {&p->all, &p->sub, cfg, info, w->g, title, ctitle};
+    int write_rc = write_ok ? write_rest(&w->d, &out) : -1;
+    report_text(stdout, &p->all, cfg, info, &w->d);
+    if (p->info.subsample < total) {
+        const size_t nblocks = (total + p->info.block - 1) / p->info.block;
+        fprintf(stdout, "  streamed      %zu block%s of %zu; scatter.svg%s show the first %zu samples\n", nblocks,
+                nblocks == 1 ? "" : "s", p->info.block, w->g ? " and the geo files" : "", p->info.subsample);
+    }
+    if (write_rc == 0 && info->run_status == CHUTE_OK && p->all.have_stats) return EXIT_OK;
+    if (!p->all.have_stats) explain(mc, p, cfg);
+    return EXIT_RUN_FAILED;
+}
+
+/* The samples in blocks from the library, into the writer. Returns chute_mc_run_range's status. */
+static int run_blocks(stream_writer *w, chute_mc *mc, int quiet, double *wall_s)
+{
+    const size_t total = w->total, block = stream_writer_block_size(w);
+    progress prog;
+    progress_init(&prog, quiet, "mc ");
+    progress_offset sp = {&prog, 0, total};
+    chute_mc_set_progress(mc, progress_offset_update, &sp, 0.2);
+    interrupt_watch(mc);
+    double t0 = now_s();
+    int rc = CHUTE_OK;
+    for (size_t base = 0; base < total && rc == CHUTE_OK; base += block) {
+        if (interrupt_requested()) {
+            rc = CHUTE_E_CANCELLED;
+            break;
+        }
+        size_t n = total - base < block ? total - base : block;
+        stream_writer_reset_block(w, n);
+        if (results_bind_range(stream_writer_block(w), mc, 0, n) != 0) {
+            rc = -1;
+            break;
+        }
+        rc = chute_mc_run_range(mc, base, n);
+        if (rc != CHUTE_OK && rc != CHUTE_E_CANCELLED) {
+            fprintf(stderr, "chute: the Monte Carlo run failed: %s\n", chute_mc_last_error(mc));
+            break;
+        }
+        if (stream_writer_take(w, base, n) != 0) rc = -1;
+        sp.before += n;
+    }
+    *wall_s = now_s() - t0;
+    interrupt_watch(NULL);
+    progress_finish(&prog);
+    chute_mc_set_progress(mc, NULL, NULL, 0.2);
+    return rc;
+}
+
 static int refused(const char *why)
 {
     fprintf(stderr, "chute mc: --stream %s\n", why);
@@ -246,106 +385,17 @@ int stream_run(const cli_opts *o, cli_config *cfg, cli_model *m, const char *dir
     if (o->has_shard || o->checkpoint || mpi_env_size() > 1)
         return refused("runs in one process: not with --shard, --checkpoint or MPI ranks (their writers hold the "
                        "run's arrays; see docs/cli.md, \"Large runs\")");
-    stream_pass p;
-    memset(&p, 0, sizeof p);
-    out_dir d;
-    memset(&d, 0, sizeof d);
+    stream_writer *w = NULL;
+    if (stream_writer_open(&w, o, cfg, dir) != 0) return EXIT_RUN_FAILED;
+    double wall_s = 0.0;
+    int run_rc = run_blocks(w, m->mc, o->quiet, &wall_s);
     int exit_code = EXIT_RUN_FAILED;
-    size_t total = cfg->samples;
-    p.info.block = o->stream_block ? o->stream_block : STREAM_BLOCK_DEFAULT;
-    if (p.info.block > total) p.info.block = total ? total : 1;
-    p.info.subsample = o->has_subsample ? o->subsample : STREAM_SUBSAMPLE_DEFAULT;
-    if (p.info.subsample > total) p.info.subsample = total;
-    p.info.step_lo = INFINITY, p.info.step_hi = -INFINITY;
-    if (interrupt_before_run("mc")) return EXIT_RUN_FAILED;
-    if (results_alloc(&p.blk, p.info.block) != 0 || results_alloc(&p.sub, p.info.subsample) != 0) {
-        interrupt_before_run("mc");
-        goto done;
+    if (run_rc == CHUTE_OK || run_rc == CHUTE_E_CANCELLED) {
+        int threads = 0;
+        chute_mc_get_effective_threads(m->mc, &threads);
+        run_info info = {"mc", threads, run_rc, o, NULL, NULL}; /* --set options into summary.json, as run_mc.c */
+        exit_code = stream_writer_finish(w, m->mc, &info, run_rc == CHUTE_E_CANCELLED, wall_s);
     }
-    p.blk.extra_columns = p.sub.extra_columns = p.all.extra_columns = mc_extra_columns(cfg);
-    p.all.n = total;
-    p.all.nstatus = (size_t)chute_sample_status_count();
-    p.all.by_status = calloc(p.all.nstatus, sizeof *p.all.by_status);
-    p.first_of = malloc(p.all.nstatus * sizeof *p.first_of);
-    if (cfg->plan.nzones > 0) p.zone_in = calloc(cfg->plan.nzones + 1, sizeof *p.zone_in);
-    if (!p.all.by_status || !p.first_of || (cfg->plan.nzones > 0 && !p.zone_in)) {
-        fprintf(stderr, "chute: out of memory\n");
-        goto done;
-    }
-    for (size_t s = 0; s < p.all.nstatus; s++) p.first_of[s] = SIZE_MAX;
-    p.all.stream = p.sub.stream = &p.info;
-    if (interrupt_before_run("mc") || mc_open_outputs(&d, dir) != 0) goto done;
-    if (!(p.scratch = scratch_open(&d))) goto done;
-
-    geo_origin geo;
-    if (cfg->release.has_geo)
-        geo_origin_init(&geo, cfg->release.latitude_deg, cfg->release.longitude_deg, cfg->release.position_m[0],
-                        cfg->release.position_m[1], cfg->release.ground_altitude_m);
-    const geo_origin *g = cfg->release.has_geo ? &geo : NULL;
-    out_file lf;
-    FILE *landings = out_begin(&d, &lf, "landings.csv");
-    if (!landings) goto done;
-    report_landings_header(landings, &p.blk, g);
-    int run_rc = run_blocks(&p, m->mc, landings, g, cfg, o->quiet);
-    if (run_rc != CHUTE_OK && run_rc != CHUTE_E_CANCELLED) {
-        out_cancel(&d, &lf);
-        goto done;
-    }
-    if (p.all.cancelled && p.all.finished == 0) {
-        out_cancel(&d, &lf);
-        fprintf(stderr, "chute mc: interrupted (%s) before any sample finished: nothing written\n", interrupt_name());
-        goto done;
-    }
-    int write_ok = out_end(&d, &lf) == 0;
-    if (stream_stats(p.scratch, p.nok, p.sx, p.sy, &p.all, cfg) != 0) goto done;
-    /* The drop zones' counts of the whole run, for summary.json, the text and the geo files. */
-    p.all.zone_inside = p.sub.zone_inside = p.zone_in;
-    p.all.zone_n = p.sub.zone_n = p.nok;
-
-    /* The subsample: its landed points for the scatter, the whole run's statistics on it. */
-    size_t sub_n = p.info.subsample;
-    p.sub.nok = 0;
-    for (size_t i = 0; i < sub_n; i++)
-        if (p.sub.status[i] == CHUTE_SAMPLE_OK && isfinite(p.sub.x[i]) && isfinite(p.sub.y[i])) {
-            p.sub.okx[p.sub.nok] = p.sub.x[i];
-            p.sub.oky[p.sub.nok] = p.sub.y[i];
-            p.sub.nok++;
-        }
-    p.info.sub_landed = p.sub.nok;
-    p.sub.have_stats = p.all.have_stats;
-    p.sub.sum = p.all.sum;
-    memcpy(p.sub.ell, p.all.ell, sizeof p.sub.ell);
-    p.sub.nwithin = p.all.nwithin;
-    memcpy(p.sub.within, p.all.within, sizeof p.sub.within);
-
-    int threads = 0;
-    chute_mc_get_effective_threads(m->mc, &threads);
-    char desc[128], title[320], ctitle[192];
-    config_describe(cfg, desc, sizeof desc);
-    if (p.info.subsample == total) /* the whole run: run_mc.c's title (and so its bytes) */
-        snprintf(title, sizeof title, "Landing sites: %zu samples, %s", p.sub.nok, desc);
-    else
-        snprintf(title, sizeof title, "Landing sites: the first %zu of %zu samples (%zu landed; statistics of all %zu), %s",
-                 p.info.subsample, total, p.sub.nok, p.all.nok, desc);
-    snprintf(ctitle, sizeof ctitle, "Convergence with N: %s", desc);
-    run_info info = {"mc", threads, run_rc, o, NULL, NULL}; /* --set options into summary.json, as run_mc.c */
-    stream_outputs out = {&p.all, &p.sub, cfg, &info, g, title, ctitle};
-    int write_rc = write_ok ? write_rest(&d, &out) : -1;
-    report_text(stdout, &p.all, cfg, &info, &d);
-    if (p.info.subsample < total) {
-        const size_t nblocks = (total + p.info.block - 1) / p.info.block;
-        fprintf(stdout, "  streamed      %zu block%s of %zu; scatter.svg%s show the first %zu samples\n", nblocks,
-                nblocks == 1 ? "" : "s", p.info.block, g ? " and the geo files" : "", p.info.subsample);
-    }
-    if (write_rc == 0 && run_rc == CHUTE_OK && p.all.have_stats) exit_code = EXIT_OK;
-    else if (!p.all.have_stats) explain(m->mc, &p, cfg);
-done:
-    if (p.scratch) fclose(p.scratch);
-    out_dir_close(&d);
-    results_free(&p.blk);
-    results_free(&p.sub);
-    results_free(&p.all);
-    free(p.first_of);
-    free(p.zone_in);
+    stream_writer_close(w);
     return exit_code;
 }

@@ -19,6 +19,7 @@
 #include "args.h"
 #include "build.h"
 #include "json.h"
+#include "report.h"
 #include "results.h"
 
 /* The default K of --subsample: the plot and geo files' samples in a streamed run. */
@@ -42,6 +43,31 @@ void stream_json(json_w *w, const mc_results *r);
  * Refused (EXIT_USAGE) with --until, --shard, --checkpoint, MPI ranks or drop zones.
  */
 int stream_run(const cli_opts *o, cli_config *cfg, cli_model *m, const char *dir);
+
+/*
+ * The writer of a streamed run, for any source of samples in index order (`chute mc --stream`
+ * runs them, `chute merge --stream` reads them from shard files): opened on the output
+ * directory (landings.csv begun, a scratch file for the landed points), fed blocks of
+ * samples base .. base + n - 1 in index order through its block arrays, finished into every
+ * file. The block holds stream_writer_block_size() samples (--stream-block, at most the run's).
+ */
+typedef struct stream_writer stream_writer;
+/* 0, or -1 (printed; *out NULL). o gives --stream-block and --subsample. */
+int stream_writer_open(stream_writer **out, const cli_opts *o, const cli_config *cfg, const char *dir);
+mc_results *stream_writer_block(stream_writer *w);
+size_t stream_writer_block_size(const stream_writer *w);
+/* Entries 0 .. n-1 of the block as not run, with no values: before a block is filled. */
+void stream_writer_reset_block(stream_writer *w, size_t n);
+/* The block's entries 0 .. n-1 are samples base .. base + n - 1. 0, or -1 (printed). */
+int stream_writer_take(stream_writer *w, size_t base, size_t n);
+/*
+ * The statistics and every file after landings.csv, the text summary on stdout. The samples
+ * not taken are not run; cancelled: the run was interrupted; mc explains a run without
+ * statistics by its samples. Returns the exit code.
+ */
+int stream_writer_finish(stream_writer *w, const chute_mc *mc, const run_info *info, int cancelled, double wall_s);
+/* Frees w (NULL: nothing); a landings.csv not finished is dropped. */
+void stream_writer_close(stream_writer *w);
 
 /*
  * The statistics of the landed points in the scratch file f (nok pairs of doubles x, y, in
