@@ -17,12 +17,14 @@
 #include "interrupt.h"
 #include "run_scale.h"
 #include "shard.h"
+#include "stream.h"
 
 _Static_assert(SHARD_MAX_SETS == ARGS_MAX_SETS, "a shard records every --set a command takes");
 
 static void usage(FILE *f)
 {
     fputs("usage: chute merge SHARD... [--out DIR] [--config CONFIG] [--quiet]\n"
+          "                   [--stream [--stream-block B] [--subsample K]]\n"
           "\n"
           "Writes the outputs of a whole Monte Carlo run (landings.csv, summary.json, plots, geo files:\n"
           "the same bytes as `chute mc` run at once) from the shard files `chute mc --shard K/N` wrote.\n"
@@ -32,6 +34,10 @@ static void usage(FILE *f)
           "  --config CONFIG  the config the shards were run with, when its path as the shards name it\n"
           "                (relative to where they ran) does not lead to it from here\n"
           "  --quiet       accepted for symmetry with chute mc (merging draws no progress bar)\n"
+          "  --stream      memory flat in N: read the shards in blocks of B samples (--stream-block)\n"
+          "                and write the files of `chute mc --stream` (the same bytes; plots and geo files\n"
+          "                of the first K samples, --subsample). Needs shards whose records are in index\n"
+          "                order, as chute mc --shard writes them\n"
           "\n"
           "The --set options the shards were run with (recorded in them) are applied again.\n"
           "Refuses shards of different runs (config, --set, seed, sample count, library: the fingerprint),\n"
@@ -86,11 +92,63 @@ static int check_ranges(shard_in *s, size_t n, size_t samples)
     return bad ? -1 : 0;
 }
 
+/*
+ * --stream: the shards in index order, each read in blocks into the streamed writer (stream.h),
+ * so that memory does not grow with N; the files are those of `chute mc --stream`.
+ */
+static int merge_streamed(shard_in *s, size_t n, const cli_opts *o, const cli_config *cfg, cli_model *m)
+{
+    shard_in **v = malloc(n * sizeof *v);
+    if (!v) return EXIT_RUN_FAILED;
+    for (size_t i = 0; i < n; i++) v[i] = &s[i];
+    qsort(v, n, sizeof *v, by_first);
+    stream_writer *w = NULL;
+    int exit_code = EXIT_RUN_FAILED, cancelled = 0;
+    if (interrupt_before_run("merge") || stream_writer_open(&w, o, cfg, args_out_dir(o, cfg)) != 0) goto done;
+    const size_t block = stream_writer_block_size(w);
+    for (size_t k = 0; k < n && !cancelled; k++) {
+        const shard_header *h = &v[k]->h;
+        size_t lineno = h->lines;
+        for (size_t done_n = 0; done_n < h->count; done_n += block) {
+            if (interrupt_requested()) {
+                cancelled = 1;
+                break;
+            }
+            size_t cnt = h->count - done_n < block ? h->count - done_n : block;
+            if (shard_read_next(v[k]->f, v[k]->name, stream_writer_block(w), h->first + done_n, cnt, &lineno) != 0) {
+                exit_code = EXIT_USAGE;
+                goto done;
+            }
+            if (stream_writer_take(w, h->first + done_n, cnt) != 0) goto done;
+        }
+        if (!cancelled && fgetc(v[k]->f) != EOF) {
+            fprintf(stderr, "chute merge: %s:%zu: more records than its range %zu .. %zu holds\n", v[k]->name,
+                    lineno + 1, h->first, h->first + h->count - 1);
+            exit_code = EXIT_USAGE;
+            goto done;
+        }
+    }
+    if (cancelled) {
+        fprintf(stderr, "chute merge: interrupted (%s): nothing written\n", interrupt_name());
+        goto done;
+    }
+    int threads = 0;
+    chute_mc_get_effective_threads(m->mc, &threads);
+    run_info info = {"mc", threads, CHUTE_OK, o, NULL, NULL}; /* the shards' --set options into summary.json */
+    exit_code = stream_writer_finish(w, m->mc, &info, 0, 0.0);
+done:
+    stream_writer_close(w);
+    free(v);
+    return exit_code;
+}
+
 int cmd_merge(int argc, char **argv)
 {
     interrupt_install();
     const char *out = NULL, *config = NULL;
     size_t n = 0;
+    cli_opts stream; /* --stream, --stream-block, --subsample */
+    memset(&stream, 0, sizeof stream);
     shard_in *s = calloc((size_t)argc, sizeof *s);
     if (!s) return EXIT_RUN_FAILED;
     int exit_code = EXIT_USAGE;
@@ -113,6 +171,21 @@ int cmd_merge(int argc, char **argv)
         } else if (strncmp(a, "--config=", 9) == 0 && a[9]) {
             config = a + 9;
         } else if (strcmp(a, "--quiet") == 0) {
+        } else if (strcmp(a, "--stream") == 0 || strncmp(a, "--stream-block", 14) == 0 ||
+                   strncmp(a, "--subsample", 11) == 0) {
+            /* chute mc's parser and checks for these three (args.c) */
+            int takes = strcmp(a, "--stream") != 0 && !strchr(a, '=');
+            if (takes && i + 1 >= argc) {
+                fprintf(stderr, "chute merge: %s needs a value\n", a);
+                goto done;
+            }
+            char *sub[3] = {argv[0], argv[i], takes ? argv[i + 1] : NULL};
+            cli_opts so;
+            if (args_parse("merge", takes ? 3 : 2, sub, OPT_STREAM, usage, &so) >= 0) goto done;
+            stream.stream = 1;
+            if (so.stream_block) stream.stream_block = so.stream_block;
+            if (so.has_subsample) stream.subsample = so.subsample, stream.has_subsample = 1;
+            i += takes;
         } else if (a[0] == '-' && a[1]) {
             fprintf(stderr, "chute merge: unknown option or missing value '%s' (see chute merge --help)\n", a);
             goto done;
@@ -181,6 +254,12 @@ int cmd_merge(int argc, char **argv)
                 fp, s[0].h.fingerprint,
                 with_sets ? "" : "; these shard files are of format 1 (chute-samples 1), which does not record the "
                                  "--set options: shards run with --set must be run again with this chute");
+        goto done_model;
+    }
+    if (stream.stream) {
+        o.stream = 1, o.stream_block = stream.stream_block;
+        o.subsample = stream.subsample, o.has_subsample = stream.has_subsample;
+        exit_code = merge_streamed(s, n, &o, &cfg, &m);
         goto done_model;
     }
     exit_code = EXIT_RUN_FAILED;

@@ -371,6 +371,39 @@ int shard_read_records(FILE *f, const char *name, const shard_header *h, mc_resu
     return 0;
 }
 
+int shard_read_next(FILE *f, const char *name, mc_results *r, size_t next, size_t n, size_t *lineno)
+{
+    char line[1024];
+    for (size_t i = 0; i < n; i++) {
+        int g = get_line(f, line, sizeof line);
+        if (g == 0) {
+            if (ferror(f)) {
+                fprintf(stderr, "chute: %s: read error: %s\n", name, strerror(errno));
+                return -1;
+            }
+            fprintf(stderr, "chute: %s: ends before sample %zu of its range\n", name, next + i);
+            return -1;
+        }
+        ++*lineno;
+        size_t index = 0;
+        int32_t status = 0;
+        double v[SHARD_NCOL];
+        if (g != 1 || parse_record(line, &index, &status, v) != 0) {
+            fprintf(stderr, "chute: %s:%zu: a damaged sample record (sample %zu expected)\n", name, *lineno, next + i);
+            return -1;
+        }
+        if (index != next + i) {
+            fprintf(stderr, "chute: %s:%zu: sample %zu where %zu was expected: its records are not in index order (a "
+                            "checkpoint's are in the order they finished); merge it without --stream\n",
+                    name, *lineno, index, next + i);
+            return -1;
+        }
+        r->status[i] = status;
+        for (int c = 0; c < SHARD_NCOL; c++) column(r, c)[i] = v[c];
+    }
+    return 0;
+}
+
 int shard_same_run(const char *a_name, const shard_header *a, const char *b_name, const shard_header *b)
 {
     if (a->seed != b->seed) {

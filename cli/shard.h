@@ -94,6 +94,13 @@ int shard_read_header(FILE *f, const char *name, shard_header *h);
  */
 int shard_read_records(FILE *f, const char *name, const shard_header *h, mc_results *r, size_t base,
                        unsigned char *have, shard_read *out);
+/*
+ * Streamed reading (chute merge --stream): the next n records of a file whose records are in
+ * index order, samples next .. next + n - 1, into r's entries 0 .. n-1. *lineno counts the
+ * file's lines read (h->lines before the first record). 0, or -1 after printing the error: a
+ * damaged or missing record, or one out of index order.
+ */
+int shard_read_next(FILE *f, const char *name, mc_results *r, size_t next, size_t n, size_t *lineno);
 void shard_header_free(shard_header *h);
 /* 0 when two headers are of the same run (seed, samples, library, --set options when both
  * record them, fingerprint), else -1 after printing the first difference, naming both files. */

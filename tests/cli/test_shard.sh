@@ -29,6 +29,30 @@ same_outputs single merged
 no_temporaries merged
 "$CHECK" merged > /dev/null || fail "the merged summary does not match its landings"
 
+# Streamed (memory flat in N): the shards read in blocks give `chute mc --stream`'s files, in
+# blocks smaller than a shard and not dividing it (7), with a subsample that ends inside the
+# second shard (100), and with the defaults (one block a shard).
+run 0 "$CHUTE" mc quick.yaml --samples $N --stream --stream-block 7 --subsample 100 --out single_s --quiet
+run 0 "$CHUTE" merge sh2/shard-2-of-3.samples sh3/shard-3-of-3.samples sh1/shard-1-of-3.samples --stream \
+    --stream-block 7 --subsample=100 --out merged_s
+same_outputs single_s merged_s
+grep -q "streamed .* show the first 100 samples" out.txt || fail "the streamed merge does not say its subsample: $(cat out.txt)"
+run 0 "$CHUTE" mc quick.yaml --samples $N --stream --out single_s2 --quiet
+run 0 "$CHUTE" merge sh1/shard-1-of-3.samples sh2/shard-2-of-3.samples sh3/shard-3-of-3.samples --stream --out merged_s2
+same_outputs single_s2 merged_s2
+cmp -s single/landings.csv merged_s/landings.csv || fail "the streamed merge's landings.csv is not the single run's"
+# Records out of index order (as a checkpoint appends them): the streamed merge refuses, naming
+# the line; the merge in memory takes them.
+{ sed -n '1,/^end /p' sh2/shard-2-of-3.samples; sed '1,/^end /d' sh2/shard-2-of-3.samples | awk 'NR == 1 { first = $0; next } { print } END { print first }'; } > shuffled.samples
+run 2 "$CHUTE" merge sh1/shard-1-of-3.samples shuffled.samples sh3/shard-3-of-3.samples --stream --out bad_s
+grep -q "shuffled.samples:[0-9]*: sample 82 where 81 was expected: its records are not in index order" err.txt ||
+    fail "records out of order are not refused by the streamed merge: $(cat err.txt)"
+[ ! -e bad_s/landings.csv ] || fail "a refused streamed merge left a landings.csv"
+run 0 "$CHUTE" merge sh1/shard-1-of-3.samples shuffled.samples sh3/shard-3-of-3.samples --out merged_shuffled
+same_outputs single merged_shuffled
+run 2 "$CHUTE" merge sh1/shard-1-of-3.samples --stream-block 0 --out bad_s
+grep -q "stream-block" err.txt || fail "a bad --stream-block is not refused: $(cat err.txt)"
+
 # A missing shard: refused, naming the samples.
 run 2 "$CHUTE" merge sh1/shard-1-of-3.samples sh3/shard-3-of-3.samples --out bad1
 grep -q "samples 81 .. 160 are missing" err.txt || fail "a missing shard is not named: $(cat err.txt)"

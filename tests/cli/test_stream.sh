@@ -135,5 +135,18 @@ else
     [ $((i2 - i1)) -gt 4096 ] || fail "in memory, 45000 more samples took $((i2 - i1)) KiB more, expected > 4 MiB"
     [ $((s2 - s1)) -lt 1024 ] || fail "streamed, 45000 more samples took $((s2 - s1)) KiB more, expected < 1 MiB"
     cmp m2/landings.csv m4/landings.csv >&2 || fail "the streamed 50000-sample landings.csv differs from the in-memory one"
+    # chute merge --stream: flat too (shards of the same two runs, merged in blocks of 512).
+    for nn in 5000 50000; do
+        for k in 1 2; do
+            run 0 "$CHUTE" mc quick.yaml $low --samples $nn --shard $k/2 --out "sh$nn"
+        done
+    done
+    g1=$(maxrss_kb "$CHUTE" merge sh5000/shard-1-of-2.samples sh5000/shard-2-of-2.samples --stream --stream-block 512 \
+        --subsample 100 --out g1) &&
+        g2=$(maxrss_kb "$CHUTE" merge sh50000/shard-1-of-2.samples sh50000/shard-2-of-2.samples --stream \
+            --stream-block 512 --subsample 100 --out g2) || fail "a streamed merge failed"
+    echo "peak KiB: streamed merge $g1 -> $g2"
+    [ $((g2 - g1)) -lt 1024 ] || fail "the streamed merge of 45000 more samples took $((g2 - g1)) KiB more, expected < 1 MiB"
+    cmp m2/landings.csv g2/landings.csv >&2 || fail "the streamed merge's landings.csv differs from the streamed run's"
 fi
 echo "ok"
