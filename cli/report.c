@@ -94,7 +94,12 @@ void report_convergence_csv(FILE *f, const mc_results *r)
     }
 }
 
-static double rate(const mc_results *r) { return r->wall_s > 0 ? (double)r->finished / r->wall_s : 0.0; }
+/* Samples per second of this process: a resumed run's samples from the checkpoint took no time now. */
+static double rate(const mc_results *r)
+{
+    const size_t run_now = r->finished > r->resumed ? r->finished - r->resumed : 0;
+    return r->wall_s > 0 ? (double)run_now / r->wall_s : 0.0;
+}
 
 void report_summary_json(FILE *f, const mc_results *r, const cli_config *cfg, const run_info *info,
                          const geo_origin *geo)
@@ -245,6 +250,9 @@ void report_text(FILE *f, const mc_results *r, const cli_config *cfg, const run_
     fprintf(f, "chute %s: %zu of %zu samples (seed %llu, %d thread%s) in %.2f s, %.1f samples/s%s\n", info->command,
             r->finished, r->n, (unsigned long long)cfg->seed, info->threads, info->threads == 1 ? "" : "s", r->wall_s,
             rate(r), r->cancelled ? "  [INTERRUPTED]" : "");
+    if (r->resumed)
+        fprintf(f, "  resumed       %zu samples read from the checkpoint, %zu run now (the rate counts these)\n", r->resumed,
+                r->finished > r->resumed ? r->finished - r->resumed : 0);
     fprintf(f, "  landed        %zu ok, %zu failed", r->ok, r->failed);
     if (r->failed > 0) {
         /* The failure classes that occurred, e.g. "(diverged 3, invalid_input 8)". */

@@ -27,6 +27,7 @@ typedef struct mc_results {
     size_t nstatus;                 /* chute_sample_status_count() */
     size_t *by_status;              /* samples of each status, not_run included */
     size_t finished, ok, failed;    /* finished = ok + failed; the rest were not run */
+    size_t resumed;                 /* of finished: read from a checkpoint (--resume), not run now */
     int cancelled;
     double wall_s;
 

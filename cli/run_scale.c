@@ -98,6 +98,7 @@ int mc_run_scaled(const cli_opts *o, cli_config *cfg, cli_model *m, const char *
         if (o->resume && loaded)
             fprintf(stderr, "chute mc: resuming from %s: %zu of %zu samples already done\n", o->checkpoint, loaded,
                     count);
+        r.resumed = loaded;
     }
     /* The whole run's outputs: the directory is opened before the run, as a plain run does. */
     if (!o->has_shard && (interrupt_before_run("mc") || mc_open_outputs(&d, dir) != 0)) goto done;

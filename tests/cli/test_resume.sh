@@ -47,6 +47,12 @@ grep -q "resuming from ck.samples" err.txt || fail "no resume message: $(cat err
 same_outputs ref run
 [ "$(records ck.samples)" = $N ] || fail "the checkpoint has $(records ck.samples) records, expected $N"
 
+# The rate is of the samples this process ran: resuming a complete checkpoint runs none (0/s,
+# not N over the moment it took), the torn one below runs one.
+run 0 "$CHUTE" mc "$Q" --samples $N --out again --quiet --checkpoint ck.samples --resume
+grep -q '"samples_per_s": 0,' again/summary.json || fail "a resume that ran nothing: $(grep samples_per_s again/summary.json)"
+grep -q "resumed       $N samples read from the checkpoint, 0 run now" out.txt || fail "the text does not say it resumed: $(cat out.txt)"
+
 # A complete checkpoint is a sample file of the whole run: chute merge takes it as one shard.
 run 0 "$CHUTE" merge ck.samples --out fromck
 same_outputs ref fromck
