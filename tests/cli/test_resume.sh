@@ -10,7 +10,8 @@ Q="$EX/quick.yaml"
 run 0 "$CHUTE" mc "$Q" --samples $N --out ref --quiet --threads 2
 
 # Records in the checkpoint (its lines that start with a sample index; the header's start with a key).
-records() { [ -f "$1" ] && grep -c '^[0-9]' "$1" || echo 0; }
+# (grep -c prints 0 and fails when there is none yet: one number either way.)
+records() { if [ -f "$1" ]; then grep -c '^[0-9]' "$1" || true; else echo 0; fi; }
 
 # Kill at random points: each attempt waits until it has added records to the checkpoint (so
 # that it runs as long as it must, also under sanitizers on a loaded machine), then lets it
