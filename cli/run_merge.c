@@ -2,8 +2,9 @@
  * `chute merge SHARD...` (issue 14): the outputs of a whole Monte Carlo run from the shard
  * files of `chute mc --shard K/N` (shard.h). The shards must be of one run (the same
  * fingerprint, seed and sample count: fingerprint.h) and together hold every sample exactly
- * once; the config is read again (from the path the shards name, or --config) and must still
- * give the shards' fingerprint. The result arrays are then those of the single run, and the
+ * once; the config is read again (from the path the shards name, or --config), the --set
+ * options the shards record are applied to it again in their order, and it must still give
+ * the shards' fingerprint. The result arrays are then those of the single run, and the
  * same writer as `chute mc` (mc_write_all) makes the same files.
  */
 #include <stdio.h>
@@ -16,10 +17,14 @@
 #include "interrupt.h"
 #include "run_scale.h"
 #include "shard.h"
+#include "stream.h"
+
+_Static_assert(SHARD_MAX_SETS == ARGS_MAX_SETS, "a shard records every --set a command takes");
 
 static void usage(FILE *f)
 {
     fputs("usage: chute merge SHARD... [--out DIR] [--config CONFIG] [--quiet]\n"
+          "                   [--stream [--stream-block B] [--subsample K]]\n"
           "\n"
           "Writes the outputs of a whole Monte Carlo run (landings.csv, summary.json, plots, geo files:\n"
           "the same bytes as `chute mc` run at once) from the shard files `chute mc --shard K/N` wrote.\n"
@@ -29,8 +34,13 @@ static void usage(FILE *f)
           "  --config CONFIG  the config the shards were run with, when its path as the shards name it\n"
           "                (relative to where they ran) does not lead to it from here\n"
           "  --quiet       accepted for symmetry with chute mc (merging draws no progress bar)\n"
+          "  --stream      memory flat in N: read the shards in blocks of B samples (--stream-block)\n"
+          "                and write the files of `chute mc --stream` (the same bytes; plots and geo files\n"
+          "                of the first K samples, --subsample). Needs shards whose records are in index\n"
+          "                order, as chute mc --shard writes them\n"
           "\n"
-          "Refuses shards of different runs (config, seed, sample count, library: the fingerprint),\n"
+          "The --set options the shards were run with (recorded in them) are applied again.\n"
+          "Refuses shards of different runs (config, --set, seed, sample count, library: the fingerprint),\n"
           "overlapping shards and missing samples, naming the files. Exit status: 0 success,\n"
           "1 the merged run has no statistics or a file could not be written, 2 bad usage or shards.\n",
           f);
@@ -82,11 +92,63 @@ static int check_ranges(shard_in *s, size_t n, size_t samples)
     return bad ? -1 : 0;
 }
 
+/*
+ * --stream: the shards in index order, each read in blocks into the streamed writer (stream.h),
+ * so that memory does not grow with N; the files are those of `chute mc --stream`.
+ */
+static int merge_streamed(shard_in *s, size_t n, const cli_opts *o, const cli_config *cfg, cli_model *m)
+{
+    shard_in **v = malloc(n * sizeof *v);
+    if (!v) return EXIT_RUN_FAILED;
+    for (size_t i = 0; i < n; i++) v[i] = &s[i];
+    qsort(v, n, sizeof *v, by_first);
+    stream_writer *w = NULL;
+    int exit_code = EXIT_RUN_FAILED, cancelled = 0;
+    if (interrupt_before_run("merge") || stream_writer_open(&w, o, cfg, args_out_dir(o, cfg)) != 0) goto done;
+    const size_t block = stream_writer_block_size(w);
+    for (size_t k = 0; k < n && !cancelled; k++) {
+        const shard_header *h = &v[k]->h;
+        size_t lineno = h->lines;
+        for (size_t done_n = 0; done_n < h->count; done_n += block) {
+            if (interrupt_requested()) {
+                cancelled = 1;
+                break;
+            }
+            size_t cnt = h->count - done_n < block ? h->count - done_n : block;
+            if (shard_read_next(v[k]->f, v[k]->name, stream_writer_block(w), h->first + done_n, cnt, &lineno) != 0) {
+                exit_code = EXIT_USAGE;
+                goto done;
+            }
+            if (stream_writer_take(w, h->first + done_n, cnt) != 0) goto done;
+        }
+        if (!cancelled && fgetc(v[k]->f) != EOF) {
+            fprintf(stderr, "chute merge: %s:%zu: more records than its range %zu .. %zu holds\n", v[k]->name,
+                    lineno + 1, h->first, h->first + h->count - 1);
+            exit_code = EXIT_USAGE;
+            goto done;
+        }
+    }
+    if (cancelled) {
+        fprintf(stderr, "chute merge: interrupted (%s): nothing written\n", interrupt_name());
+        goto done;
+    }
+    int threads = 0;
+    chute_mc_get_effective_threads(m->mc, &threads);
+    run_info info = {"mc", threads, CHUTE_OK, o, NULL, NULL}; /* the shards' --set options into summary.json */
+    exit_code = stream_writer_finish(w, m->mc, &info, 0, 0.0);
+done:
+    stream_writer_close(w);
+    free(v);
+    return exit_code;
+}
+
 int cmd_merge(int argc, char **argv)
 {
     interrupt_install();
     const char *out = NULL, *config = NULL;
     size_t n = 0;
+    cli_opts stream; /* --stream, --stream-block, --subsample */
+    memset(&stream, 0, sizeof stream);
     shard_in *s = calloc((size_t)argc, sizeof *s);
     if (!s) return EXIT_RUN_FAILED;
     int exit_code = EXIT_USAGE;
@@ -109,6 +171,21 @@ int cmd_merge(int argc, char **argv)
         } else if (strncmp(a, "--config=", 9) == 0 && a[9]) {
             config = a + 9;
         } else if (strcmp(a, "--quiet") == 0) {
+        } else if (strcmp(a, "--stream") == 0 || strncmp(a, "--stream-block", 14) == 0 ||
+                   strncmp(a, "--subsample", 11) == 0) {
+            /* chute mc's parser and checks for these three (args.c) */
+            int takes = strcmp(a, "--stream") != 0 && !strchr(a, '=');
+            if (takes && i + 1 >= argc) {
+                fprintf(stderr, "chute merge: %s needs a value\n", a);
+                goto done;
+            }
+            char *sub[3] = {argv[0], argv[i], takes ? argv[i + 1] : NULL};
+            cli_opts so;
+            if (args_parse("merge", takes ? 3 : 2, sub, OPT_STREAM, usage, &so) >= 0) goto done;
+            stream.stream = 1;
+            if (so.stream_block) stream.stream_block = so.stream_block;
+            if (so.has_subsample) stream.subsample = so.subsample, stream.has_subsample = 1;
+            i += takes;
         } else if (a[0] == '-' && a[1]) {
             fprintf(stderr, "chute merge: unknown option or missing value '%s' (see chute merge --help)\n", a);
             goto done;
@@ -142,9 +219,14 @@ int cmd_merge(int argc, char **argv)
     }
     if (check_ranges(s, n, s[0].h.samples) != 0) goto done;
 
-    /* The config, read again: it must be the shards' (the same fingerprint). */
+    /* The config, read again with the shards' --set options: it must be the shards' (the same
+     * fingerprint). Format-1 shards do not record them: none is applied. */
     cli_opts o;
     memset(&o, 0, sizeof o);
+    const shard_header *with_sets = NULL;
+    for (size_t i = 0; i < n && !with_sets; i++)
+        if (shard_has_sets(&s[i].h)) with_sets = &s[i].h;
+    for (size_t i = 0; with_sets && i < with_sets->nsets && i < ARGS_MAX_SETS; i++) o.sets[o.nsets++] = with_sets->sets[i];
     o.config = config ? config : s[0].h.config;
     o.samples = s[0].h.samples, o.has_samples = 1;
     o.seed = s[0].h.seed, o.has_seed = 1;
@@ -164,9 +246,20 @@ int cmd_merge(int argc, char **argv)
     if (build_model(&cfg, 1, &m) != 0) goto done_cfg;
     if (fingerprint_compute(&cfg, m.mc, fp) != 0) goto done_model;
     if (strcmp(fp, s[0].h.fingerprint) != 0) {
-        fprintf(stderr, "chute merge: the config %s gives the fingerprint %s here, the shards were run with %s: it, "
-                        "a file it names or chute changed since (or give the shards' config with --config)\n",
-                config_name(&cfg), fp, s[0].h.fingerprint);
+        fprintf(stderr, "chute merge: the config %s with ", config_name(&cfg));
+        if (with_sets) shard_print_sets(stderr, with_sets);
+        else fputs("no --set", stderr);
+        fprintf(stderr, " gives the fingerprint %s here, the shards were run with %s: it, a file it names or chute "
+                        "changed since (or give the shards' config with --config)%s\n",
+                fp, s[0].h.fingerprint,
+                with_sets ? "" : "; these shard files are of format 1 (chute-samples 1), which does not record the "
+                                 "--set options: shards run with --set must be run again with this chute");
+        goto done_model;
+    }
+    if (stream.stream) {
+        o.stream = 1, o.stream_block = stream.stream_block;
+        o.subsample = stream.subsample, o.has_subsample = stream.has_subsample;
+        exit_code = merge_streamed(s, n, &o, &cfg, &m);
         goto done_model;
     }
     exit_code = EXIT_RUN_FAILED;
@@ -196,8 +289,8 @@ int cmd_merge(int argc, char **argv)
     if (interrupt_before_run("merge") || mc_open_outputs(&d, args_out_dir(&o, &cfg)) != 0) goto done_model;
     int threads = 0;
     chute_mc_get_effective_threads(m.mc, &threads);
-    /* The shards ran without --set (merge refuses a config that differs from theirs). */
-    run_info info = {"mc", threads, CHUTE_OK, NULL, NULL, NULL};
+    /* The shards' --set options go into summary.json, as a one-shot run's do. */
+    run_info info = {"mc", threads, CHUTE_OK, &o, NULL, NULL};
     exit_code = mc_write_all(&d, &r, &cfg, m.mc, &info);
 done_model:
     out_dir_close(&d);
