@@ -18,6 +18,8 @@ int checkpoint_open(checkpoint *c, const char *path, int resume, const shard_hea
     c->f = NULL;
     c->path = path;
     c->base = base;
+    c->lineno = 0;
+    c->pending = 0;
     *loaded = 0;
     *usage = 0;
     int fd = open(path, O_RDWR | O_NOFOLLOW | O_CLOEXEC);
@@ -78,6 +80,13 @@ int checkpoint_open(checkpoint *c, const char *path, int resume, const shard_hea
         return -1;
     }
     /* The file's header (of h's range, checked above): its line count numbers the records. */
+    c->lineno = got.lines;
+    if (!r) {
+        /* Streamed: the caller reads the records in order (checkpoint_read_next). */
+        shard_header_free(&got);
+        c->pending = 1;
+        return 0;
+    }
     shard_read rd;
     int read_rc = shard_read_records(c->f, path, &got, r, base, done, &rd);
     shard_header_free(&got);
@@ -93,6 +102,35 @@ int checkpoint_open(checkpoint *c, const char *path, int resume, const shard_hea
         }
     }
     if (fseek(c->f, 0, SEEK_END) != 0) return -1;
+    return 0;
+}
+
+int checkpoint_read_next(checkpoint *c, mc_results *blk, size_t next, size_t n, size_t *got)
+{
+    *got = 0;
+    if (!c->pending) return 0;
+    shard_tail tail;
+    if (shard_read_next(c->f, c->path, blk, next, n, &c->lineno, &tail) != 0) return -1;
+    *got = tail.got;
+    if (!tail.end) return 0;
+    c->pending = 0;
+    if (tail.torn) {
+        fprintf(stderr, "chute mc: %s: the last record was cut short (the run was stopped while writing it): "
+                        "dropped, its sample runs again\n", c->path);
+        if (fflush(c->f) != 0 || ftruncate(fileno(c->f), (off_t)tail.good_end) != 0) {
+            fprintf(stderr, "chute mc: cannot truncate the checkpoint %s: %s\n", c->path, strerror(errno));
+            return -1;
+        }
+    }
+    return fseek(c->f, 0, SEEK_END) == 0 ? 0 : -1;
+}
+
+int checkpoint_append(checkpoint *c, const mc_results *blk, size_t base, size_t n)
+{
+    if (shard_write_records(c->f, blk, base, 0, n) != 0 || sync_file(c->f) != 0) {
+        fprintf(stderr, "chute mc: cannot append to the checkpoint %s: %s\n", c->path, strerror(errno));
+        return -1;
+    }
     return 0;
 }
 

@@ -1,5 +1,7 @@
 /* The output directory and its files: see outfile.h. */
 #include "outfile.h"
+#include <ctype.h>
+#include <dirent.h>
 #include <errno.h>
 #include <fcntl.h>
 #include <signal.h>
@@ -200,6 +202,49 @@ static int create_tmp(int dfd, const char *name, char **tmp_out)
     return -1; /* errno is EEXIST */
 }
 
+/* Whether s is "<digits>.<8 hex digits>.tmp" (create_tmp's suffix after ".NAME."). */
+static int tmp_suffix(const char *s)
+{
+    size_t i = 0;
+    while (s[i] >= '0' && s[i] <= '9') i++;
+    if (i == 0 || s[i++] != '.') return 0;
+    for (int k = 0; k < 8; k++, i++)
+        if (!isxdigit((unsigned char)s[i])) return 0;
+    return strcmp(s + i, ".tmp") == 0;
+}
+
+/* Whether n is a temporary of create_tmp for name: "." name "." suffix. */
+static int is_tmp_of(const char *n, const char *name)
+{
+    size_t len = strlen(name);
+    return n[0] == '.' && strncmp(n + 1, name, len) == 0 && n[1 + len] == '.' && tmp_suffix(n + 2 + len);
+}
+
+/*
+ * Temporaries a killed run left (SIGKILL, a power cut: a streamed run writes landings.csv as
+ * it goes): with the directory's lock held no other run writes here, so a name of
+ * create_tmp's form for a file of this command's set (or the probe) is a leftover. Anything
+ * else is left alone. Best effort: a failure to list or remove is not an error.
+ */
+static void remove_stale_tmps(out_dir *d)
+{
+    int fd = dup(d->dfd);
+    DIR *dir = fd >= 0 ? fdopendir(fd) : NULL;
+    if (!dir) {
+        if (fd >= 0) close(fd);
+        return;
+    }
+    struct dirent *e;
+    while ((e = readdir(dir)) != NULL) {
+        const char *n = e->d_name;
+        if (n[0] != '.') continue;
+        int stale = is_tmp_of(n, "chute-probe");
+        for (size_t k = 0; !stale && d->set && d->set[k]; k++) stale = is_tmp_of(n, d->set[k]);
+        if (stale) unlinkat(d->dfd, n, 0);
+    }
+    closedir(dir);
+}
+
 int out_dir_open(out_dir *d, const char *path, const char *const *set)
 {
     memset(d, 0, sizeof *d);
@@ -220,6 +265,7 @@ int out_dir_open(out_dir *d, const char *path, const char *const *set)
         goto fail;
     }
     if (take_lock(d) != 0) goto fail;
+    remove_stale_tmps(d);
     /* Probe now: finding out after an hour of Monte Carlo that nothing can be saved is worse. */
     char *probe = NULL;
     int fd = create_tmp(d->dfd, "chute-probe", &probe);

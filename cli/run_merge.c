@@ -115,7 +115,7 @@ static int merge_streamed(shard_in *s, size_t n, const cli_opts *o, const cli_co
                 break;
             }
             size_t cnt = h->count - done_n < block ? h->count - done_n : block;
-            if (shard_read_next(v[k]->f, v[k]->name, stream_writer_block(w), h->first + done_n, cnt, &lineno) != 0) {
+            if (shard_read_next(v[k]->f, v[k]->name, stream_writer_block(w), h->first + done_n, cnt, &lineno, NULL) != 0) {
                 exit_code = EXIT_USAGE;
                 goto done;
             }
@@ -135,7 +135,7 @@ static int merge_streamed(shard_in *s, size_t n, const cli_opts *o, const cli_co
     int threads = 0;
     chute_mc_get_effective_threads(m->mc, &threads);
     run_info info = {"mc", threads, CHUTE_OK, o, NULL, NULL}; /* the shards' --set options into summary.json */
-    exit_code = stream_writer_finish(w, m->mc, &info, 0, 0.0);
+    exit_code = stream_writer_finish(w, m->mc, &info, 0, 0.0, 0);
 done:
     stream_writer_close(w);
     free(v);

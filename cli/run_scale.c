@@ -12,8 +12,8 @@
 
 const mc_mpi_ops *mc_mpi = NULL;
 
-static void fill_header(shard_header *h, const cli_config *cfg, const cli_opts *o, const char *fp, size_t first,
-                        size_t count)
+void mc_fill_header(shard_header *h, const cli_config *cfg, const cli_opts *o, const char *fp, size_t first,
+                    size_t count)
 {
     memset(h, 0, sizeof *h);
     /* The --set options, so that chute merge applies them again and a resume is compared with them. */
@@ -74,7 +74,7 @@ int mc_run_scaled(const cli_opts *o, cli_config *cfg, cli_model *m, const char *
     mc_results r;
     memset(&r, 0, sizeof r);
     unsigned char *done = NULL;
-    checkpoint ck = {NULL, NULL, 0};
+    checkpoint ck = {NULL, NULL, 0, 0, 0};
     out_dir d;
     memset(&d, 0, sizeof d);
     if (limit_check_memory(&sized, (double)RESULTS_BYTES_PER_SAMPLE + 1, o->memory_limit) != 0) goto done;
@@ -87,7 +87,7 @@ int mc_run_scaled(const cli_opts *o, cli_config *cfg, cli_model *m, const char *
     }
     r.extra_columns = mc_extra_columns(cfg);
     shard_header h;
-    fill_header(&h, cfg, o, fp, first, count);
+    mc_fill_header(&h, cfg, o, fp, first, count);
     size_t loaded = 0;
     if (o->checkpoint) {
         int usage = 0;

@@ -24,6 +24,12 @@ int mc_open_outputs(out_dir *d, const char *dir);
 /* landings.csv has the step and stage columns. */
 int mc_extra_columns(const cli_config *cfg);
 
+/* The sample-file header of this run (shard.h) for samples first .. first + count - 1: the
+ * fingerprint fp, the config's path, --set options (borrowed from o), seed, sizes. */
+struct shard_header;
+void mc_fill_header(struct shard_header *h, const cli_config *cfg, const cli_opts *o, const char *fp, size_t first,
+                    size_t count);
+
 /* `chute mc` with --shard, --checkpoint or under MPI, after the model is built. Exit code. */
 int mc_run_scaled(const cli_opts *o, cli_config *cfg, cli_model *m, const char *dir);
 

@@ -371,15 +371,20 @@ int shard_read_records(FILE *f, const char *name, const shard_header *h, mc_resu
     return 0;
 }
 
-int shard_read_next(FILE *f, const char *name, mc_results *r, size_t next, size_t n, size_t *lineno)
+int shard_read_next(FILE *f, const char *name, mc_results *r, size_t next, size_t n, size_t *lineno, shard_tail *tail)
 {
     char line[1024];
+    if (tail) memset(tail, 0, sizeof *tail), tail->good_end = ftell(f);
     for (size_t i = 0; i < n; i++) {
         int g = get_line(f, line, sizeof line);
         if (g == 0) {
             if (ferror(f)) {
                 fprintf(stderr, "chute: %s: read error: %s\n", name, strerror(errno));
                 return -1;
+            }
+            if (tail) {
+                tail->end = 1;
+                return 0;
             }
             fprintf(stderr, "chute: %s: ends before sample %zu of its range\n", name, next + i);
             return -1;
@@ -389,17 +394,24 @@ int shard_read_next(FILE *f, const char *name, mc_results *r, size_t next, size_
         int32_t status = 0;
         double v[SHARD_NCOL];
         if (g != 1 || parse_record(line, &index, &status, v) != 0) {
+            /* A checkpoint's last line may be torn (a crash stops the appends there). */
+            int c = fgetc(f);
+            if (tail && c == EOF && !ferror(f)) {
+                tail->torn = tail->end = 1;
+                return 0;
+            }
             fprintf(stderr, "chute: %s:%zu: a damaged sample record (sample %zu expected)\n", name, *lineno, next + i);
             return -1;
         }
         if (index != next + i) {
             fprintf(stderr, "chute: %s:%zu: sample %zu where %zu was expected: its records are not in index order (a "
-                            "checkpoint's are in the order they finished); merge it without --stream\n",
-                    name, *lineno, index, next + i);
+                            "run without --stream appends them in the order its blocks finished); %s without --stream\n",
+                    name, *lineno, index, next + i, tail ? "resume it" : "merge it");
             return -1;
         }
         r->status[i] = status;
         for (int c = 0; c < SHARD_NCOL; c++) column(r, c)[i] = v[c];
+        if (tail) tail->got++, tail->good_end = ftell(f);
     }
     return 0;
 }

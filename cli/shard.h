@@ -94,13 +94,22 @@ int shard_read_header(FILE *f, const char *name, shard_header *h);
  */
 int shard_read_records(FILE *f, const char *name, const shard_header *h, mc_results *r, size_t base,
                        unsigned char *have, shard_read *out);
+/* Where a tolerant streamed read stopped (a checkpoint's records, chute mc --stream --resume). */
+typedef struct shard_tail {
+    size_t got;            /* records read */
+    int end;               /* the file ended (before n records, or at a torn last line) */
+    int torn;              /* its last line was incomplete or failed its check (not read) */
+    long long good_end;    /* file offset after the last record read */
+} shard_tail;
 /*
- * Streamed reading (chute merge --stream): the next n records of a file whose records are in
- * index order, samples next .. next + n - 1, into r's entries 0 .. n-1. *lineno counts the
- * file's lines read (h->lines before the first record). 0, or -1 after printing the error: a
- * damaged or missing record, or one out of index order.
+ * Streamed reading: the next n records of a file whose records are in index order, samples
+ * next .. next + n - 1, into r's entries 0 .. n-1. *lineno counts the file's lines read
+ * (h->lines before the first record). Strict (tail NULL, chute merge --stream): exactly n
+ * records. Tolerant (a checkpoint): up to n, stopping at the end of the file or at a torn
+ * last line, as *tail says. 0, or -1 after printing the error: a damaged or missing record,
+ * or one out of index order.
  */
-int shard_read_next(FILE *f, const char *name, mc_results *r, size_t next, size_t n, size_t *lineno);
+int shard_read_next(FILE *f, const char *name, mc_results *r, size_t next, size_t n, size_t *lineno, shard_tail *tail);
 void shard_header_free(shard_header *h);
 /* 0 when two headers are of the same run (seed, samples, library, --set options when both
  * record them, fingerprint), else -1 after printing the first difference, naming both files. */

@@ -8,11 +8,14 @@
 #include <unistd.h>
 #include "figures.h"
 #include "geofile.h"
+#include "checkpoint.h"
+#include "fingerprint.h"
 #include "interrupt.h"
 #include "mpi_env.h"
 #include "progress.h"
 #include "report.h"
 #include "run_scale.h"
+#include "shard.h"
 #include "zone.h"
 
 /* A scratch file in the output directory (not /tmp, which may be memory), unlinked at once. */
@@ -274,13 +277,15 @@ int stream_writer_take(stream_writer *w, size_t base, size_t n)
     return take_block(&w->p, w->landings, w->g, w->cfg, base, n);
 }
 
-int stream_writer_finish(stream_writer *w, const chute_mc *mc, const run_info *info, int cancelled, double wall_s)
+int stream_writer_finish(stream_writer *w, const chute_mc *mc, const run_info *info, int cancelled, double wall_s,
+                         size_t resumed)
 {
     stream_pass *p = &w->p;
     const cli_config *cfg = w->cfg;
     const size_t total = w->total;
     p->all.wall_s = wall_s;
     p->all.cancelled = cancelled;
+    p->all.resumed = resumed;
     /* The samples never reached are not run. */
     size_t seen = 0;
     for (size_t st = 0; st < p->all.nstatus; st++) seen += p->all.by_status[st];
@@ -336,18 +341,19 @@ int stream_writer_finish(stream_writer *w, const chute_mc *mc, const run_info *i
     return EXIT_RUN_FAILED;
 }
 
-/* The samples in blocks from the library, into the writer. Returns chute_mc_run_range's status. */
-static int run_blocks(stream_writer *w, chute_mc *mc, int quiet, double *wall_s)
+/* Samples start .. in blocks from the library, into the writer (and appended to the checkpoint
+ * ck, when given, before they are passed on). Returns chute_mc_run_range's status. */
+static int run_blocks(stream_writer *w, chute_mc *mc, int quiet, size_t start, checkpoint *ck, double *wall_s)
 {
     const size_t total = w->total, block = stream_writer_block_size(w);
     progress prog;
     progress_init(&prog, quiet, "mc ");
-    progress_offset sp = {&prog, 0, total};
+    progress_offset sp = {&prog, start, total};
     chute_mc_set_progress(mc, progress_offset_update, &sp, 0.2);
     interrupt_watch(mc);
     double t0 = now_s();
     int rc = CHUTE_OK;
-    for (size_t base = 0; base < total && rc == CHUTE_OK; base += block) {
+    for (size_t base = start; base < total && rc == CHUTE_OK; base += block) {
         if (interrupt_requested()) {
             rc = CHUTE_E_CANCELLED;
             break;
@@ -361,6 +367,12 @@ static int run_blocks(stream_writer *w, chute_mc *mc, int quiet, double *wall_s)
         rc = chute_mc_run_range(mc, base, n);
         if (rc != CHUTE_OK && rc != CHUTE_E_CANCELLED) {
             fprintf(stderr, "chute: the Monte Carlo run failed: %s\n", chute_mc_last_error(mc));
+            break;
+        }
+        /* A block cut short by an interrupt is not kept: the checkpoint stays a prefix of the
+         * samples, and a resume runs the block again. */
+        if (ck && rc == CHUTE_OK && checkpoint_append(ck, stream_writer_block(w), base, n) != 0) {
+            rc = -1;
             break;
         }
         if (stream_writer_take(w, base, n) != 0) rc = -1;
@@ -379,23 +391,77 @@ static int refused(const char *why)
     return EXIT_USAGE;
 }
 
+/*
+ * --stream --checkpoint --resume: the checkpoint's samples, in index order a block at a time,
+ * into the writer; *start gets their number. 0, or an exit code.
+ */
+static int resume_blocks(stream_writer *w, checkpoint *ck, size_t *start)
+{
+    const size_t total = w->total, block = stream_writer_block_size(w);
+    *start = 0;
+    while (ck->pending && *start < total) {
+        size_t n = total - *start < block ? total - *start : block, got = 0;
+        stream_writer_reset_block(w, n);
+        if (checkpoint_read_next(ck, stream_writer_block(w), *start, n, &got) != 0) return EXIT_USAGE;
+        if (got && stream_writer_take(w, *start, got) != 0) return EXIT_RUN_FAILED;
+        *start += got;
+    }
+    if (ck->pending) {
+        /* Every sample read: the file must end here. */
+        size_t got = 0;
+        stream_writer_reset_block(w, 1);
+        if (checkpoint_read_next(ck, stream_writer_block(w), total, 1, &got) != 0) return EXIT_USAGE;
+        if (got) {
+            fprintf(stderr, "chute mc: the checkpoint %s holds more records than the run's %zu samples\n", ck->path,
+                    total);
+            return EXIT_USAGE;
+        }
+    }
+    return 0;
+}
+
 int stream_run(const cli_opts *o, cli_config *cfg, cli_model *m, const char *dir)
 {
     if (o->until) return refused("runs a fixed N: not with --until (give --samples N)");
-    if (o->has_shard || o->checkpoint || mpi_env_size() > 1)
-        return refused("runs in one process: not with --shard, --checkpoint or MPI ranks (their writers hold the "
-                       "run's arrays; see docs/cli.md, \"Large runs\")");
+    if (o->has_shard || mpi_env_size() > 1)
+        return refused("runs in one process: not with --shard or MPI ranks (their writers hold the run's arrays; "
+                       "see docs/cli.md, \"Large runs\")");
+    checkpoint ck;
+    memset(&ck, 0, sizeof ck);
+    if (o->checkpoint) {
+        /* The samples' file, as chute mc --checkpoint keeps it; here its records come in index order. */
+        char fp[FINGERPRINT_HEX];
+        if (fingerprint_compute(cfg, m->mc, fp) != 0) return EXIT_RUN_FAILED;
+        shard_header h;
+        mc_fill_header(&h, cfg, o, fp, 0, cfg->samples);
+        size_t loaded = 0;
+        int usage = 0;
+        if (checkpoint_open(&ck, o->checkpoint, o->resume, &h, NULL, 0, NULL, &loaded, &usage) != 0) {
+            checkpoint_close(&ck);
+            return usage ? EXIT_USAGE : EXIT_RUN_FAILED;
+        }
+    }
     stream_writer *w = NULL;
-    if (stream_writer_open(&w, o, cfg, dir) != 0) return EXIT_RUN_FAILED;
-    double wall_s = 0.0;
-    int run_rc = run_blocks(w, m->mc, o->quiet, &wall_s);
     int exit_code = EXIT_RUN_FAILED;
+    size_t start = 0;
+    if (stream_writer_open(&w, o, cfg, dir) != 0) goto done;
+    if (ck.pending) {
+        if ((exit_code = resume_blocks(w, &ck, &start)) != 0) goto done;
+        exit_code = EXIT_RUN_FAILED;
+        if (start)
+            fprintf(stderr, "chute mc: resuming from %s: %zu of %zu samples already done\n", o->checkpoint, start,
+                    cfg->samples);
+    }
+    double wall_s = 0.0;
+    int run_rc = run_blocks(w, m->mc, o->quiet, start, o->checkpoint ? &ck : NULL, &wall_s);
     if (run_rc == CHUTE_OK || run_rc == CHUTE_E_CANCELLED) {
         int threads = 0;
         chute_mc_get_effective_threads(m->mc, &threads);
         run_info info = {"mc", threads, run_rc, o, NULL, NULL}; /* --set options into summary.json, as run_mc.c */
-        exit_code = stream_writer_finish(w, m->mc, &info, run_rc == CHUTE_E_CANCELLED, wall_s);
+        exit_code = stream_writer_finish(w, m->mc, &info, run_rc == CHUTE_E_CANCELLED, wall_s, start);
     }
+done:
     stream_writer_close(w);
+    checkpoint_close(&ck);
     return exit_code;
 }

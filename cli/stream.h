@@ -40,7 +40,9 @@ void stream_json(json_w *w, const mc_results *r);
 
 /*
  * `chute mc --stream`: runs cfg's samples with the model m into dir. Returns the exit code.
- * Refused (EXIT_USAGE) with --until, --shard, --checkpoint, MPI ranks or drop zones.
+ * Refused (EXIT_USAGE) with --until, --shard or MPI ranks. With --checkpoint each block is
+ * appended to the checkpoint before it is passed on (so the file's records are in index
+ * order), and --resume reads them back in order before running the rest.
  */
 int stream_run(const cli_opts *o, cli_config *cfg, cli_model *m, const char *dir);
 
@@ -63,9 +65,11 @@ int stream_writer_take(stream_writer *w, size_t base, size_t n);
 /*
  * The statistics and every file after landings.csv, the text summary on stdout. The samples
  * not taken are not run; cancelled: the run was interrupted; mc explains a run without
- * statistics by its samples. Returns the exit code.
+ * statistics by its samples; resumed of the samples were read from a checkpoint, not run
+ * (the rate is of the others). Returns the exit code.
  */
-int stream_writer_finish(stream_writer *w, const chute_mc *mc, const run_info *info, int cancelled, double wall_s);
+int stream_writer_finish(stream_writer *w, const chute_mc *mc, const run_info *info, int cancelled, double wall_s,
+                         size_t resumed);
 /* Frees w (NULL: nothing); a landings.csv not finished is dropped. */
 void stream_writer_close(stream_writer *w);
 

@@ -57,4 +57,20 @@ grep -q '"seed": 3' set/summary.json || fail "summary.json is not the new run's"
 need_file set/trajectory.csv set/track.svg set/altitude.svg
 grep -q "files in      set/: landings.csv summary.json convergence.csv$" out.txt ||
     fail "the text summary does not list the new set: $(grep 'files in' out.txt)"
+# Temporaries a killed run left (its pid and a random part: ".NAME.PID.HEX8.tmp") of this
+# command's files are removed once the lock is held; look-alikes and other files are kept.
+mkdir -p stale
+: > stale/.landings.csv.4242.0badcafe.tmp
+: > stale/.summary.json.7.00000000.tmp
+: > stale/.landings.csv.notes
+: > stale/.landings.csv.4242.0badcafe.tmp.keep
+: > stale/.trajectory.csv.4242.0badcafe.tmp
+: > stale/.landings.csv.x42.0badcafe.tmp
+run 0 "$CHUTE" mc "$EX/quick.yaml" --samples 10 --out stale --quiet
+for f in .landings.csv.4242.0badcafe.tmp .summary.json.7.00000000.tmp; do
+    [ ! -e "stale/$f" ] || fail "the stale temporary stale/$f was left"
+done
+for f in .landings.csv.notes .landings.csv.4242.0badcafe.tmp.keep .trajectory.csv.4242.0badcafe.tmp .landings.csv.x42.0badcafe.tmp; do
+    [ -e "stale/$f" ] || fail "stale/$f, not a temporary of chute mc, was removed"
+done
 echo "cli_outdir: ok"

@@ -112,4 +112,43 @@ wait $pid 2> /dev/null
 run 0 "$CHUTE" mc "$Q" --samples $N --shard 2/2 --out s-ck --quiet --checkpoint s.samples --resume
 sort s-ref/shard-2-of-2.samples > a.s && sort s-ck/shard-2-of-2.samples > b.s
 cmp -s a.s b.s || fail "a resumed shard differs from a straight one"
+# Streamed (--stream --checkpoint): the blocks are appended in index order as they pass to the
+# writer; a resume reads them back in order and runs the rest. Killed once, resumed: the
+# uninterrupted streamed run's files; a torn last record is dropped and run again.
+run 0 "$CHUTE" mc "$Q" --samples $N --stream --stream-block 50 --out st-ref --quiet
+"$CHUTE" mc "$Q" --samples $N --stream --stream-block 50 --out st-ck --quiet --threads 1 --checkpoint st.samples > /dev/null 2>&1 &
+pid=$!
+i=0
+while [ "$(records st.samples)" -lt 50 ] && kill -0 $pid 2> /dev/null && [ $i -lt 1200 ]; do sleep 0.05; i=$((i + 1)); done
+kill -KILL $pid 2> /dev/null
+wait $pid 2> /dev/null
+kept=$(records st.samples)
+echo "streamed: killed with $kept records kept"
+sed '1,/^end /d' st.samples | awk '$1 != NR - 1 { print "record " NR " holds sample " $1; exit 1 }' ||
+    fail "the streamed checkpoint's records are not in index order"
+run 0 "$CHUTE" mc "$Q" --samples $N --stream --stream-block 50 --out st-ck --quiet --checkpoint st.samples --resume
+[ "$kept" -lt $N ] && { grep -q "resuming from st.samples: $kept of $N samples already done" err.txt ||
+    fail "the streamed resume did not start from $kept samples: $(cat err.txt)"; }
+same_outputs st-ref st-ck
+[ "$(records st.samples)" = $N ] || fail "the streamed checkpoint has $(records st.samples) records, expected $N"
+hl=$(grep -n '^end ' st.samples | head -1 | cut -d: -f1)
+{ head -n $((hl + 123)) st.samples; sed -n "$((hl + 124))p" st.samples | head -c 30; } > st-torn.samples
+run 0 "$CHUTE" mc "$Q" --samples $N --stream --stream-block 50 --out st-torn --quiet --checkpoint st-torn.samples --resume
+grep -q "st-torn.samples: the last record was cut short" err.txt || fail "streamed: the torn record is not reported: $(cat err.txt)"
+grep -q "123 of $N samples already done" err.txt || fail "streamed: the resume did not start from 123: $(cat err.txt)"
+same_outputs st-ref st-torn
+# Complete: a resume runs nothing (0 samples/s) and writes the same files.
+run 0 "$CHUTE" mc "$Q" --samples $N --stream --stream-block 50 --out st-again --quiet --checkpoint st.samples --resume
+grep -q '"samples_per_s": 0,' st-again/summary.json || fail "a streamed resume that ran nothing: $(grep samples_per_s st-again/summary.json)"
+# A checkpoint of a run without --stream appends blocks as they finish (here: in index order
+# but for the two records swapped below): its streamed resume is refused at the first record
+# out of place; resumed without --stream it is taken.
+awk -v a=$((hl + 10)) 'NR == a { held = $0; next } { print } NR == a + 1 { print held }' ck.samples > st-order.samples
+[ "$(sed -n "$((hl + 10))p" st-order.samples | cut -d' ' -f1)" = 10 ] || fail "the test did not swap records 9 and 10"
+run 2 "$CHUTE" mc "$Q" --samples $N --stream --out st-bad --quiet --checkpoint st-order.samples --resume
+grep -q "st-order.samples:$((hl + 10)): sample 10 where 9 was expected: its records are not in index order" err.txt ||
+    fail "a checkpoint out of order is not refused by the streamed resume: $(cat err.txt)"
+[ ! -e st-bad/landings.csv ] || fail "a refused streamed resume left a landings.csv"
+run 0 "$CHUTE" mc "$Q" --samples $N --out st-mem --quiet --checkpoint st-order.samples --resume
+same_outputs ref st-mem
 echo "cli_resume: ok ($kills kills)"
