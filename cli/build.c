@@ -7,6 +7,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include "../lib/numlocale.h" /* numbers in the C locale whatever the caller's */
 
 #define DEG (3.14159265358979323846 / 180.0)
 
@@ -257,8 +258,8 @@ static int check_step_budget(const cli_config *cfg)
                     : config_find_mark(cfg, "time_limit_s") ? "time_limit_s"
                                                             : "step_s";
     char count[32]; /* whole below 1e15; 3.6e+303 (not 300 digits) for step_s: 1e-300 */
-    if (steps < 1e15) snprintf(count, sizeof count, "%.0f", steps);
-    else snprintf(count, sizeof count, "%.3g", steps);
+    if (steps < 1e15) chute_i_snprintf(count, sizeof count, "%.0f", steps);
+    else chute_i_snprintf(count, sizeof count, "%.3g", steps);
     config_error(cfg, key, "time_limit_s / step_s = %g / %g = %s steps exceeds max_steps = %llu "
                            "(raise max_steps or step_s, or lower time_limit_s)",
                  cfg->time_limit_s, cfg->step_s, count, (unsigned long long)cfg->max_steps);

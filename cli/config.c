@@ -9,6 +9,7 @@
 #include <stdlib.h>
 #include <string.h>
 #include "schema.h"
+#include "../lib/numlocale.h" /* numbers in the C locale whatever the caller's */
 
 /* ---------------------------------------------------------------- small helpers */
 
@@ -72,12 +73,12 @@ void config_vmsg(const cli_config *cfg, const char *fmt, va_list ap)
     char small[1024];
     va_list again;
     va_copy(again, ap);
-    int n = vsnprintf(small, sizeof small, fmt, ap);
+    int n = chute_i_vsnprintf(small, sizeof small, fmt, ap);
     if (n >= 0 && (size_t)n < sizeof small) {
         cfg->sink(cfg->sink_user, small);
     } else if (n >= 0) {
         char *big = malloc((size_t)n + 1);
-        if (big) vsnprintf(big, (size_t)n + 1, fmt, again);
+        if (big) chute_i_vsnprintf(big, (size_t)n + 1, fmt, again);
         cfg->sink(cfg->sink_user, big ? big : small); /* out of memory: the message cut short */
         free(big);
     }
@@ -329,7 +330,7 @@ void config_describe(const cli_config *cfg, char *buf, size_t size)
     if (cfg->wind.gust_mode == CHUTE_GUST_NONE)
         snprintf(buf, size, "%s, no gusts", canopy);
     else
-        snprintf(buf, size, "%s, %s gust psi %g m/s", canopy, cfg->wind.gust_mode == CHUTE_GUST_2D ? "2-D" : "3-D",
+        chute_i_snprintf(buf, size, "%s, %s gust psi %g m/s", canopy, cfg->wind.gust_mode == CHUTE_GUST_2D ? "2-D" : "3-D",
                  cfg->wind.psi_m_s);
 }
 

@@ -12,6 +12,7 @@
 #include <stdlib.h>
 #include <string.h>
 #include "config_value.h"
+#include "../lib/numlocale.h" /* numbers in the C locale whatever the caller's */
 
 /* A dotted key of plain words ("wind.gust.psi_m_s"): list items are set as a whole list. */
 static int plain_key(const char *key)
@@ -47,23 +48,28 @@ static int input_field(cli_config *cfg, const char *key, const char *value, cons
     char text[1024];
     int normal = in->distribution == CHUTE_DIST_NORMAL, uniform = in->distribution == CHUTE_DIST_UNIFORM;
     if (f == 5) {
-        snprintf(text, sizeof text, "{%s: %s}", dot + 1, value); /* rule_input lists the fields */
+        chute_i_snprintf(text, sizeof text, "{%s: %s}", dot + 1, value); /* rule_input lists the fields */
     } else if (f == 0) {
         /* A new distribution keeps the parameters only when they are its kind. */
         int same = (normal && strcmp(value, "normal") == 0) || (uniform && strcmp(value, "uniform") == 0);
-        if (same && normal) snprintf(text, sizeof text, "{distribution: %s, mean: %.17g, sd: %.17g}", value, in->a, in->b);
-        else if (same) snprintf(text, sizeof text, "{distribution: %s, low: %.17g, high: %.17g}", value, in->a, in->b);
-        else snprintf(text, sizeof text, "{distribution: %s}", value);
+        /* The numbers are YAML text parsed again: '.' whatever the caller's locale (numlocale.h). */
+        if (same && normal)
+            chute_i_snprintf(text, sizeof text, "{distribution: %s, mean: %.17g, sd: %.17g}", value, in->a, in->b);
+        else if (same)
+            chute_i_snprintf(text, sizeof text, "{distribution: %s, low: %.17g, high: %.17g}", value, in->a, in->b);
+        else chute_i_snprintf(text, sizeof text, "{distribution: %s}", value);
     } else if ((f <= 2 && normal) || (f >= 3 && uniform)) {
         double a = in->a, b = in->b;
         const char *na = normal ? "mean" : "low", *nb = normal ? "sd" : "high";
-        if (f == 1 || f == 3) snprintf(text, sizeof text, "{distribution: %s, %s: %s, %s: %.17g}",
-                                       normal ? "normal" : "uniform", na, value, nb, b);
-        else snprintf(text, sizeof text, "{distribution: %s, %s: %.17g, %s: %s}", normal ? "normal" : "uniform",
-                      na, a, nb, value);
+        if (f == 1 || f == 3)
+            chute_i_snprintf(text, sizeof text, "{distribution: %s, %s: %s, %s: %.17g}", normal ? "normal" : "uniform",
+                             na, value, nb, b);
+        else
+            chute_i_snprintf(text, sizeof text, "{distribution: %s, %s: %.17g, %s: %s}", normal ? "normal" : "uniform",
+                             na, a, nb, value);
     } else {
         /* The input is not of this field's kind yet: the field alone (rule_input says what is missing). */
-        snprintf(text, sizeof text, "{%s: %s}", fields[f], value);
+        chute_i_snprintf(text, sizeof text, "{%s: %s}", fields[f], value);
     }
     *rc = config_set(cfg, parent, text, label);
     return 0;

@@ -43,7 +43,10 @@ add_library(chute_config_core STATIC
   ${chute_cli_dir}/weather_grib.c
   ${chute_cli_dir}/deploy_cfg.c
   ${chute_cli_dir}/deploy_build.c
-  ${chute_cli_dir}/plan_cfg.c)
+  ${chute_cli_dir}/plan_cfg.c
+  # Numbers in the C locale whatever the embedding application's (its own copy: libchute's
+  # internal symbols are not exported).
+  ${PROJECT_SOURCE_DIR}/lib/numlocale.c)
 set_target_properties(chute_config_core PROPERTIES POSITION_INDEPENDENT_CODE ON)
 # POSIX for open/fstat/read. CHUTE_EXPERIMENTAL: the case-P fixtures (the defaults are case P).
 target_compile_definitions(chute_config_core PUBLIC _POSIX_C_SOURCE=200809L CHUTE_EXPERIMENTAL)

@@ -13,6 +13,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include "../lib/numlocale.h" /* numbers in the C locale whatever the caller's */
 
 /* ---------------------------------------------------------------- nodes and messages */
 
@@ -166,7 +167,7 @@ int cv_decimal(const char *s, double *out)
     if (*p != '\0') return CV_NUM_SYNTAX;
     char *end;
     errno = 0;
-    double v = strtod(s, &end);
+    double v = chute_i_strtod(s, &end); /* the C locale's, whatever the caller's */
     if (*end != '\0') return CV_NUM_SYNTAX;
     if (!isfinite(v)) return CV_NUM_OVERFLOW;
     /* 1e-400 reads as 0 and 1e-310 as a subnormal that has lost digits: neither is what was written. */
@@ -209,10 +210,10 @@ static void bounds_phrase(const cfg_bounds *b, char *buf, size_t size)
 {
     int lower = (b->flags & (CFG_GT | CFG_GE)) != 0, upper = (b->flags & (CFG_LT | CFG_LE)) != 0;
     if (lower && upper)
-        snprintf(buf, size, "in %c%.15g, %.15g%c", (b->flags & CFG_GT) ? '(' : '[', b->lo, b->hi,
-                 (b->flags & CFG_LT) ? ')' : ']');
-    else if (lower) snprintf(buf, size, "%s %.15g", (b->flags & CFG_GT) ? ">" : ">=", b->lo);
-    else snprintf(buf, size, "%s %.15g", (b->flags & CFG_LT) ? "<" : "<=", b->hi);
+        chute_i_snprintf(buf, size, "in %c%.15g, %.15g%c", (b->flags & CFG_GT) ? '(' : '[', b->lo, b->hi,
+                         (b->flags & CFG_LT) ? ')' : ']');
+    else if (lower) chute_i_snprintf(buf, size, "%s %.15g", (b->flags & CFG_GT) ? ">" : ">=", b->lo);
+    else chute_i_snprintf(buf, size, "%s %.15g", (b->flags & CFG_LT) ? "<" : "<=", b->hi);
 }
 
 int cv_number(cfg_walk *w, const node_t *n, const char *key, const cfg_bounds *b, double *out)

@@ -10,6 +10,7 @@
 #include "weather_rules.h"
 #include "deploy_rules.h"
 #include "plan_rules.h"
+#include "../lib/numlocale.h" /* numbers in the C locale whatever the caller's */
 
 /* Shorthands for the rows. */
 #define AT(f) .has_offset = 1, .base = CFG_IN_CONFIG, .offset = offsetof(cli_config, f)
@@ -468,8 +469,8 @@ cfg_bounds schema_bounds(const cfg_key *k)
 /* A number for messages: whole numbers in full (1099511627776, not 1.09951e+12). */
 static void number_text(char *buf, size_t size, double v)
 {
-    if (v == floor(v) && fabs(v) < 1e18) snprintf(buf, size, "%.0f", v);
-    else snprintf(buf, size, "%.15g", v);
+    if (v == floor(v) && fabs(v) < 1e18) chute_i_snprintf(buf, size, "%.0f", v);
+    else chute_i_snprintf(buf, size, "%.15g", v);
 }
 
 void schema_bounds_text(const cfg_key *k, char *buf, size_t size)
@@ -547,7 +548,7 @@ static void numbers_text(char *buf, size_t size, size_t n, const double *v)
 {
     size_t used = strlen(buf);
     for (size_t i = 0; i < n && used < size; i++)
-        used += (size_t)snprintf(buf + used, size - used, "%s%.15g", i ? ", " : "", v[i]);
+        used += (size_t)chute_i_snprintf(buf + used, size - used, "%s%.15g", i ? ", " : "", v[i]);
 }
 
 void schema_value_text(const cfg_key *k, const cli_config *cfg, char *buf, size_t size)
@@ -562,7 +563,7 @@ void schema_value_text(const cfg_key *k, const cli_config *cfg, char *buf, size_
     const void *t = schema_target(k, (cli_config *)cfg, item);
     if (!t) return;
     switch (k->type) {
-    case CFG_NUMBER: snprintf(buf, size, "%.15g", *(const double *)t); break;
+    case CFG_NUMBER: chute_i_snprintf(buf, size, "%.15g", *(const double *)t); break;
     case CFG_INT: snprintf(buf, size, "%d", *(const int *)t); break;
     case CFG_SIZE: snprintf(buf, size, "%zu", *(const size_t *)t); break;
     case CFG_U64: snprintf(buf, size, "%llu", (unsigned long long)*(const uint64_t *)t); break;

@@ -32,6 +32,7 @@ set(CHUTE_SOURCES
   profile.c
   profile_csv.c
   levels.c
+  numlocale.c
   sounding.c
   atmosphere_day.c
   perturb.c

@@ -7,6 +7,7 @@
 #include <stdlib.h>
 #include <string.h>
 #include "model.h"
+#include "numlocale.h"
 
 #define CANOPY_CHECK(c) do { if (!(c)) return CHUTE_E_INVALID_ARG; chute_i_clear(&(c)->err); } while (0)
 
@@ -101,7 +102,7 @@ static int csv_number(const char *p, const char **start, const char **end, doubl
     if (q[0] == '0' && (q[1] == 'x' || q[1] == 'X')) return NUM_HEX;
     char *e;
     errno = 0;
-    *v = strtod(p, &e);
+    *v = chute_i_strtod(p, &e); /* the C locale's, whatever the caller's (numlocale.h) */
     if (e == p) return NUM_NOT_A_NUMBER;
     *end = e;
     /* inf and nan parse without ERANGE and are refused by the finite check with their name. */

@@ -3,6 +3,7 @@
 #include <stdlib.h>
 #include <string.h>
 #include "levels.h"
+#include "numlocale.h"
 
 chute_i_level *chute_i_levels_push(chute_i_levels *l)
 {
@@ -136,7 +137,7 @@ int chute_i_parse_field(const char *s, size_t len, double *v)
     for (size_t i = 0; tmp[i]; i++)
         if (!strchr("0123456789+-.eE", tmp[i])) return -1;
     char *end = NULL;
-    double x = strtod(tmp, &end);
+    double x = chute_i_strtod(tmp, &end); /* the C locale's, whatever the caller's (numlocale.h) */
     if (!end || *end != '\0' || end == tmp || !isfinite(x)) return -1;
     *v = x;
     return 1;

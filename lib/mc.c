@@ -32,6 +32,7 @@
 #include <unistd.h>
 
 #include "mc_internal.h"
+#include "numlocale.h"
 
 /* Shortest time between two progress reports, also for a requested interval of 0, so that
  * the calling thread never spins. */
@@ -160,11 +161,11 @@ static int check_gust_cover(const chute_mc *mc, char *msg, size_t size)
     if (conf > top) top = conf, body = "confluence point";
     if (!(top > z_top)) return CHUTE_OK;
     double k = ceil((top - z_top) / d_l);
-    snprintf(msg, size,
-             "the release (%s at %.6g m) is above the top of the gust zones (z_top_m = %.6g m), where zone 0's gust "
-             "would hold at any height: set z_top_m to at least %.6g m (%.6g m keeps the zones where they are, %g more "
-             "of %g m), or release lower",
-             body, top, z_top, top, z_top + k * d_l, k, d_l);
+    chute_i_snprintf(msg, size,
+                     "the release (%s at %.6g m) is above the top of the gust zones (z_top_m = %.6g m), where zone 0's "
+                     "gust would hold at any height: set z_top_m to at least %.6g m (%.6g m keeps the zones where they "
+                     "are, %g more of %g m), or release lower",
+                     body, top, z_top, top, z_top + k * d_l, k, d_l);
     return CHUTE_E_INVALID_ARG;
 }
 

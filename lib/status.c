@@ -7,6 +7,7 @@
 #include <sys/stat.h>
 #include <unistd.h>
 #include "internal.h"
+#include "numlocale.h"
 
 const char *chute_status_name(int status)
 {
@@ -58,7 +59,8 @@ uint32_t chute_version_number(void) { return CHUTE_VERSION_NUMBER; }
 
 int chute_i_vfail(chute_i_error *err, int status, const char *fmt, va_list ap)
 {
-    if (err) vsnprintf(err->msg, sizeof err->msg, fmt, ap);
+    /* Numbers in messages with a '.' whatever the caller's locale, as the files spell them. */
+    if (err) chute_i_vsnprintf(err->msg, sizeof err->msg, fmt, ap);
     return status;
 }
 

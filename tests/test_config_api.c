@@ -3,9 +3,11 @@
  * Monte Carlo study `chute mc` runs, to the bit (on examples with a profile, deployment stages
  * and an ensemble too); its errors come back in buffers, naming
  * file:line:column and the key, and nothing is printed; overrides are checked as the file's
- * keys are and a refused one leaves the config as it was; no leaks over many cycles.
+ * keys are and a refused one leaves the config as it was; no leaks over many cycles; in a
+ * decimal-comma locale (an application's setlocale) the same numbers and runs, to the bit.
  * Built only with the component (CHUTE_WITH_CONFIG); linked against the shared libraries.
  */
+#include <locale.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -329,6 +331,51 @@ static void test_set(void **state)
     chute_config_destroy(NULL);
 }
 
+/* The file's decimals (quick.yaml: 0.02, 52.0), an override's, and the YAML text that setting
+ * one field of an uncertain input writes itself (its other field, %.17g) in the C locale and
+ * in a decimal-comma one: the same inputs and landings, to the bit. */
+static void locale_run(double *a, double *b, double x[6], double y[6])
+{
+    chute_config *cfg = NULL;
+    char err[512] = "";
+    int rc = chute_config_load(QUICK, &cfg, err, sizeof err);
+    if (rc != CHUTE_OK) fail_msg("%s", err);
+    assert_ok(chute_config_set(cfg, "wind.gust.psi_m_s", "4.5"));
+    assert_ok(chute_config_set(cfg, "uncertain.ct_scale", "{distribution: normal, mean: 1.05, sd: 0.02}"));
+    rc = chute_config_set(cfg, "uncertain.ct_scale.sd", "0.025");
+    if (rc != CHUTE_OK) fail_msg("%s", chute_config_last_error(cfg));
+    /* A message with a number of the schema's bounds and one of the library's. */
+    assert_int_equal(chute_config_set(cfg, "wind.gust.psi_m_s", "-0.5"), CHUTE_E_INVALID_ARG);
+    assert_contains(chute_config_last_error(cfg), "got -0.5");
+    chute_mc *mc = NULL;
+    assert_ok(chute_config_get_mc(cfg, &mc));
+    int input = -1, dist = -1;
+    assert_ok(chute_mc_input_find("ct_scale", &input));
+    assert_ok(chute_mc_get_input(mc, input, &dist, a, b));
+    assert_int_equal(dist, CHUTE_DIST_NORMAL);
+    six_landings(cfg, x, y);
+    chute_config_destroy(cfg);
+}
+
+static void test_comma_locale(void **state)
+{
+    (void)state;
+    double a0, b0, x0[6], y0[6], a1, b1, x1[6], y1[6];
+    setlocale(LC_ALL, "C");
+    locale_run(&a0, &b0, x0, y0);
+    assert_true(a0 == 1.05 && b0 == 0.025);
+    if (!chute_test_comma_locale()) {
+        fprintf(stderr, "test_config_api: no decimal-comma locale is installed (tried de_DE.UTF-8, fr_FR.UTF-8, ...; "
+                        "Debian: apt-get install locales-all): the locale test is skipped\n");
+        skip();
+    }
+    assert_true(strtod("1.5", NULL) == 1.0); /* the locale is one that breaks plain strtod */
+    locale_run(&a1, &b1, x1, y1);
+    assert_true(same_bits(a1, a0) && same_bits(b1, b0));
+    for (int i = 0; i < 6; i++) assert_true(same_bits(x1[i], x0[i]) && same_bits(y1[i], y0[i]));
+    setlocale(LC_ALL, "C");
+}
+
 /* Many cycles (the ASan build finds any leak; flat memory otherwise). */
 static void test_cycles(void **state)
 {
@@ -355,6 +402,7 @@ int main(void)
         cmocka_unit_test(test_missing_file),
         cmocka_unit_test(test_set),
         cmocka_unit_test(test_cycles),
+        cmocka_unit_test(test_comma_locale),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

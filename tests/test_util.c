@@ -1,3 +1,4 @@
+#include <locale.h>
 #include <math.h>
 #include <stdio.h>
 #include <string.h>
@@ -26,4 +27,17 @@ void chute_test_assert_status(int got, int want, const char *expr, const char *f
         print_error("%s returned %s, expected %s\n", expr, chute_status_name(got), chute_status_name(want));
         _fail(file, line);
     }
+}
+
+const char *chute_test_comma_locale(void)
+{
+    static const char *const names[] = {"de_DE.UTF-8", "de_DE.utf8", "de_DE", "fr_FR.UTF-8", "fr_FR.utf8", "fr_FR",
+                                        "nl_NL.UTF-8", "it_IT.UTF-8", "es_ES.UTF-8", "ru_RU.UTF-8", "de_DE@euro"};
+    for (size_t i = 0; i < sizeof names / sizeof names[0]; i++) {
+        if (!setlocale(LC_ALL, names[i])) continue;
+        const struct lconv *lc = localeconv();
+        if (lc && lc->decimal_point && strcmp(lc->decimal_point, ",") == 0) return names[i];
+    }
+    setlocale(LC_ALL, "C");
+    return NULL;
 }

@@ -19,6 +19,13 @@ void chute_test_assert_contains(const char *haystack, const char *needle, const 
 #define assert_status(expr, st) chute_test_assert_status((expr), (st), #expr, __FILE__, __LINE__)
 void chute_test_assert_status(int got, int want, const char *expr, const char *file, int line);
 
+/*
+ * Makes the process locale (setlocale(LC_ALL, ...)) one whose decimal point is a comma
+ * (de_DE, fr_FR, ...: Debian's locales-all has them) and returns its name, or NULL (the
+ * locale set back to "C") when none is installed: the caller then skips, saying why.
+ */
+const char *chute_test_comma_locale(void);
+
 /* Deterministic SplitMix64 stream for the tests' random inputs (fixed seeds, so a test is
  * the same run every time). */
 typedef struct rng {

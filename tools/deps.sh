@@ -4,7 +4,8 @@
 # parser), xmllint (tests check the SVG/KML outputs are well-formed), ecCodes (the GRIB2
 # component), Debian's python3 with numpy, pytest, matplotlib, setuptools and pip (the
 # Python package's tests; CHUTE_DEPS_PYTHON=0 skips them), OpenMPI (chute mc over MPI ranks;
-# CHUTE_DEPS_MPI=0 skips it) and, with
+# CHUTE_DEPS_MPI=0 skips it), locales-all (a decimal-comma locale for the locale tests;
+# CHUTE_DEPS_LOCALES=0 skips it) and, with
 # CHUTE_DEPS_ABI=1, abigail-tools (abidiff, the ABI check of tools/test.sh) and binutils.
 # Runs apt-get only when something is missing, and only as root (otherwise it says what to
 # install).
@@ -35,6 +36,12 @@ fi
 if [ "${CHUTE_DEPS_MPI:-1}" = 1 ]; then
     command -v mpicc >/dev/null 2>&1 || need+=(libopenmpi-dev)
     command -v mpirun >/dev/null 2>&1 || need+=(openmpi-bin)
+fi
+# A decimal-comma locale (de_DE, fr_FR: locales-all) for the tests that the library reads and
+# writes numbers the same in any locale (tests/test_locale.c, test_config_api); without one
+# they skip, saying so. CHUTE_DEPS_LOCALES=0 leaves it out.
+if [ "${CHUTE_DEPS_LOCALES:-1}" = 1 ]; then
+    locale -a 2>/dev/null | grep -qiE '^(de_DE|fr_FR)\.utf-?8$' || need+=(locales-all)
 fi
 if [ "${CHUTE_DEPS_VALGRIND:-0}" = 1 ]; then command -v valgrind >/dev/null 2>&1 || need+=(valgrind); fi
 # CHUTE_DEPS_FUZZ=1 (tools/fuzz.sh): clang and its libFuzzer runtime (libclang-rt-dev).

@@ -5,8 +5,8 @@
 #   bash tools/run-default.sh
 set -euo pipefail
 cd "$(dirname "$0")/.."
-# The main job needs neither the Python package's test tools nor OpenMPI (tools/test.sh installs them).
-CHUTE_DEPS_PYTHON=0 CHUTE_DEPS_MPI=0 bash tools/deps.sh
+# The main job needs neither the Python package's test tools, OpenMPI nor the test locales (tools/test.sh installs them).
+CHUTE_DEPS_PYTHON=0 CHUTE_DEPS_MPI=0 CHUTE_DEPS_LOCALES=0 bash tools/deps.sh
 jobs=$(nproc 2>/dev/null || echo 2)
 cmake -S . -B build -DCMAKE_BUILD_TYPE=Release -DCHUTE_BUILD_TESTS=OFF -DCHUTE_BUILD_CLI=ON >/dev/null
 cmake --build build -j "$jobs" --target chute_cli >/dev/null
