@@ -2,10 +2,12 @@
  * The GRIB2 component (lib/grib, chute_grib.h): small pressure-level files written here with
  * ecCodes from its bundled sample regular_ll_pl_grib2, read back by the real reader. The
  * profile at a point between grid nodes must equal the bilinear interpolation computed by
- * hand from the values written; two files give the profile linear in time.
+ * hand from the values written; two files give the profile linear in time; the same
+ * profile, to the bit, and messages with a '.' in a decimal-comma locale.
  */
 #define _POSIX_C_SOURCE 200809L /* mkstemp */
 #include <eccodes.h>
+#include <locale.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -193,6 +195,45 @@ static void test_errors(void **state)
     unlink(path);
 }
 
+/* An application in a decimal-comma locale (setlocale): the same profile to the bit, the
+ * component's messages with a '.' (lib/numlocale.h). Skipped without such a locale. */
+static void test_comma_locale(void **state)
+{
+    (void)state;
+    char path[64], err[512];
+    temp_path(path, sizeof path, "loc");
+    write_grib(path, all_fields, 4, 0.0);
+    double z[2][8], e[2][8], n[2][8], tz[2][8], t[2][8], pr[2][8];
+    size_t m;
+    for (int pass = 0; pass < 2; pass++) {
+        if (pass == 1 && !chute_test_comma_locale()) {
+            unlink(path);
+            fprintf(stderr, "test_grib: no decimal-comma locale is installed (tried de_DE.UTF-8, fr_FR.UTF-8, ...; "
+                            "Debian: apt-get install locales-all): the locale test is skipped\n");
+            skip();
+        }
+        memset(z[pass], 0, sizeof z[pass]), memset(e[pass], 0, sizeof e[pass]), memset(n[pass], 0, sizeof n[pass]);
+        memset(tz[pass], 0, sizeof tz[pass]), memset(t[pass], 0, sizeof t[pass]), memset(pr[pass], 0, sizeof pr[pass]);
+        chute_profile *p = NULL;
+        assert_ok(chute_profile_create(&p, NULL, 0));
+        int rc = chute_grib_read_profile(p, path, NULL, 0.0, 44.8, 1.3, err, sizeof err);
+        if (rc != CHUTE_OK) fail_msg("%s", err);
+        assert_ok(chute_profile_get_wind(p, 8, z[pass], e[pass], n[pass], &m));
+        assert_ok(chute_profile_get_thermo(p, 8, tz[pass], t[pass], pr[pass], NULL, NULL, &m));
+        assert_status(chute_grib_read_profile(p, path, NULL, 0.0, 50.25, 1.5, err, sizeof err), CHUTE_E_PARSE);
+        assert_contains(err, "latitude 50.25 is outside the grid");
+        chute_profile_destroy(p);
+    }
+    setlocale(LC_ALL, "C");
+    assert_memory_equal(z[0], z[1], sizeof z[0]);
+    assert_memory_equal(e[0], e[1], sizeof e[0]);
+    assert_memory_equal(n[0], n[1], sizeof n[0]);
+    assert_memory_equal(tz[0], tz[1], sizeof tz[0]);
+    assert_memory_equal(t[0], t[1], sizeof t[0]);
+    assert_memory_equal(pr[0], pr[1], sizeof pr[0]);
+    unlink(path);
+}
+
 /* The 3-D field: at the origin it is the profile there, linear in height between levels;
  * 10 km east it is the profile 10 km east; outside the grid the wind callback fails. */
 static void test_field(void **state)
@@ -259,6 +300,7 @@ int main(void)
         cmocka_unit_test(test_linear_in_time),
         cmocka_unit_test(test_errors),
         cmocka_unit_test(test_field),
+        cmocka_unit_test(test_comma_locale),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

@@ -12,6 +12,7 @@
  */
 #include "chute_grib.h"
 #include "grib_internal.h"
+#include "../numlocale.h"
 #include <eccodes.h>
 #include <eccodes_version.h>
 #include <math.h>
@@ -40,7 +41,7 @@ int chute_grib_i_fail(char *errbuf, size_t size, int status, const char *fmt, ..
     if (errbuf && size) {
         va_list ap;
         va_start(ap, fmt);
-        vsnprintf(errbuf, size, fmt, ap);
+        chute_i_vsnprintf(errbuf, size, fmt, ap); /* numbers with a '.' whatever the caller's locale */
         va_end(ap);
     }
     return status;
