@@ -22,6 +22,10 @@ foreach(src ${CHUTE_TEST_SOURCES})
   set_tests_properties(${name} PROPERTIES TIMEOUT 600)
 endforeach()
 
+# Without a decimal-comma locale installed test_locale has nothing to test: ctest shows it as
+# skipped (its message), not as passed.
+set_tests_properties(test_locale PROPERTIES SKIP_REGULAR_EXPRESSION "no decimal-comma locale is installed")
+
 # The GRIB2 component (lib/grib) against the shared libraries, as a program using it links;
 # it writes its GRIB2 files with ecCodes itself.
 if(TARGET chute_grib)
