@@ -44,6 +44,9 @@ typedef struct pm {
     double h;             /* height of the canopy's drag point above the payload */
     int zoned;
     size_t zone[2];       /* gust zone each drag point (payload, canopy) is locked in */
+    double zlo[2], zhi[2]; /* ...its bounds (chute_i_wind_zone_bounds), kept with it */
+    int wconst;           /* no wind, or a fixed mean: each point's wind is wz while its zone holds */
+    double wz[2][3];
     double drag_c, wind_p[3]; /* diagnostics of the last evaluation */
     chute_i_rho_anchor rho_anchor[2]; /* density near each drag point (atmosphere_density.h) */
     int staged;           /* a stage sequence runs (s->st is its state, as in 6-DOF) */
@@ -58,20 +61,33 @@ static int density(pm *p, int b, double z, double *rho)
     return CHUTE_OK;
 }
 
+/* Locks drag point b in gust zone j (or, unzoned, sets its wind): its bounds and, when the
+ * wind there is one vector (wconst), that vector, chute_i_wind_eval_zone's arithmetic with
+ * the mean evaluated once (setup). */
+static void set_zone(pm *p, int b, size_t j)
+{
+    const chute_wind *wd = p->s->wind;
+    p->zone[b] = j;
+    if (p->zoned) chute_i_wind_zone_bounds(wd, j, &p->zlo[b], &p->zhi[b]);
+    else p->zlo[b] = -HUGE_VAL, p->zhi[b] = HUGE_VAL;
+    if (!p->wconst) return;
+    double *w = p->wz[b];
+    if (!wd) {
+        v3_set(w, 0, 0, 0);
+        return;
+    }
+    v3_copy(w, p->mean);
+    if (p->zoned) {
+        w[0] += wd->zones[2 * j];
+        w[1] += wd->zones[2 * j + 1];
+    }
+}
+
 static int wind(pm *p, int b, const double pos[3], double t, double w[3])
 {
     const chute_wind *wd = p->s->wind;
-    if (!wd) {
-        v3_set(w, 0, 0, 0);
-        return CHUTE_OK;
-    }
-    if (p->mean_fixed) {
-        /* chute_i_wind_eval_zone's arithmetic with the mean evaluated once (setup) */
-        v3_copy(w, p->mean);
-        if (p->zoned) {
-            w[0] += wd->zones[2 * p->zone[b]];
-            w[1] += wd->zones[2 * p->zone[b] + 1];
-        }
+    if (p->wconst) {
+        v3_copy(w, p->wz[b]);
         return CHUTE_OK;
     }
     int rc = p->zoned ? chute_i_wind_eval_zone(wd, pos, t, p->zone[b], w) : chute_i_wind_eval(wd, pos, t, w);
@@ -88,19 +104,29 @@ static int rhs(pm *p, double t, const double *y, double *dy)
 {
     chute_sim *s = p->s;
     s->counter[CHUTE_COUNTER_RHS_EVALUATIONS]++;
-    double f = p->staged ? chute_i_area_fraction(s, t) : 1.0;
-    double cdd = p->staged ? chute_i_drogue_area(s, t) : 0.0;
-    double pc[3] = {y[0], y[1], y[2] + p->h};
-    double rho_p, rho_c, wp[3], wc[3];
+    double f = 1.0, cdd = 0.0;
+    if (p->staged) {
+        f = chute_i_area_fraction(s, t);
+        cdd = chute_i_drogue_area(s, t);
+    }
+    double rho_p, rho_c, wbuf[2][3];
+    const double *wp = p->wz[0], *wc = p->wz[1];
     CH_TRY(density(p, 0, y[2], &rho_p));
-    CH_TRY(wind(p, 0, y, t, wp));
+    if (!p->wconst) {
+        CH_TRY(wind(p, 0, y, t, wbuf[0]));
+        wp = wbuf[0];
+    }
     double vp[3], vc[3] = {0, 0, 0}, Vc = 0.0;
     v3_sub(vp, y + 3, wp);
     double fc = 0.0, F[3];
     if (f > 0.0) {
-        if (p->h > 0.0) CH_TRY(density(p, 1, pc[2], &rho_c));
+        if (p->h > 0.0) CH_TRY(density(p, 1, y[2] + p->h, &rho_c));
         else rho_c = rho_p;
-        CH_TRY(wind(p, 1, pc, t, wc));
+        if (!p->wconst) {
+            const double pc[3] = {y[0], y[1], y[2] + p->h};
+            CH_TRY(wind(p, 1, pc, t, wbuf[1]));
+            wc = wbuf[1];
+        }
         v3_sub(vc, y + 3, wc);
         Vc = v3_norm(vc);
         fc = 0.5 * rho_c * f * p->cda_c * Vc;
@@ -261,10 +287,8 @@ static int setup(pm *p, chute_sim *s)
         if (w->mean_scale != 1.0) v3_scale(p->mean, p->mean, w->mean_scale);
         if (w->dir_offset_deg != 0.0 || w->speed_factor != 1.0) chute_i_wind_turn(w, p->mean);
     }
-    if (p->zoned) {
-        p->zone[0] = chute_i_wind_zone_of(s->wind, s->y[2]);
-        p->zone[1] = chute_i_wind_zone_of(s->wind, s->y[2] + p->h);
-    }
+    p->wconst = !w || p->mean_fixed;
+    for (int b = 0; b < 2; b++) set_zone(p, b, p->zoned ? chute_i_wind_zone_of(w, s->y[2] + (b ? p->h : 0.0)) : 0);
     return CHUTE_OK;
 }
 
@@ -352,7 +376,7 @@ static void fire(pm *p, double t, const double *y)
         st->drogue_on = 0;
         st->phase = CH_PHASE_OPEN;
         chute_i_fill_start(s, t, V);
-        if (p->zoned) p->zone[1] = chute_i_wind_zone_of(s->wind, y[2] + p->h);
+        if (p->zoned) set_zone(p, 1, chute_i_wind_zone_of(s->wind, y[2] + p->h));
         break;
     default: /* CHUTE_STAGE_DISREEF */
         chute_i_fill_start(s, t, V);
@@ -451,13 +475,36 @@ static double past(const pm *p, const pm_event *e, const double *y)
     return e->dir < 0 ? e->zb - z : z - e->zb;
 }
 
+/* chute_i_crossing_time (sim_events.c), here where it inlines: the earliest root in (0, h]
+ * of z0 + v tau + a tau^2 / 2 = zb moving in direction dir, HUGE_VAL if none. */
+static inline double crossing_time(double z0, double v, double a, double zb, int dir, double h)
+{
+    double c = z0 - zb;
+    if (dir * c >= 0.0) return HUGE_VAL;
+    double roots[2];
+    int n = 0;
+    if (fabs(a) * h < 1e-9 * fabs(v)) {
+        if (v != 0.0) roots[n++] = -c / v;
+    } else {
+        double disc = v * v - 2.0 * a * c;
+        if (disc < 0.0) return HUGE_VAL;
+        double sq = sqrt(disc);
+        roots[n++] = (-v - sq) / a;
+        roots[n++] = (-v + sq) / a;
+    }
+    double best = HUGE_VAL;
+    for (int i = 0; i < n; i++)
+        if (roots[i] > 0.0 && roots[i] <= h && roots[i] < best && dir * (v + a * roots[i]) > 0.0) best = roots[i];
+    return best;
+}
+
 /* The events of the next step from y (k1 its derivative): the earliest predicted within h. */
 static double predict(const pm *p, const double *y, const double *k1, double h, pm_event *ev)
 {
     const chute_sim *s = p->s;
     double best = HUGE_VAL;
     pm_event e = {-1, -1, s->ground};
-    double tau = chute_i_crossing_time(y[2], y[5], k1[5], s->ground, -1, h);
+    double tau = crossing_time(y[2], y[5], k1[5], s->ground, -1, h);
     if (tau < best) {
         best = tau;
         *ev = e;
@@ -465,7 +512,7 @@ static double predict(const pm *p, const double *y, const double *k1, double h, 
     const chute_i_stage *g = next_stage(p);
     if (g && is_z_trigger(g->trigger)) {
         double zb = trigger_z(p, g);
-        tau = chute_i_crossing_time(y[2], y[5], k1[5], zb, -1, h);
+        tau = crossing_time(y[2], y[5], k1[5], zb, -1, h);
         if (tau < best) {
             best = tau;
             *ev = (pm_event){2, -1, zb};
@@ -473,12 +520,11 @@ static double predict(const pm *p, const double *y, const double *k1, double h, 
     }
     for (int b = 0; p->zoned && b < 2; b++) {
         if (b == 1 && p->staged && s->st.phase == CH_PHASE_PACKED) continue; /* no canopy drag yet */
-        double z = y[2] + (b ? p->h : 0.0), below, above;
-        chute_i_wind_zone_bounds(s->wind, p->zone[b], &below, &above);
+        double z = y[2] + (b ? p->h : 0.0);
         int dir = y[5] < 0.0 ? -1 : 1;
-        double zb = dir < 0 ? below : above;
+        double zb = dir < 0 ? p->zlo[b] : p->zhi[b];
         if (!isfinite(zb)) continue;
-        tau = chute_i_crossing_time(z, y[5], k1[5], zb, dir, h);
+        tau = crossing_time(z, y[5], k1[5], zb, dir, h);
         if (tau < best) {
             best = tau;
             e.b = b;
@@ -498,12 +544,10 @@ static int resync_zones(pm *p, const double *y)
     const chute_wind *w = p->s->wind;
     int changed = 0;
     for (int b = 0; b < 2; b++) {
-        double z = y[2] + (b ? p->h : 0.0), below, above;
+        double z = y[2] + (b ? p->h : 0.0), slack = PM_ZONE_SLACK * p->s->pm_atol;
         for (;;) {
-            chute_i_wind_zone_bounds(w, p->zone[b], &below, &above);
-            double slack = PM_ZONE_SLACK * p->s->pm_atol;
-            if (z < below - slack && p->zone[b] + 1 < w->nzones) p->zone[b]++;
-            else if (z > above + slack && p->zone[b] > 0) p->zone[b]--;
+            if (z < p->zlo[b] - slack && p->zone[b] + 1 < w->nzones) set_zone(p, b, p->zone[b] + 1);
+            else if (z > p->zhi[b] + slack && p->zone[b] > 0) set_zone(p, b, p->zone[b] - 1);
             else break;
             changed = 1;
         }
@@ -609,10 +653,9 @@ int chute_i_pm_run(chute_sim *s, double dt, double t_max)
         if (has_ev) cand[nc++] = ev;
         if (y1[2] < s->ground - PM_EVENT_TOL) cand[nc++] = (pm_event){-1, -1, s->ground};
         for (int b = 0; p.zoned && b < 2; b++) {
-            double z1 = y1[2] + (b ? p.h : 0.0), below, above;
-            chute_i_wind_zone_bounds(s->wind, p.zone[b], &below, &above);
-            if (z1 < below - PM_EVENT_TOL) cand[nc++] = (pm_event){b, -1, below};
-            else if (z1 > above + PM_EVENT_TOL) cand[nc++] = (pm_event){b, 1, above};
+            double z1 = y1[2] + (b ? p.h : 0.0);
+            if (z1 < p.zlo[b] - PM_EVENT_TOL) cand[nc++] = (pm_event){b, -1, p.zlo[b]};
+            else if (z1 > p.zhi[b] + PM_EVENT_TOL) cand[nc++] = (pm_event){b, 1, p.zhi[b]};
         }
         /* A dynamic-pressure or speed trigger crossed inside the step: the step ends there. */
         int fire_now = 0;
@@ -681,7 +724,7 @@ int chute_i_pm_run(chute_sim *s, double dt, double t_max)
         }
         if (has_ev && ev.b < 2) {
             /* The point moves to the next zone: the wind jumps, f(t, y) with it. */
-            p.zone[ev.b] = ev.dir < 0 ? p.zone[ev.b] + 1 : p.zone[ev.b] - 1;
+            set_zone(&p, ev.b, ev.dir < 0 ? p.zone[ev.b] + 1 : p.zone[ev.b] - 1);
             rc = rhs(&p, t, y, k1);
             if (rc != CHUTE_OK) {
                 put_state(&p, t, y);
