@@ -167,41 +167,58 @@ int chute_i_atmosphere_density(const chute_atmosphere *atm, double z, double *rh
     return CHUTE_OK;
 }
 
+/* o = a b truncated to degree 5 (coefficients of d^0 .. d^5). */
+static void poly5_mul(double *o, const double *a, const double *b)
+{
+    double r[6] = {0, 0, 0, 0, 0, 0};
+    for (int i = 0; i < 6; i++)
+        for (int j = 0; i + j < 6; j++) r[i + j] += a[i] * b[j];
+    memcpy(o, r, sizeof r);
+}
+
 int chute_i_atmosphere_density_near(const chute_atmosphere *atm, double z, chute_i_rho_anchor *a, double *rho)
 {
     if (atm->model != CHUTE_ATMOSPHERE_US1976 || atm->t_offset != 0.0)
         return chute_atmosphere_at(atm, z, rho, NULL, NULL, NULL);
     if (!(z >= US76_ZMIN && z <= US76_ZMAX)) return CHUTE_E_INVALID_ARG;
     const double h = US76_R0 * z / (US76_R0 + z);
-    if (a->valid && h >= a->lo && h < a->hi) {
-        const double u = a->u_per_h * (h - a->h0), *k = a->k;
-        *rho = a->rho0 * (1.0 + u * (k[0] + u * (k[1] + u * (k[2] + u * (k[3] + u * k[4])))));
-        return CHUTE_OK;
-    }
     /* A new anchor here: the full evaluation. */
     int b;
     double tm;
     *rho = us76_density_exp(h, &b, &tm);
     const us76_layer *ly = &US76_LAYERS[b];
-    a->valid = 1;
-    a->h0 = h;
-    a->rho0 = *rho;
-    double base = ly->h_base, top = b < 6 ? US76_LAYERS[b + 1].h_base : HUGE_VAL;
-    a->lo = h - CH_RHO_REACH > base ? h - CH_RHO_REACH : base;
-    a->hi = h + CH_RHO_REACH < top ? h + CH_RHO_REACH : top;
-    /* Eq. 18 inverted, z = R0 h / (R0 - h), widened by 1e-9 m: the exact test is on h. */
-    a->zlo = US76_R0 * a->lo / (US76_R0 - a->lo) - 1e-9;
-    a->zhi = isfinite(a->hi) ? US76_R0 * a->hi / (US76_R0 - a->hi) + 1e-9 : HUGE_VAL;
+    /* layer 0 also serves the 5 km below its base (us76_eval) */
+    double base = b > 0 ? ly->h_base : -HUGE_VAL, top = b < 6 ? US76_LAYERS[b + 1].h_base : HUGE_VAL;
+    double lo = h - CH_RHO_REACH > base ? h - CH_RHO_REACH : base;
+    double hi = h + CH_RHO_REACH < top ? h + CH_RHO_REACH : top;
+    /* Eq. 18 inverted, z = R0 h / (R0 - h); an ulp past a layer's edge changes nothing. */
+    a->zlo = US76_R0 * lo / (US76_R0 - lo);
+    a->zhi = US76_R0 * hi / (US76_R0 - hi);
+    if (a->zlo < US76_ZMIN) a->zlo = US76_ZMIN;
+    if (a->zhi > US76_ZMAX) a->zhi = US76_ZMAX;
+    a->z0 = z;
+    /* Eq. 18 about z: dh = A d / (1 + e d), e = 1 / (R0 + z), A = (R0 e)^2; the layer's u per
+     * unit dh (L / T_anchor, or -c isothermal) and its series' coefficients k. */
+    double k[6], s;
+    k[0] = 1.0;
     if (ly->lapse != 0.0) {
         const double n = -(1.0 + US76_G0 * US76_M0 / (US76_RSTAR * ly->lapse));
-        a->u_per_h = ly->lapse / tm;
-        a->k[0] = n;
-        for (int i = 1; i < 5; i++) a->k[i] = a->k[i - 1] * (n - i) / (i + 1);
+        s = ly->lapse / tm;
+        k[1] = n;
+        for (int i = 2; i < 6; i++) k[i] = k[i - 1] * (n - (i - 1)) / i;
     } else {
-        a->u_per_h = -US76_G0 * US76_M0 / (US76_RSTAR * ly->t_base);
-        a->k[0] = 1.0;
-        for (int i = 1; i < 5; i++) a->k[i] = a->k[i - 1] / (i + 1);
+        s = -US76_G0 * US76_M0 / (US76_RSTAR * ly->t_base);
+        for (int i = 1; i < 6; i++) k[i] = k[i - 1] / i;
     }
+    const double e = 1.0 / (US76_R0 + z), A = US76_R0 * e * US76_R0 * e;
+    double u[6] = {0.0, s * A, 0, 0, 0, 0}, P[6] = {k[5], 0, 0, 0, 0, 0};
+    for (int j = 2; j < 6; j++) u[j] = -e * u[j - 1];
+    for (int i = 4; i >= 0; i--) { /* Horner: P = P u + k_i */
+        poly5_mul(P, P, u);
+        P[0] += k[i];
+    }
+    for (int j = 0; j < 6; j++) a->c[j] = *rho * P[j];
+    a->c[0] = *rho;
     return CHUTE_OK;
 }
 

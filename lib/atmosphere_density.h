@@ -7,9 +7,11 @@
  *
  * chute_i_atmosphere_density_near: the same through an anchor, a full evaluation kept for
  * later calls within CH_RHO_REACH geopotential metres of it in the same layer: there the
- * density is the anchor's times the binomial series of (T/T_anchor)^n (gradient layers,
- * n = -(1 + g0 M0 / (R* L))) or the Taylor series of exp(-c dh) (isothermal), to the 5th
- * power of L dh / T ~ 2e-3: within 1e-13 relative of the exact value, a tenth of the cost.
+ * density is the anchor's Taylor polynomial in the geometric altitude, of degree 5, whose
+ * coefficients compose Eq. 18's dh/dz series with the binomial series of (T/T_anchor)^n
+ * (gradient layers, n = -(1 + g0 M0 / (R* L))) or the series of exp(-c dh) (isothermal).
+ * The first term left out is (dz / H)^6 / 720 of it, H >= 6 km the density's scale height:
+ * within 1e-14 relative of the exact value, a tenth of the cost (no division).
  */
 #ifndef CHUTE_ATMOSPHERE_DENSITY_H
 #define CHUTE_ATMOSPHERE_DENSITY_H
@@ -18,34 +20,23 @@
 #define CH_RHO_REACH 100.0
 
 typedef struct chute_i_rho_anchor {
-    int valid;
-    double h0, rho0;      /* geopotential height and density of the anchor */
-    double lo, hi;        /* where the series holds */
-    /* rho = rho0 (1 + u (k1 + u (k2 + u (k3 + u (k4 + u k5))))), u = u_per_h dh: gradient
-     * layer u = (L / T_anchor) dh and k the binomial coefficients of n; isothermal u = -c dh
-     * and k = 1, 1/2, 1/6, 1/24, 1/120. */
-    double u_per_h, k[5];
-    double zlo, zhi;      /* lo, hi as geometric altitudes */
+    /* rho = c0 + d (c1 + d (c2 + d (c3 + d (c4 + d c5)))), d = z - z0, for zlo <= z < zhi
+     * (geometric altitudes; a zeroed anchor holds nowhere). */
+    double zlo, zhi, z0, c[6];
 } chute_i_rho_anchor;
 
 int chute_i_atmosphere_density(const chute_atmosphere *atm, double z, double *rho);
-/* Geometric altitude range where the anchor's series holds (a->lo, a->hi in geopotential
- * height mapped back), so that a hit needs no call: chute_i_rho_near. */
 /* The density of chute_atmosphere_at to the bit, without its other outputs (sim_rhs.c). */
 int chute_i_atmosphere_density_exact(const chute_atmosphere *atm, double z, double *rho);
 int chute_i_atmosphere_density_near(const chute_atmosphere *atm, double z, chute_i_rho_anchor *a, double *rho);
 
-/* Eq. 18's geopotential height (atmosphere.c's US76_R0) and the anchor's series when it
- * holds; else the call (which may set a new anchor). */
+/* The anchor's polynomial when it holds; else the call (which may set a new anchor). */
 static inline int chute_i_rho_near(const chute_atmosphere *atm, double z, chute_i_rho_anchor *a, double *rho)
 {
-    if (a->valid && z >= a->zlo && z < a->zhi) {
-        const double h = 6356766.0 * z / (6356766.0 + z);
-        if (h >= a->lo && h < a->hi) {
-            const double u = a->u_per_h * (h - a->h0), *k = a->k;
-            *rho = a->rho0 * (1.0 + u * (k[0] + u * (k[1] + u * (k[2] + u * (k[3] + u * k[4])))));
-            return 0;
-        }
+    if (z >= a->zlo && z < a->zhi) {
+        const double d = z - a->z0, *c = a->c;
+        *rho = c[0] + d * (c[1] + d * (c[2] + d * (c[3] + d * (c[4] + d * c[5]))));
+        return 0;
     }
     return chute_i_atmosphere_density_near(atm, z, a, rho);
 }

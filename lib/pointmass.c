@@ -52,13 +52,18 @@ typedef struct pm {
     int staged;           /* a stage sequence runs (s->st is its state, as in 6-DOF) */
     int mean_fixed;       /* the mean wind is one vector everywhere (constant, no perturbation) */
     double mean[3];       /* ...this one, scaled and turned */
+    int fast;             /* rhs's own path: no stages, wconst */
+    double kc, kp, mg;    /* 0.5 cda_c, 0.5 cda_p, m g (the fast path's) */
 } pm;
 
-static int density(pm *p, int b, double z, double *rho)
+static int density_failed(pm *p, double z)
 {
-    if (chute_i_rho_near(p->s->atm, z, &p->rho_anchor[b], rho) != CHUTE_OK)
-        return chute_i_fail(&p->s->err, CHUTE_E_DIVERGED, "altitude %g m is outside the atmosphere model", z);
-    return CHUTE_OK;
+    return chute_i_fail(&p->s->err, CHUTE_E_DIVERGED, "altitude %g m is outside the atmosphere model", z);
+}
+
+static inline int density(pm *p, int b, double z, double *rho)
+{
+    return chute_i_rho_near(p->s->atm, z, &p->rho_anchor[b], rho) == CHUTE_OK ? CHUTE_OK : density_failed(p, z);
 }
 
 /* Locks drag point b in gust zone j (or, unzoned, sets its wind): its bounds and, when the
@@ -100,7 +105,7 @@ static int wind(pm *p, int b, const double pos[3], double t, double w[3])
 /* Eqs. 3D.1-3D.3: y = (r, v) of the payload's mass centre. With stages (Eq. 3D.5) the
  * canopy's drag area and enclosed air follow its fill, f and f^1.5 (0 while packed), and a
  * deployed drogue adds its drag at the payload. */
-static int rhs(pm *p, double t, const double *y, double *dy)
+static int rhs_general(pm *p, double t, const double *y, double *dy)
 {
     chute_sim *s = p->s;
     s->counter[CHUTE_COUNTER_RHS_EVALUATIONS]++;
@@ -147,6 +152,47 @@ static int rhs(pm *p, double t, const double *y, double *dy)
     dy[5] = F[2] / (p->m + p->k_ax * ma);
     p->drag_c = fc * Vc;
     v3_copy(p->wind_p, wp);
+    return CHUTE_OK;
+}
+
+/* rhs_general's arithmetic when nothing varies but the state: no stages, and each drag
+ * point's wind one vector while its zone holds (wconst); the density through the anchors
+ * inline. kc, kp, mg are 0.5 cda_c, 0.5 cda_p, m g (0.5 scales exactly: the same bits). */
+static int rhs(pm *p, double t, const double *y, double *dy)
+{
+    if (!p->fast) return rhs_general(p, t, y, dy);
+    p->s->counter[CHUTE_COUNTER_RHS_EVALUATIONS]++;
+    const double zp = y[2], zc = y[2] + p->h;
+    double rho_p, rho_c;
+    const chute_i_rho_anchor *ap = &p->rho_anchor[0], *ac = &p->rho_anchor[1];
+    if (zp >= ap->zlo && zp < ap->zhi) {
+        const double d = zp - ap->z0, *c = ap->c;
+        rho_p = c[0] + d * (c[1] + d * (c[2] + d * (c[3] + d * (c[4] + d * c[5]))));
+    } else {
+        CH_TRY(density(p, 0, zp, &rho_p));
+    }
+    if (p->h <= 0.0) {
+        rho_c = rho_p;
+    } else if (zc >= ac->zlo && zc < ac->zhi) {
+        const double d = zc - ac->z0, *c = ac->c;
+        rho_c = c[0] + d * (c[1] + d * (c[2] + d * (c[3] + d * (c[4] + d * c[5]))));
+    } else {
+        CH_TRY(density(p, 1, zc, &rho_c));
+    }
+    const double *wp = p->wz[0], *wc = p->wz[1];
+    double vp[3], vc[3];
+    v3_sub(vp, y + 3, wp);
+    v3_sub(vc, y + 3, wc);
+    double Vc = v3_norm(vc), fc = rho_c * p->kc * Vc, fp = rho_p * p->kp * v3_norm(vp), F[3];
+    for (int k = 0; k < 3; k++) F[k] = -fc * vc[k] - fp * vp[k];
+    F[2] -= p->mg;
+    double ma = p->ma_geo * rho_c;
+    v3_copy(dy, y + 3);
+    double ih = 1.0 / (p->m + p->k_lat * ma);
+    dy[3] = F[0] * ih;
+    dy[4] = F[1] * ih;
+    dy[5] = F[2] / (p->m + p->k_ax * ma);
+    p->drag_c = fc * Vc;
     return CHUTE_OK;
 }
 
@@ -237,7 +283,7 @@ static void put_state(pm *p, double t, const double *y)
     for (size_t i = 0; i < s->nlines; i++) s->tension[i] = 0.0;
     s->tension[s->nlines - 1] = p->drag_c; /* the riser holds the canopy's drag (quasi-static) */
     s->alpha_deg = 0.0;
-    v3_copy(s->wind_payload, p->wind_p);
+    v3_copy(s->wind_payload, p->fast ? p->wz[0] : p->wind_p); /* the last evaluation's */
     s->k1_valid = 0;
     s->zones_valid = 0;
     s->centroid_valid = 0;
@@ -288,6 +334,10 @@ static int setup(pm *p, chute_sim *s)
         if (w->dir_offset_deg != 0.0 || w->speed_factor != 1.0) chute_i_wind_turn(w, p->mean);
     }
     p->wconst = !w || p->mean_fixed;
+    p->fast = p->wconst && !p->staged;
+    p->kc = 0.5 * p->cda_c;
+    p->kp = 0.5 * p->cda_p;
+    p->mg = p->m * s->g;
     for (int b = 0; b < 2; b++) set_zone(p, b, p->zoned ? chute_i_wind_zone_of(w, s->y[2] + (b ? p->h : 0.0)) : 0);
     return CHUTE_OK;
 }
