@@ -34,6 +34,9 @@
 #define PM_TAYLOR_REACH (100.0 * s->pm_atol)
 #define PM_ZONE_SLACK 10.0
 #define PM_H0 0.01 /* first trial step, s: the controller adapts it within a few steps */
+/* The first step's error (~1e-11 at PM_H0 for case P) may grow it by up to this factor, the
+ * later ones by 5: from PM_H0 to a second long step, not through 0.05 and 0.25 s. */
+#define PM_FACMAX0 100.0
 
 typedef struct pm {
     chute_sim *s;
@@ -338,7 +341,15 @@ static int setup(pm *p, chute_sim *s)
     p->kc = 0.5 * p->cda_c;
     p->kp = 0.5 * p->cda_p;
     p->mg = p->m * s->g;
-    for (int b = 0; b < 2; b++) set_zone(p, b, p->zoned ? chute_i_wind_zone_of(w, s->y[2] + (b ? p->h : 0.0)) : 0);
+    for (int b = 0; b < 2; b++) {
+        set_zone(p, b, p->zoned ? chute_i_wind_zone_of(w, s->y[2] + (b ? p->h : 0.0)) : 0);
+        /* A point on a boundary (case P's payload at 1000 m) starts in the zone it moves
+         * into: locked in the other one, it would cross at once (a located step back to t). */
+        double z = s->y[2] + (b ? p->h : 0.0);
+        if (!p->zoned) continue;
+        if (s->y[5] < 0.0 && z - p->zlo[b] <= PM_EVENT_TOL && p->zone[b] + 1 < w->nzones) set_zone(p, b, p->zone[b] + 1);
+        else if (s->y[5] > 0.0 && p->zhi[b] - z <= PM_EVENT_TOL && p->zone[b] > 0) set_zone(p, b, p->zone[b] - 1);
+    }
     return CHUTE_OK;
 }
 
@@ -622,7 +633,7 @@ int chute_i_pm_run(chute_sim *s, double dt, double t_max)
     const double rec_dt = grid_interval(s->rec_interval, dt), buf_dt = grid_interval(s->buf_interval, dt);
     const double prog_dt = grid_interval(s->prog_interval, dt);
     double k_rec = 1.0, k_buf = 1.0, k_prog = 1.0;
-    double h = PM_H0;
+    double h = PM_H0, facmax = PM_FACMAX0;
     uint64_t steps = 0;
     int landed = y[2] <= s->ground;
     while (!landed) {
@@ -753,7 +764,10 @@ int chute_i_pm_run(chute_sim *s, double dt, double t_max)
         }
         /* Next step: the controller's answer to this step's error (a cut step keeps h). */
         double f = err > 0.0 ? 0.9 * pow(err, -0.2) : 5.0;
-        if (!cut && !has_ev) h = hs * (f > 5.0 ? 5.0 : f);
+        if (!cut && !has_ev) {
+            h = hs * (f > facmax ? facmax : f);
+            facmax = 5.0;
+        }
         if (has_ev) {
             /* The last PM_TAYLOR_REACH or less to the event, forward or back, by a Taylor step
              * of the locked zone's motion (k1 = f at the step's end): its point ends on the
