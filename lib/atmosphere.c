@@ -182,21 +182,31 @@ int chute_i_atmosphere_density_near(const chute_atmosphere *atm, double z, chute
         return chute_atmosphere_at(atm, z, rho, NULL, NULL, NULL);
     if (!(z >= US76_ZMIN && z <= US76_ZMAX)) return CHUTE_E_INVALID_ARG;
     const double h = US76_R0 * z / (US76_R0 + z);
-    /* A new anchor here: the full evaluation. */
-    int b;
-    double tm;
-    *rho = us76_density_exp(h, &b, &tm);
+    /* A new anchor: the full evaluation at h0, h itself for a first one; a point that left
+     * its anchor's reach sets the next one ahead of it, 0.99 of the reach on (in its layer),
+     * so that it lasts the whole reach, not half of it. */
+    int b = 0;
+    while (b < 6 && h >= US76_LAYERS[b + 1].h_base) b++;
     const us76_layer *ly = &US76_LAYERS[b];
     /* layer 0 also serves the 5 km below its base (us76_eval) */
     double base = b > 0 ? ly->h_base : -HUGE_VAL, top = b < 6 ? US76_LAYERS[b + 1].h_base : HUGE_VAL;
-    double lo = h - CH_RHO_REACH > base ? h - CH_RHO_REACH : base;
-    double hi = h + CH_RHO_REACH < top ? h + CH_RHO_REACH : top;
+    double h0 = h;
+    if (a->zlo < a->zhi && (z < a->zlo || z >= a->zhi)) {
+        h0 = z < a->zlo ? h - 0.99 * CH_RHO_REACH : h + 0.99 * CH_RHO_REACH;
+        if (h0 < base) h0 = base;
+        if (h0 >= top || US76_R0 * h0 / (US76_R0 - h0) < US76_ZMIN) h0 = h;
+    }
+    int b0;
+    double tm, rho0 = us76_density_exp(h0, &b0, &tm);
+    double lo = h0 - CH_RHO_REACH > base ? h0 - CH_RHO_REACH : base;
+    double hi = h0 + CH_RHO_REACH < top ? h0 + CH_RHO_REACH : top;
     /* Eq. 18 inverted, z = R0 h / (R0 - h); an ulp past a layer's edge changes nothing. */
+    const double z0 = h0 == h ? z : US76_R0 * h0 / (US76_R0 - h0);
     a->zlo = US76_R0 * lo / (US76_R0 - lo);
     a->zhi = US76_R0 * hi / (US76_R0 - hi);
     if (a->zlo < US76_ZMIN) a->zlo = US76_ZMIN;
     if (a->zhi > US76_ZMAX) a->zhi = US76_ZMAX;
-    a->z0 = z;
+    a->z0 = z0;
     /* Eq. 18 about z: dh = A d / (1 + e d), e = 1 / (R0 + z), A = (R0 e)^2; the layer's u per
      * unit dh (L / T_anchor, or -c isothermal) and its series' coefficients k. */
     double k[6], s;
@@ -210,15 +220,17 @@ int chute_i_atmosphere_density_near(const chute_atmosphere *atm, double z, chute
         s = -US76_G0 * US76_M0 / (US76_RSTAR * ly->t_base);
         for (int i = 1; i < 6; i++) k[i] = k[i - 1] / i;
     }
-    const double e = 1.0 / (US76_R0 + z), A = US76_R0 * e * US76_R0 * e;
+    const double e = 1.0 / (US76_R0 + z0), A = US76_R0 * e * US76_R0 * e;
     double u[6] = {0.0, s * A, 0, 0, 0, 0}, P[6] = {k[5], 0, 0, 0, 0, 0};
     for (int j = 2; j < 6; j++) u[j] = -e * u[j - 1];
     for (int i = 4; i >= 0; i--) { /* Horner: P = P u + k_i */
         poly5_mul(P, P, u);
         P[0] += k[i];
     }
-    for (int j = 0; j < 6; j++) a->c[j] = *rho * P[j];
-    a->c[0] = *rho;
+    for (int j = 0; j < 6; j++) a->c[j] = rho0 * P[j];
+    a->c[0] = rho0;
+    const double d = z - z0, *c = a->c;
+    *rho = c[0] + d * (c[1] + d * (c[2] + d * (c[3] + d * (c[4] + d * c[5]))));
     return CHUTE_OK;
 }
 

@@ -268,6 +268,25 @@ static int locate(pm *p, double t, const double *y, const double *k1, double h, 
 
 /* ---------------------------------------------------------------- the run */
 
+/* e^(-1/5) for the step factor (e > 0; beyond 1e+-250 a value past the factor's bounds): the
+ * exponent's fifth from the bits (within 6 %), then three Newton steps on y^-5 = e (error
+ * 3 d^2 each: ~1e-6), a third of pow's cost. The controller's factor needs no more. */
+static double inv_root5(double e)
+{
+    if (!(e > 1e-250)) return 1e50; /* any factor's cap */
+    if (!(e < 1e250)) return 0.0;
+    uint64_t b;
+    memcpy(&b, &e, sizeof b);
+    b = 0x3FF0000000000000u / 5u * 6u - b / 5u;
+    double y;
+    memcpy(&y, &b, sizeof y);
+    for (int i = 0; i < 3; i++) {
+        double y2 = y * y;
+        y *= 1.2 - 0.2 * e * (y2 * y2 * y);
+    }
+    return y;
+}
+
 /* The point mass's state as the simulation's (6-DOF layout: both bodies move with it). */
 static void put_state(pm *p, double t, const double *y)
 {
@@ -695,7 +714,7 @@ int chute_i_pm_run(chute_sim *s, double dt, double t_max)
         }
         if (!(err <= 1.0)) {
             steps--;
-            double f = err > 0.0 ? 0.9 * pow(err, -0.2) : 0.2; /* NaN: the smallest factor */
+            double f = err > 0.0 ? 0.9 * inv_root5(err) : 0.2; /* NaN: the smallest factor */
             h = hs * (f < 0.2 ? 0.2 : f);
             if (!(h > 1e-12 * (1.0 + fabs(t)))) {
                 put_state(&p, t, y);
@@ -763,7 +782,7 @@ int chute_i_pm_run(chute_sim *s, double dt, double t_max)
             s->max_riser_t = t;
         }
         /* Next step: the controller's answer to this step's error (a cut step keeps h). */
-        double f = err > 0.0 ? 0.9 * pow(err, -0.2) : 5.0;
+        double f = err > 0.0 ? 0.9 * inv_root5(err) : 5.0;
         if (!cut && !has_ev) {
             h = hs * (f > facmax ? facmax : f);
             facmax = 5.0;
