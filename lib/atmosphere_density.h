@@ -10,14 +10,15 @@
  * density is the anchor's Taylor polynomial in the geometric altitude, of degree 5, whose
  * coefficients compose Eq. 18's dh/dz series with the binomial series of (T/T_anchor)^n
  * (gradient layers, n = -(1 + g0 M0 / (R* L))) or the series of exp(-c dh) (isothermal).
- * The first term left out is (dz / H)^6 / 720 of it, H >= 6 km the density's scale height:
- * within 1e-14 relative of the exact value, a tenth of the cost (no division).
+ * The first term left out is (dz / H)^6 / 720 of it, H >= 5.5 km the density's scale height
+ * (9 km near the ground): within 5e-12 relative of the exact value (2e-13 below 11 km), a
+ * tenth of the cost (no division).
  */
 #ifndef CHUTE_ATMOSPHERE_DENSITY_H
 #define CHUTE_ATMOSPHERE_DENSITY_H
 #include "chute/atmosphere.h"
 
-#define CH_RHO_REACH 100.0
+#define CH_RHO_REACH 200.0
 
 typedef struct chute_i_rho_anchor {
     /* rho = c0 + d (c1 + d (c2 + d (c3 + d (c4 + d c5)))), d = z - z0, for zlo <= z < zhi

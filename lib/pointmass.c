@@ -207,30 +207,34 @@ static int rhs(pm *p, double t, const double *y, double *dy)
  */
 static int dp5(pm *p, double t, const double *y, const double *k1, double h, double *y1, double *k7, double *err)
 {
+    /* the tableau's coefficients times h, once per step */
+    const double a21 = h * (1.0 / 5.0), a31 = h * (3.0 / 40.0), a32 = h * (9.0 / 40.0);
+    const double a41 = h * (44.0 / 45.0), a42 = h * (-56.0 / 15.0), a43 = h * (32.0 / 9.0);
+    const double a51 = h * (19372.0 / 6561.0), a52 = h * (-25360.0 / 2187.0), a53 = h * (64448.0 / 6561.0),
+                 a54 = h * (-212.0 / 729.0);
+    const double a61 = h * (9017.0 / 3168.0), a62 = h * (-355.0 / 33.0), a63 = h * (46732.0 / 5247.0),
+                 a64 = h * (49.0 / 176.0), a65 = h * (-5103.0 / 18656.0);
+    const double b1 = h * (35.0 / 384.0), b3 = h * (500.0 / 1113.0), b4 = h * (125.0 / 192.0),
+                 b5 = h * (-2187.0 / 6784.0), b6 = h * (11.0 / 84.0);
+    const double e1 = h * (71.0 / 57600.0), e3 = h * (-71.0 / 16695.0), e4 = h * (71.0 / 1920.0),
+                 e5 = h * (-17253.0 / 339200.0), e6 = h * (22.0 / 525.0), e7 = h * (-1.0 / 40.0);
     double k2[6], k3[6], k4[6], k5[6], k6[6], yt[6];
-    for (int i = 0; i < 6; i++) yt[i] = y[i] + h * (1.0 / 5.0) * k1[i];
+    for (int i = 0; i < 6; i++) yt[i] = y[i] + a21 * k1[i];
     CH_TRY(rhs(p, t + h / 5.0, yt, k2));
-    for (int i = 0; i < 6; i++) yt[i] = y[i] + h * (3.0 / 40.0 * k1[i] + 9.0 / 40.0 * k2[i]);
+    for (int i = 0; i < 6; i++) yt[i] = y[i] + (a31 * k1[i] + a32 * k2[i]);
     CH_TRY(rhs(p, t + 3.0 * h / 10.0, yt, k3));
-    for (int i = 0; i < 6; i++) yt[i] = y[i] + h * (44.0 / 45.0 * k1[i] - 56.0 / 15.0 * k2[i] + 32.0 / 9.0 * k3[i]);
+    for (int i = 0; i < 6; i++) yt[i] = y[i] + (a41 * k1[i] + a42 * k2[i] + a43 * k3[i]);
     CH_TRY(rhs(p, t + 4.0 * h / 5.0, yt, k4));
-    for (int i = 0; i < 6; i++)
-        yt[i] = y[i] + h * (19372.0 / 6561.0 * k1[i] - 25360.0 / 2187.0 * k2[i] + 64448.0 / 6561.0 * k3[i] -
-                            212.0 / 729.0 * k4[i]);
+    for (int i = 0; i < 6; i++) yt[i] = y[i] + (a51 * k1[i] + a52 * k2[i] + a53 * k3[i] + a54 * k4[i]);
     CH_TRY(rhs(p, t + 8.0 * h / 9.0, yt, k5));
-    for (int i = 0; i < 6; i++)
-        yt[i] = y[i] + h * (9017.0 / 3168.0 * k1[i] - 355.0 / 33.0 * k2[i] + 46732.0 / 5247.0 * k3[i] +
-                            49.0 / 176.0 * k4[i] - 5103.0 / 18656.0 * k5[i]);
+    for (int i = 0; i < 6; i++) yt[i] = y[i] + (a61 * k1[i] + a62 * k2[i] + a63 * k3[i] + a64 * k4[i] + a65 * k5[i]);
     CH_TRY(rhs(p, t + h, yt, k6));
-    for (int i = 0; i < 6; i++)
-        y1[i] = y[i] + h * (35.0 / 384.0 * k1[i] + 500.0 / 1113.0 * k3[i] + 125.0 / 192.0 * k4[i] -
-                            2187.0 / 6784.0 * k5[i] + 11.0 / 84.0 * k6[i]);
+    for (int i = 0; i < 6; i++) y1[i] = y[i] + (b1 * k1[i] + b3 * k3[i] + b4 * k4[i] + b5 * k5[i] + b6 * k6[i]);
     CH_TRY(rhs(p, t + h, y1, k7));
     const chute_sim *s = p->s;
     double e = 0.0;
     for (int i = 0; i < 6; i++) {
-        double d = h * (71.0 / 57600.0 * k1[i] - 71.0 / 16695.0 * k3[i] + 71.0 / 1920.0 * k4[i] -
-                        17253.0 / 339200.0 * k5[i] + 22.0 / 525.0 * k6[i] - 1.0 / 40.0 * k7[i]);
+        double d = e1 * k1[i] + e3 * k3[i] + e4 * k4[i] + e5 * k5[i] + e6 * k6[i] + e7 * k7[i];
         double a = fabs(y[i]) > fabs(y1[i]) ? fabs(y[i]) : fabs(y1[i]);
         double r = fabs(d) / (s->pm_atol + s->pm_rtol * a);
         if (!(r <= e)) e = r; /* a NaN propagates */

@@ -4,9 +4,9 @@
  * atmosphere of chute_atmosphere_at, in every layer and across the anchor's whole reach.
  *
  * Bound: the first term the polynomial leaves out is (dz / H)^6 / 720 of the density, H the
- * density's scale height (>= 5.5 km in the standard's layers, at its top): 4e-14 at
- * dz = 100 m; the rest is rounding of a dozen operations and exp/log against pow (a few
- * ulp). Asserted: 1e-12 relative.
+ * density's scale height (>= 5.5 km in the standard's layers, at its top): 3e-12 at the
+ * reach dz = 200 m (2e-13 in the troposphere, H ~ 9 km); the rest is rounding of a dozen
+ * operations and exp/log against pow (a few ulp); measured 4.4e-12. Asserted: 1e-11 relative.
  */
 #define _POSIX_C_SOURCE 200809L
 #include <setjmp.h>
@@ -26,7 +26,7 @@ static double exact(const chute_atmosphere *a, double z)
     return rho;
 }
 
-/* Anchors in each layer and at its edges, probed over +-120 m (past the reach: a new anchor
+/* Anchors in each layer and at its edges, probed over +-420 m (past the reach: a new anchor
  * must take over) in steps of 0.7 m; the anchor is reset for each probe's sweep and kept
  * along it, as the integrator keeps it. */
 static void test_anchored_density(void **state)
@@ -43,7 +43,7 @@ static void test_anchored_density(void **state)
     for (size_t i = 0; i < sizeof z0 / sizeof z0[0]; i++) {
         chute_i_rho_anchor an;
         memset(&an, 0, sizeof an);
-        for (double d = -120.0; d <= 120.0; d += 0.7) {
+        for (double d = -420.0; d <= 420.0; d += 0.7) {
             double z = z0[i] + d;
             if (z < -5000.0 || z > 86000.0) continue;
             int hit = z >= an.zlo && z < an.zhi;
@@ -53,13 +53,13 @@ static void test_anchored_density(void **state)
             if (e > worst) worst = e;
             hits += (size_t)hit;
             calls++;
-            assert_true(e < 1e-12);
+            assert_true(e < 1e-11);
             /* the anchor holds where it was set */
             assert_true(z >= an.zlo && z < an.zhi + 1e-9);
         }
     }
     print_message("anchored density: %zu of %zu calls on an anchor, worst relative error %.2g\n", hits, calls, worst);
-    assert_true(hits > 9 * calls / 10); /* the anchor is used: ~1 new one per 100 m */
+    assert_true(hits > 9 * calls / 10); /* the anchor is used: ~1 new one per 200 m */
     /* Outside the standard's range: refused, not extrapolated. */
     chute_i_rho_anchor an;
     memset(&an, 0, sizeof an);
