@@ -108,6 +108,9 @@ static int wind(pm *p, int b, const double pos[3], double t, double w[3])
 /* Eqs. 3D.1-3D.3: y = (r, v) of the payload's mass centre. With stages (Eq. 3D.5) the
  * canopy's drag area and enclosed air follow its fill, f and f^1.5 (0 while packed), and a
  * deployed drogue adds its drag at the payload. */
+#if defined(__GNUC__)
+__attribute__((noinline)) /* off rhs's path: rhs then saves no registers */
+#endif
 static int rhs_general(pm *p, double t, const double *y, double *dy)
 {
     chute_sim *s = p->s;
@@ -159,28 +162,25 @@ static int rhs_general(pm *p, double t, const double *y, double *dy)
 }
 
 /* rhs_general's arithmetic when nothing varies but the state: no stages, and each drag
- * point's wind one vector while its zone holds (wconst); the density through the anchors
- * inline. kc, kp, mg are 0.5 cda_c, 0.5 cda_p, m g (0.5 scales exactly: the same bits). */
+ * point's wind one vector while its zone holds (wconst); the density from the anchors
+ * inline. kc, kp, mg are 0.5 cda_c, 0.5 cda_p, m g (0.5 scales exactly: the same bits). No
+ * call on this path, so nothing to save and restore. */
 static int rhs(pm *p, double t, const double *y, double *dy)
 {
-    if (!p->fast) return rhs_general(p, t, y, dy);
-    p->s->counter[CHUTE_COUNTER_RHS_EVALUATIONS]++;
     const double zp = y[2], zc = y[2] + p->h;
-    double rho_p, rho_c;
     const chute_i_rho_anchor *ap = &p->rho_anchor[0], *ac = &p->rho_anchor[1];
-    if (zp >= ap->zlo && zp < ap->zhi) {
-        const double d = zp - ap->z0, *c = ap->c;
-        rho_p = c[0] + d * (c[1] + d * (c[2] + d * (c[3] + d * (c[4] + d * c[5]))));
-    } else {
-        CH_TRY(density(p, 0, zp, &rho_p));
-    }
-    if (p->h <= 0.0) {
-        rho_c = rho_p;
-    } else if (zc >= ac->zlo && zc < ac->zhi) {
-        const double d = zc - ac->z0, *c = ac->c;
+    /* anything else (a new anchor, another atmosphere: rhs_general asks for the density) */
+    if (!p->fast || !(zp >= ap->zlo && zp < ap->zhi) || (p->h > 0.0 && !(zc >= ac->zlo && zc < ac->zhi)))
+        return rhs_general(p, t, y, dy);
+    p->s->counter[CHUTE_COUNTER_RHS_EVALUATIONS]++;
+    double d = zp - ap->z0;
+    const double *c = ap->c;
+    const double rho_p = c[0] + d * (c[1] + d * (c[2] + d * (c[3] + d * (c[4] + d * c[5]))));
+    double rho_c = rho_p;
+    if (p->h > 0.0) {
+        d = zc - ac->z0;
+        c = ac->c;
         rho_c = c[0] + d * (c[1] + d * (c[2] + d * (c[3] + d * (c[4] + d * c[5]))));
-    } else {
-        CH_TRY(density(p, 1, zc, &rho_c));
     }
     const double *wp = p->wz[0], *wc = p->wz[1];
     double vp[3], vc[3];
