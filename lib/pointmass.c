@@ -161,11 +161,22 @@ static int rhs_general(pm *p, double t, const double *y, double *dy)
     return CHUTE_OK;
 }
 
+/* The anchor's polynomial (chute_i_rho_near's arithmetic). Estrin's scheme (half the
+ * dependent operations) was measured no faster. */
+static inline double rho_poly(const chute_i_rho_anchor *a, double z)
+{
+    const double d = z - a->z0, *c = a->c;
+    return c[0] + d * (c[1] + d * (c[2] + d * (c[3] + d * (c[4] + d * c[5]))));
+}
+
 /* rhs_general's arithmetic when nothing varies but the state: no stages, and each drag
  * point's wind one vector while its zone holds (wconst); the density from the anchors
  * inline. kc, kp, mg are 0.5 cda_c, 0.5 cda_p, m g (0.5 scales exactly: the same bits). No
  * call on this path, so nothing to save and restore. */
-static int rhs(pm *p, double t, const double *y, double *dy)
+#if defined(__GNUC__)
+__attribute__((always_inline)) /* into dp5's stages: no call, the state stays in registers */
+#endif
+static inline int rhs(pm *p, double t, const double *y, double *dy)
 {
     const double zp = y[2], zc = y[2] + p->h;
     const chute_i_rho_anchor *ap = &p->rho_anchor[0], *ac = &p->rho_anchor[1];
@@ -173,15 +184,7 @@ static int rhs(pm *p, double t, const double *y, double *dy)
     if (!p->fast || !(zp >= ap->zlo && zp < ap->zhi) || (p->h > 0.0 && !(zc >= ac->zlo && zc < ac->zhi)))
         return rhs_general(p, t, y, dy);
     p->s->counter[CHUTE_COUNTER_RHS_EVALUATIONS]++;
-    double d = zp - ap->z0;
-    const double *c = ap->c;
-    const double rho_p = c[0] + d * (c[1] + d * (c[2] + d * (c[3] + d * (c[4] + d * c[5]))));
-    double rho_c = rho_p;
-    if (p->h > 0.0) {
-        d = zc - ac->z0;
-        c = ac->c;
-        rho_c = c[0] + d * (c[1] + d * (c[2] + d * (c[3] + d * (c[4] + d * c[5]))));
-    }
+    const double rho_p = rho_poly(ap, zp), rho_c = p->h > 0.0 ? rho_poly(ac, zc) : rho_p;
     const double *wp = p->wz[0], *wc = p->wz[1];
     double vp[3], vc[3];
     v3_sub(vp, y + 3, wp);
