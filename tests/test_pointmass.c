@@ -286,36 +286,40 @@ static void test_constant_wind_drift(void **state)
 /* ---------------------------------------------------------------- the integrator */
 
 /*
- * The adaptive step is set by accuracy: in case P's 3-D gusts the landing at the default
- * tolerances is within 1 cm of the run at tolerances 10^6 times tighter (the converged
- * solution), with a small fraction of the 6-DOF model's ~5300 steps.
+ * The adaptive step is set by accuracy: in case P's gusts (3-D and 2-D, 12 draws each) the
+ * landing at the default tolerances is within 1 cm of the run at tolerances 10^6 times
+ * tighter (the converged solution; measured at most 1.8 mm over 100 draws,
+ * docs/performance.md), with a small fraction of the 6-DOF model's ~5300 steps.
  */
 static void test_converged(void **state)
 {
     (void)state;
-    chute_wind *w;
-    assert_ok(chute_case_p_wind_create(CHUTE_GUST_3D, 8.0, &w, NULL, 0));
     double worst = 0.0;
-    for (uint64_t seed = 1; seed <= 4; seed++) {
-        assert_ok(chute_wind_draw(w, seed, 0));
-        double p[2][3], t[2], v[3];
-        uint64_t steps = 0;
-        for (int k = 0; k < 2; k++) {
-            chute_sim *s = case_p_3dof(w);
-            if (k) assert_ok(chute_i_pm_set_tolerance(s, CH_PM_RTOL * 1e-6, CH_PM_ATOL * 1e-6));
-            land(s, &t[k], p[k], v);
-            if (!k) assert_ok(chute_sim_get_counter(s, CHUTE_COUNTER_STEPS, &steps));
-            chute_sim_destroy(s);
+    for (int mode = 0; mode < 2; mode++) {
+        chute_wind *w;
+        assert_ok(chute_case_p_wind_create(mode ? CHUTE_GUST_2D : CHUTE_GUST_3D, 8.0, &w, NULL, 0));
+        for (uint64_t seed = 1; seed <= 12; seed++) {
+            assert_ok(chute_wind_draw(w, seed, 0));
+            double p[2][3], t[2], v[3];
+            uint64_t steps = 0;
+            for (int k = 0; k < 2; k++) {
+                chute_sim *s = case_p_3dof(w);
+                if (k) assert_ok(chute_i_pm_set_tolerance(s, CH_PM_RTOL * 1e-6, CH_PM_ATOL * 1e-6));
+                land(s, &t[k], p[k], v);
+                if (!k) assert_ok(chute_sim_get_counter(s, CHUTE_COUNTER_STEPS, &steps));
+                chute_sim_destroy(s);
+            }
+            double d = hypot(p[0][0] - p[1][0], p[0][1] - p[1][1]);
+            print_message("%s gust, seed %llu: %llu steps, landing %.3g m from the converged one, time %.2g s\n",
+                          mode ? "2-D" : "3-D", (unsigned long long)seed, (unsigned long long)steps, d, t[0] - t[1]);
+            assert_true(steps < 500);
+            assert_near(t[0], t[1], 1e-3);
+            if (d > worst) worst = d;
         }
-        double d = hypot(p[0][0] - p[1][0], p[0][1] - p[1][1]);
-        print_message("seed %llu: %llu steps, landing %.3g m from the converged one, time %.2g s\n",
-                      (unsigned long long)seed, (unsigned long long)steps, d, t[0] - t[1]);
-        assert_true(steps < 500);
-        assert_near(t[0], t[1], 1e-3);
-        if (d > worst) worst = d;
+        chute_wind_destroy(w);
     }
+    print_message("worst landing distance from the converged one: %.3g m\n", worst);
     assert_true(worst < 0.01);
-    chute_wind_destroy(w);
 }
 
 /* ---------------------------------------------------------------- the gust study */
