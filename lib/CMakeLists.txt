@@ -18,6 +18,7 @@ set(CHUTE_SOURCES
   sim_events.c
   sim_run.c
   pointmass.c
+  pointmass_ode.c
   stages.c
   inflation.c
   stable_step.c

@@ -19,9 +19,9 @@
  * triggers are located inside the step that crosses them.
  */
 #include <string.h>
-#include "atmosphere_density.h"
-#include "sim_internal.h"
-#include "vec3.h"
+#include "pointmass_internal.h"
+
+typedef chute_i_pm pm;
 
 /* A step that ends on an event (a zone boundary, the ground, a stage's altitude) is cut
  * where the event is predicted (quadratic in time from the step's start). If its point then
@@ -37,241 +37,6 @@
 /* The first step's error (~1e-11 at PM_H0 for case P) may grow it by up to this factor, the
  * later ones by 5: from PM_H0 to a second long step, not through 0.05 and 0.25 s. */
 #define PM_FACMAX0 100.0
-
-typedef struct pm {
-    chute_sim *s;
-    double m;             /* true mass: payload + canopy (+ massive confluence point) */
-    double ma_geo;        /* pi D0^3 / 12: the canopy's enclosed air per unit density (Eq. 3) */
-    double k_lat, k_ax;   /* the canopy's added-mass factors */
-    double cda_c, cda_p;  /* drag areas: canopy C_T(0) S0 (scaled), payload C_D A */
-    double h;             /* height of the canopy's drag point above the payload */
-    int zoned;
-    size_t zone[2];       /* gust zone each drag point (payload, canopy) is locked in */
-    double zlo[2], zhi[2]; /* ...its bounds (chute_i_wind_zone_bounds), kept with it */
-    int wconst;           /* no wind, or a fixed mean: each point's wind is wz while its zone holds */
-    double wz[2][3];
-    double drag_c, wind_p[3]; /* diagnostics of the last evaluation */
-    chute_i_rho_anchor rho_anchor[2]; /* density near each drag point (atmosphere_density.h) */
-    int staged;           /* a stage sequence runs (s->st is its state, as in 6-DOF) */
-    int mean_fixed;       /* the mean wind is one vector everywhere (constant, no perturbation) */
-    double mean[3];       /* ...this one, scaled and turned */
-    int fast;             /* rhs's own path: no stages, wconst */
-    double kc, kp, mg;    /* 0.5 cda_c, 0.5 cda_p, m g (the fast path's) */
-} pm;
-
-static int density_failed(pm *p, double z)
-{
-    return chute_i_fail(&p->s->err, CHUTE_E_DIVERGED, "altitude %g m is outside the atmosphere model", z);
-}
-
-static inline int density(pm *p, int b, double z, double *rho)
-{
-    return chute_i_rho_near(p->s->atm, z, &p->rho_anchor[b], rho) == CHUTE_OK ? CHUTE_OK : density_failed(p, z);
-}
-
-/* Locks drag point b in gust zone j (or, unzoned, sets its wind): its bounds and, when the
- * wind there is one vector (wconst), that vector, chute_i_wind_eval_zone's arithmetic with
- * the mean evaluated once (setup). */
-static void set_zone(pm *p, int b, size_t j)
-{
-    const chute_wind *wd = p->s->wind;
-    p->zone[b] = j;
-    if (p->zoned) chute_i_wind_zone_bounds(wd, j, &p->zlo[b], &p->zhi[b]);
-    else p->zlo[b] = -HUGE_VAL, p->zhi[b] = HUGE_VAL;
-    if (!p->wconst) return;
-    double *w = p->wz[b];
-    if (!wd) {
-        v3_set(w, 0, 0, 0);
-        return;
-    }
-    v3_copy(w, p->mean);
-    if (p->zoned) {
-        w[0] += wd->zones[2 * j];
-        w[1] += wd->zones[2 * j + 1];
-    }
-}
-
-static int wind(pm *p, int b, const double pos[3], double t, double w[3])
-{
-    const chute_wind *wd = p->s->wind;
-    if (p->wconst) {
-        v3_copy(w, p->wz[b]);
-        return CHUTE_OK;
-    }
-    int rc = p->zoned ? chute_i_wind_eval_zone(wd, pos, t, p->zone[b], w) : chute_i_wind_eval(wd, pos, t, w);
-    if (rc != CHUTE_OK)
-        return chute_i_fail(&p->s->err, rc, "the wind field failed for the %s at (%.6g, %.6g, %.6g) m, t = %.6g s",
-                            b ? "canopy" : "payload", pos[0], pos[1], pos[2], t);
-    return CHUTE_OK;
-}
-
-/* Eqs. 3D.1-3D.3: y = (r, v) of the payload's mass centre. With stages (Eq. 3D.5) the
- * canopy's drag area and enclosed air follow its fill, f and f^1.5 (0 while packed), and a
- * deployed drogue adds its drag at the payload. */
-#if defined(__GNUC__)
-__attribute__((noinline)) /* off rhs's path: rhs then saves no registers */
-#endif
-static int rhs_general(pm *p, double t, const double *y, double *dy)
-{
-    chute_sim *s = p->s;
-    s->counter[CHUTE_COUNTER_RHS_EVALUATIONS]++;
-    double f = 1.0, cdd = 0.0;
-    if (p->staged) {
-        f = chute_i_area_fraction(s, t);
-        cdd = chute_i_drogue_area(s, t);
-    }
-    double rho_p, rho_c, wbuf[2][3];
-    const double *wp = p->wz[0], *wc = p->wz[1];
-    CH_TRY(density(p, 0, y[2], &rho_p));
-    if (!p->wconst) {
-        CH_TRY(wind(p, 0, y, t, wbuf[0]));
-        wp = wbuf[0];
-    }
-    double vp[3], vc[3] = {0, 0, 0}, Vc = 0.0;
-    v3_sub(vp, y + 3, wp);
-    double fc = 0.0, F[3];
-    if (f > 0.0) {
-        if (p->h > 0.0) CH_TRY(density(p, 1, y[2] + p->h, &rho_c));
-        else rho_c = rho_p;
-        if (!p->wconst) {
-            const double pc[3] = {y[0], y[1], y[2] + p->h};
-            CH_TRY(wind(p, 1, pc, t, wbuf[1]));
-            wc = wbuf[1];
-        }
-        v3_sub(vc, y + 3, wc);
-        Vc = v3_norm(vc);
-        fc = 0.5 * rho_c * f * p->cda_c * Vc;
-    } else {
-        rho_c = rho_p;
-    }
-    double fp = 0.5 * rho_p * (p->cda_p + cdd) * v3_norm(vp);
-    for (int k = 0; k < 3; k++) F[k] = -fc * vc[k] - fp * vp[k];
-    F[2] -= p->m * s->g;
-    double ma = p->ma_geo * rho_c;
-    if (f != 1.0) ma *= f * sqrt(f);
-    /* Eq. 3D.4: the enclosed air laterally on the horizontal motion, axially on the vertical
-     * (the canopy's axis vertical, as in a settled descent). */
-    v3_copy(dy, y + 3);
-    double ih = 1.0 / (p->m + p->k_lat * ma);
-    dy[3] = F[0] * ih;
-    dy[4] = F[1] * ih;
-    dy[5] = F[2] / (p->m + p->k_ax * ma);
-    p->drag_c = fc * Vc;
-    v3_copy(p->wind_p, wp);
-    return CHUTE_OK;
-}
-
-/* The anchor's polynomial (chute_i_rho_near's arithmetic). Estrin's scheme (half the
- * dependent operations) was measured no faster. */
-static inline double rho_poly(const chute_i_rho_anchor *a, double z)
-{
-    const double d = z - a->z0, *c = a->c;
-    return c[0] + d * (c[1] + d * (c[2] + d * (c[3] + d * (c[4] + d * c[5]))));
-}
-
-/* rhs_general's arithmetic when nothing varies but the state: no stages, and each drag
- * point's wind one vector while its zone holds (wconst); the density from the anchors
- * inline. kc, kp, mg are 0.5 cda_c, 0.5 cda_p, m g (0.5 scales exactly: the same bits). No
- * call on this path, so nothing to save and restore. */
-#if defined(__GNUC__)
-__attribute__((always_inline)) /* into dp5's stages: no call, the state stays in registers */
-#endif
-static inline int rhs(pm *p, double t, const double *y, double *dy)
-{
-    const double zp = y[2], zc = y[2] + p->h;
-    const chute_i_rho_anchor *ap = &p->rho_anchor[0], *ac = &p->rho_anchor[1];
-    /* anything else (a new anchor, another atmosphere: rhs_general asks for the density) */
-    if (!p->fast || !(zp >= ap->zlo && zp < ap->zhi) || (p->h > 0.0 && !(zc >= ac->zlo && zc < ac->zhi)))
-        return rhs_general(p, t, y, dy);
-    p->s->counter[CHUTE_COUNTER_RHS_EVALUATIONS]++;
-    const double rho_p = rho_poly(ap, zp), rho_c = p->h > 0.0 ? rho_poly(ac, zc) : rho_p;
-    const double *wp = p->wz[0], *wc = p->wz[1];
-    double vp[3], vc[3];
-    v3_sub(vp, y + 3, wp);
-    v3_sub(vc, y + 3, wc);
-    double Vc = v3_norm(vc), fc = rho_c * p->kc * Vc, fp = rho_p * p->kp * v3_norm(vp), F[3];
-    for (int k = 0; k < 3; k++) F[k] = -fc * vc[k] - fp * vp[k];
-    F[2] -= p->mg;
-    double ma = p->ma_geo * rho_c;
-    v3_copy(dy, y + 3);
-    double ih = 1.0 / (p->m + p->k_lat * ma);
-    dy[3] = F[0] * ih;
-    dy[4] = F[1] * ih;
-    dy[5] = F[2] / (p->m + p->k_ax * ma);
-    p->drag_c = fc * Vc;
-    return CHUTE_OK;
-}
-
-/* ---------------------------------------------------------------- Dormand-Prince 5(4) */
-
-/*
- * One step of h from (t, y) with k1 = f(t, y): the 5th-order solution y1, k7 = f(t + h, y1)
- * (the next step's k1: first same as last) and the error estimate's norm (<= 1 accepted).
- */
-static int dp5(pm *p, double t, const double *y, const double *k1, double h, double *y1, double *k7, double *err)
-{
-    /* the tableau's coefficients times h, once per step */
-    const double a21 = h * (1.0 / 5.0), a31 = h * (3.0 / 40.0), a32 = h * (9.0 / 40.0);
-    const double a41 = h * (44.0 / 45.0), a42 = h * (-56.0 / 15.0), a43 = h * (32.0 / 9.0);
-    const double a51 = h * (19372.0 / 6561.0), a52 = h * (-25360.0 / 2187.0), a53 = h * (64448.0 / 6561.0),
-                 a54 = h * (-212.0 / 729.0);
-    const double a61 = h * (9017.0 / 3168.0), a62 = h * (-355.0 / 33.0), a63 = h * (46732.0 / 5247.0),
-                 a64 = h * (49.0 / 176.0), a65 = h * (-5103.0 / 18656.0);
-    const double b1 = h * (35.0 / 384.0), b3 = h * (500.0 / 1113.0), b4 = h * (125.0 / 192.0),
-                 b5 = h * (-2187.0 / 6784.0), b6 = h * (11.0 / 84.0);
-    const double e1 = h * (71.0 / 57600.0), e3 = h * (-71.0 / 16695.0), e4 = h * (71.0 / 1920.0),
-                 e5 = h * (-17253.0 / 339200.0), e6 = h * (22.0 / 525.0), e7 = h * (-1.0 / 40.0);
-    double k2[6], k3[6], k4[6], k5[6], k6[6], yt[6];
-    for (int i = 0; i < 6; i++) yt[i] = y[i] + a21 * k1[i];
-    CH_TRY(rhs(p, t + h / 5.0, yt, k2));
-    for (int i = 0; i < 6; i++) yt[i] = y[i] + (a31 * k1[i] + a32 * k2[i]);
-    CH_TRY(rhs(p, t + 3.0 * h / 10.0, yt, k3));
-    for (int i = 0; i < 6; i++) yt[i] = y[i] + (a41 * k1[i] + a42 * k2[i] + a43 * k3[i]);
-    CH_TRY(rhs(p, t + 4.0 * h / 5.0, yt, k4));
-    for (int i = 0; i < 6; i++) yt[i] = y[i] + (a51 * k1[i] + a52 * k2[i] + a53 * k3[i] + a54 * k4[i]);
-    CH_TRY(rhs(p, t + 8.0 * h / 9.0, yt, k5));
-    for (int i = 0; i < 6; i++) yt[i] = y[i] + (a61 * k1[i] + a62 * k2[i] + a63 * k3[i] + a64 * k4[i] + a65 * k5[i]);
-    CH_TRY(rhs(p, t + h, yt, k6));
-    for (int i = 0; i < 6; i++) y1[i] = y[i] + (b1 * k1[i] + b3 * k3[i] + b4 * k4[i] + b5 * k5[i] + b6 * k6[i]);
-    CH_TRY(rhs(p, t + h, y1, k7));
-    const chute_sim *s = p->s;
-    double e = 0.0;
-    for (int i = 0; i < 6; i++) {
-        double d = e1 * k1[i] + e3 * k3[i] + e4 * k4[i] + e5 * k5[i] + e6 * k6[i] + e7 * k7[i];
-        double a = fabs(y[i]) > fabs(y1[i]) ? fabs(y[i]) : fabs(y1[i]);
-        double r = fabs(d) / (s->pm_atol + s->pm_rtol * a);
-        if (!(r <= e)) e = r; /* a NaN propagates */
-    }
-    *err = e;
-    return CHUTE_OK;
-}
-
-/*
- * The step of h from (t, y, k1) ended at y1 with drag point zoff above the payload short of
- * or past altitude target (moving in direction dir) by more than tol: re-integrate from the
- * step's start to the sub-step tau whose end is within tol of it (Newton on tau, dz/dtau =
- * v_z, safeguarded by bisection once the crossing is bracketed). y1, k7 and *tau get that
- * sub-step's result.
- */
-static int locate(pm *p, double t, const double *y, const double *k1, double h, double zoff, double target, int dir,
-                  double tol, double *y1, double *k7, double *tau_out)
-{
-    double lo = 0.0, hi = HUGE_VAL, tau = h;
-    for (int it = 0; it < 40; it++) {
-        double g = y1[2] + zoff - target, gd = dir < 0 ? -g : g; /* gd > 0: past the target */
-        if (fabs(g) <= tol) break;
-        if (gd > 0.0) hi = tau;
-        else lo = tau;
-        double nt = y1[5] != 0.0 ? tau - g / y1[5] : -1.0;
-        if (!(nt > lo && nt < hi)) nt = isfinite(hi) ? 0.5 * (lo + hi) : 2.0 * tau;
-        if (isfinite(hi) && hi - lo <= 1e-15 * (1.0 + fabs(t))) break;
-        tau = nt;
-        double err;
-        CH_TRY(dp5(p, t, y, k1, tau, y1, k7, &err));
-    }
-    *tau_out = tau;
-    return CHUTE_OK;
-}
 
 /* ---------------------------------------------------------------- the run */
 
@@ -368,13 +133,13 @@ static int setup(pm *p, chute_sim *s)
     p->kp = 0.5 * p->cda_p;
     p->mg = p->m * s->g;
     for (int b = 0; b < 2; b++) {
-        set_zone(p, b, p->zoned ? chute_i_wind_zone_of(w, s->y[2] + (b ? p->h : 0.0)) : 0);
+        chute_i_pm_set_zone(p, b, p->zoned ? chute_i_wind_zone_of(w, s->y[2] + (b ? p->h : 0.0)) : 0);
         /* A point on a boundary (case P's payload at 1000 m) starts in the zone it moves
          * into: locked in the other one, it would cross at once (a located step back to t). */
         double z = s->y[2] + (b ? p->h : 0.0);
         if (!p->zoned) continue;
-        if (s->y[5] < 0.0 && z - p->zlo[b] <= PM_EVENT_TOL && p->zone[b] + 1 < w->nzones) set_zone(p, b, p->zone[b] + 1);
-        else if (s->y[5] > 0.0 && p->zhi[b] - z <= PM_EVENT_TOL && p->zone[b] > 0) set_zone(p, b, p->zone[b] - 1);
+        if (s->y[5] < 0.0 && z - p->zlo[b] <= PM_EVENT_TOL && p->zone[b] + 1 < w->nzones) chute_i_pm_set_zone(p, b, p->zone[b] + 1);
+        else if (s->y[5] > 0.0 && p->zhi[b] - z <= PM_EVENT_TOL && p->zone[b] > 0) chute_i_pm_set_zone(p, b, p->zone[b] - 1);
     }
     return CHUTE_OK;
 }
@@ -410,14 +175,14 @@ static double trigger_z(const pm *p, const chute_i_stage *g)
 static int trigger_g(pm *p, const chute_i_stage *g, double t, const double *y, double *out)
 {
     double w[3], va[3], rho;
-    CH_TRY(wind(p, 0, y, t, w));
+    CH_TRY(chute_i_pm_wind(p, 0, y, t, w));
     v3_sub(va, y + 3, w);
     double V = v3_norm(va);
     if (g->trigger == CHUTE_TRIGGER_SPEED) {
         *out = V - g->value;
         return CHUTE_OK;
     }
-    CH_TRY(density(p, 0, y[2], &rho));
+    CH_TRY(chute_i_pm_density(p, 0, y[2], &rho));
     *out = 0.5 * rho * V * V - g->value;
     return CHUTE_OK;
 }
@@ -444,7 +209,7 @@ static void fire(pm *p, double t, const double *y)
     chute_i_stage_state *st = &s->st;
     size_t i = st->next;
     double w[3] = {0, 0, 0}, va[3];
-    if (wind(p, 0, y, t, w) != CHUTE_OK) v3_set(w, 0, 0, 0); /* it was just evaluated here */
+    if (chute_i_pm_wind(p, 0, y, t, w) != CHUTE_OK) v3_set(w, 0, 0, 0); /* it was just evaluated here */
     v3_sub(va, y + 3, w);
     double V = v3_norm(va);
     put_state(p, t, y); /* the fill reads the state (an instant fill's altitude) */
@@ -463,7 +228,7 @@ static void fire(pm *p, double t, const double *y)
         st->drogue_on = 0;
         st->phase = CH_PHASE_OPEN;
         chute_i_fill_start(s, t, V);
-        if (p->zoned) set_zone(p, 1, chute_i_wind_zone_of(s->wind, y[2] + p->h));
+        if (p->zoned) chute_i_pm_set_zone(p, 1, chute_i_wind_zone_of(s->wind, y[2] + p->h));
         break;
     default: /* CHUTE_STAGE_DISREEF */
         chute_i_fill_start(s, t, V);
@@ -483,7 +248,7 @@ static int fire_ready(pm *p, double t, const double *y, double *k1, int *fired)
         fire(p, t, y);
         *fired = 1;
     }
-    return *fired ? rhs(p, t, y, k1) : CHUTE_OK;
+    return *fired ? chute_i_pm_rhs(p, t, y, k1) : CHUTE_OK;
 }
 
 /* Begins the sequence at the run's start (chute_i_stages_begin for the point mass). */
@@ -524,7 +289,7 @@ static int locate_g(pm *p, const chute_i_stage *g, double t, const double *y, co
         tau = (lo * ghi - hi * glo) / (ghi - glo);
         if (!(tau > lo && tau < hi)) tau = 0.5 * (lo + hi);
         double err, gv;
-        CH_TRY(dp5(p, t, y, k1, tau, y1, k7, &err));
+        CH_TRY(chute_i_pm_dp5(p, t, y, k1, tau, y1, k7, &err));
         CH_TRY(trigger_g(p, g, t + tau, y1, &gv));
         if (gv <= 0.0 && gv >= -tol) break;
         if (gv > 0.0) {
@@ -538,7 +303,7 @@ static int locate_g(pm *p, const chute_i_stage *g, double t, const double *y, co
         }
         if (hi - lo <= 1e-15 * (1.0 + fabs(t))) {
             /* the bracket closed: its far end has crossed */
-            if (tau != hi) CH_TRY(dp5(p, t, y, k1, hi, y1, k7, &err));
+            if (tau != hi) CH_TRY(chute_i_pm_dp5(p, t, y, k1, hi, y1, k7, &err));
             tau = hi;
             break;
         }
@@ -633,8 +398,8 @@ static int resync_zones(pm *p, const double *y)
     for (int b = 0; b < 2; b++) {
         double z = y[2] + (b ? p->h : 0.0), slack = PM_ZONE_SLACK * p->s->pm_atol;
         for (;;) {
-            if (z < p->zlo[b] - slack && p->zone[b] + 1 < w->nzones) set_zone(p, b, p->zone[b] + 1);
-            else if (z > p->zhi[b] + slack && p->zone[b] > 0) set_zone(p, b, p->zone[b] - 1);
+            if (z < p->zlo[b] - slack && p->zone[b] + 1 < w->nzones) chute_i_pm_set_zone(p, b, p->zone[b] + 1);
+            else if (z > p->zhi[b] + slack && p->zone[b] > 0) chute_i_pm_set_zone(p, b, p->zone[b] - 1);
             else break;
             changed = 1;
         }
@@ -651,7 +416,7 @@ int chute_i_pm_run(chute_sim *s, double dt, double t_max)
     memcpy(y, s->y, sizeof y);
     s->max_alpha_deg = 0.0;
     int rc = p.staged ? stages_begin(&p, t, y, k1) : CHUTE_OK;
-    if (rc == CHUTE_OK) rc = rhs(&p, t, y, k1);
+    if (rc == CHUTE_OK) rc = chute_i_pm_rhs(&p, t, y, k1);
     if (rc != CHUTE_OK) return rc;
     put_state(&p, t, y);
     CH_TRY(chute_i_sim_record(s, 1, 1));
@@ -681,7 +446,7 @@ int chute_i_pm_run(chute_sim *s, double dt, double t_max)
                                 (unsigned long long)s->max_steps, t);
         }
         if (resync_zones(&p, y)) {
-            rc = rhs(&p, t, y, k1);
+            rc = chute_i_pm_rhs(&p, t, y, k1);
             if (rc != CHUTE_OK) {
                 put_state(&p, t, y);
                 return rc;
@@ -714,7 +479,7 @@ int chute_i_pm_run(chute_sim *s, double dt, double t_max)
         int has_ev = tau <= hs;
         if (has_ev) hs = tau;
         double err;
-        rc = dp5(&p, t, y, k1, hs, y1, k7, &err);
+        rc = chute_i_pm_dp5(&p, t, y, k1, hs, y1, k7, &err);
         if (rc != CHUTE_OK) {
             put_state(&p, t, y);
             return rc;
@@ -773,7 +538,7 @@ int chute_i_pm_run(chute_sim *s, double dt, double t_max)
             }
         }
         if (has_ev && fabs(past(&p, &ev, y1)) > PM_TAYLOR_REACH) {
-            rc = locate(&p, t, y, k1, hs, ev.b == 1 ? p.h : 0.0, ev.zb, ev.dir, PM_TAYLOR_REACH, y1, k7, &hstep);
+            rc = chute_i_pm_locate(&p, t, y, k1, hs, ev.b == 1 ? p.h : 0.0, ev.zb, ev.dir, PM_TAYLOR_REACH, y1, k7, &hstep);
             if (rc != CHUTE_OK) {
                 put_state(&p, t, y);
                 return rc;
@@ -814,8 +579,8 @@ int chute_i_pm_run(chute_sim *s, double dt, double t_max)
         }
         if (has_ev && ev.b < 2) {
             /* The point moves to the next zone: the wind jumps, f(t, y) with it. */
-            set_zone(&p, ev.b, ev.dir < 0 ? p.zone[ev.b] + 1 : p.zone[ev.b] - 1);
-            rc = rhs(&p, t, y, k1);
+            chute_i_pm_set_zone(&p, ev.b, ev.dir < 0 ? p.zone[ev.b] + 1 : p.zone[ev.b] - 1);
+            rc = chute_i_pm_rhs(&p, t, y, k1);
             if (rc != CHUTE_OK) {
                 put_state(&p, t, y);
                 return rc;
