@@ -38,8 +38,8 @@ void chute_i_pm_set_zone(chute_i_pm *p, int b, size_t j);
 /* Eqs. 3D.1-3D.5 in every case (stages, any wind and atmosphere). */
 int chute_i_pm_rhs_general(chute_i_pm *p, double t, const double *y, double *dy);
 /* One Dormand-Prince 5(4) step and the re-integration onto an altitude (pointmass_ode.c). */
-int chute_i_pm_dp5(chute_i_pm *p, double t, const double *y, const double *k1, double h, double *y1, double *k7,
-                   double *err);
+int chute_i_pm_dp5(chute_i_pm *p, double t, const double *restrict y, const double *restrict k1, double h,
+                   double *restrict y1, double *restrict k7, double *err);
 int chute_i_pm_locate(chute_i_pm *p, double t, const double *y, const double *k1, double h, double zoff, double target,
                       int dir, double tol, double *y1, double *k7, double *tau_out);
 

@@ -116,7 +116,8 @@ int chute_i_pm_rhs_general(pm *p, double t, const double *y, double *dy)
  * One step of h from (t, y) with k1 = f(t, y): the 5th-order solution y1, k7 = f(t + h, y1)
  * (the next step's k1: first same as last) and the error estimate's norm (<= 1 accepted).
  */
-int chute_i_pm_dp5(pm *p, double t, const double *y, const double *k1, double h, double *y1, double *k7, double *err)
+int chute_i_pm_dp5(pm *p, double t, const double *restrict y, const double *restrict k1, double h,
+                   double *restrict y1, double *restrict k7, double *err)
 {
     /* the tableau's coefficients times h, once per step */
     const double a21 = h * (1.0 / 5.0), a31 = h * (3.0 / 40.0), a32 = h * (9.0 / 40.0);
