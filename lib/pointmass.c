@@ -333,6 +333,8 @@ static inline double crossing_time(double z0, double v, double a, double zb, int
 {
     double c = z0 - zb;
     if (dir * c >= 0.0) return HUGE_VAL;
+    /* out of reach: |v tau + a tau^2 / 2| <= (|v| + |a| h / 2) h for tau <= h */
+    if (fabs(c) > (fabs(v) + 0.5 * fabs(a) * h) * h * (1.0 + 1e-12)) return HUGE_VAL;
     double roots[2];
     int n = 0;
     if (fabs(a) * h < 1e-9 * fabs(v)) {
