@@ -33,10 +33,10 @@ typedef chute_i_pm pm;
 #define PM_EVENT_TOL (s->pm_atol)
 #define PM_TAYLOR_REACH (100.0 * s->pm_atol)
 #define PM_ZONE_SLACK 10.0
-#define PM_H0 0.01 /* first trial step, s: the controller adapts it within a few steps */
-/* The first step's error (~1e-11 at PM_H0 for case P) may grow it by up to this factor, the
- * later ones by 5: from PM_H0 to a second long step, not through 0.05 and 0.25 s. */
-#define PM_FACMAX0 100.0
+/* First trial step, s: the controller adapts it within a few steps (at most 5-fold a step:
+ * a 100-fold first growth saved case P two steps but moved a thrown release's landing,
+ * examples/airdrop-dz.yaml, 27 cm from its converged one instead of 10). */
+#define PM_H0 0.01
 
 /* ---------------------------------------------------------------- the run */
 
@@ -426,7 +426,7 @@ int chute_i_pm_run(chute_sim *s, double dt, double t_max)
     const double rec_dt = grid_interval(s->rec_interval, dt), buf_dt = grid_interval(s->buf_interval, dt);
     const double prog_dt = grid_interval(s->prog_interval, dt);
     double k_rec = 1.0, k_buf = 1.0, k_prog = 1.0;
-    double h = PM_H0, facmax = PM_FACMAX0;
+    double h = PM_H0;
     uint64_t steps = 0;
     int landed = y[2] <= s->ground;
     while (!landed) {
@@ -557,10 +557,7 @@ int chute_i_pm_run(chute_sim *s, double dt, double t_max)
         }
         /* Next step: the controller's answer to this step's error (a cut step keeps h). */
         double f = err > 0.0 ? 0.9 * inv_root5(err) : 5.0;
-        if (!cut && !has_ev) {
-            h = hs * (f > facmax ? facmax : f);
-            facmax = 5.0;
-        }
+        if (!cut && !has_ev) h = hs * (f > 5.0 ? 5.0 : f);
         if (has_ev) {
             /* The last PM_TAYLOR_REACH or less to the event, forward or back, by a Taylor step
              * of the locked zone's motion (k1 = f at the step's end): its point ends on the
