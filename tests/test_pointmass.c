@@ -288,7 +288,7 @@ static void test_constant_wind_drift(void **state)
 /*
  * The adaptive step is set by accuracy: in case P's gusts (3-D and 2-D, 12 draws each) the
  * landing at the default tolerances is within 1 cm of the run at tolerances 10^6 times
- * tighter (the converged solution; measured at most 1.8 mm over 100 draws,
+ * tighter (the converged solution; measured at most 1.3 mm over 100 draws,
  * docs/performance.md), with a small fraction of the 6-DOF model's ~5300 steps.
  */
 static void test_converged(void **state)
