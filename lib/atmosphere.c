@@ -167,15 +167,6 @@ int chute_i_atmosphere_density(const chute_atmosphere *atm, double z, double *rh
     return CHUTE_OK;
 }
 
-/* o = a b truncated to degree 5 (coefficients of d^0 .. d^5). */
-static void poly5_mul(double *o, const double *a, const double *b)
-{
-    double r[6] = {0, 0, 0, 0, 0, 0};
-    for (int i = 0; i < 6; i++)
-        for (int j = 0; i + j < 6; j++) r[i + j] += a[i] * b[j];
-    memcpy(o, r, sizeof r);
-}
-
 int chute_i_atmosphere_density_near(const chute_atmosphere *atm, double z, chute_i_rho_anchor *a, double *rho)
 {
     if (atm->model != CHUTE_ATMOSPHERE_US1976 || atm->t_offset != 0.0)
@@ -207,7 +198,7 @@ int chute_i_atmosphere_density_near(const chute_atmosphere *atm, double z, chute
     if (a->zlo < US76_ZMIN) a->zlo = US76_ZMIN;
     if (a->zhi > US76_ZMAX) a->zhi = US76_ZMAX;
     a->z0 = z0;
-    /* Eq. 18 about z: dh = A d / (1 + e d), e = 1 / (R0 + z), A = (R0 e)^2; the layer's u per
+    /* Eq. 18 about z0: dh = A d / (1 + e d), e = 1 / (R0 + z0), A = (R0 e)^2; the layer's u per
      * unit dh (L / T_anchor, or -c isothermal) and its series' coefficients k. */
     double k[6], s;
     k[0] = 1.0;
@@ -223,9 +214,11 @@ int chute_i_atmosphere_density_near(const chute_atmosphere *atm, double z, chute
     const double e = 1.0 / (US76_R0 + z0), A = US76_R0 * e * US76_R0 * e;
     double u[6] = {0.0, s * A, 0, 0, 0, 0}, P[6] = {k[5], 0, 0, 0, 0, 0};
     for (int j = 2; j < 6; j++) u[j] = -e * u[j - 1];
-    for (int i = 4; i >= 0; i--) { /* Horner: P = P u + k_i */
-        poly5_mul(P, P, u);
-        P[0] += k[i];
+    for (int i = 4; i >= 0; i--) { /* Horner: P = P u + k_i, truncated to degree 5 */
+        double r[6] = {k[i], 0, 0, 0, 0, 0};
+        for (int m = 0; m < 6; m++)
+            for (int j = 1; m + j < 6; j++) r[m + j] += P[m] * u[j];
+        memcpy(P, r, sizeof r);
     }
     for (int j = 0; j < 6; j++) a->c[j] = rho0 * P[j];
     a->c[0] = rho0;
