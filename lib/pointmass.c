@@ -138,8 +138,10 @@ static int setup(pm *p, chute_sim *s)
          * into: locked in the other one, it would cross at once (a located step back to t). */
         double z = s->y[2] + (b ? p->h : 0.0);
         if (!p->zoned) continue;
-        if (s->y[5] < 0.0 && z - p->zlo[b] <= PM_EVENT_TOL && p->zone[b] + 1 < w->nzones) chute_i_pm_set_zone(p, b, p->zone[b] + 1);
-        else if (s->y[5] > 0.0 && p->zhi[b] - z <= PM_EVENT_TOL && p->zone[b] > 0) chute_i_pm_set_zone(p, b, p->zone[b] - 1);
+        if (s->y[5] < 0.0 && z - p->zlo[b] <= PM_EVENT_TOL && p->zone[b] + 1 < w->nzones)
+            chute_i_pm_set_zone(p, b, p->zone[b] + 1);
+        else if (s->y[5] > 0.0 && p->zhi[b] - z <= PM_EVENT_TOL && p->zone[b] > 0)
+            chute_i_pm_set_zone(p, b, p->zone[b] - 1);
     }
     return CHUTE_OK;
 }
