@@ -542,7 +542,8 @@ int chute_i_pm_run(chute_sim *s, double dt, double t_max)
             }
         }
         if (has_ev && fabs(past(&p, &ev, y1)) > PM_TAYLOR_REACH) {
-            rc = chute_i_pm_locate(&p, t, y, k1, hs, ev.b == 1 ? p.h : 0.0, ev.zb, ev.dir, PM_TAYLOR_REACH, y1, k7, &hstep);
+            rc = chute_i_pm_locate(&p, t, y, k1, hs, ev.b == 1 ? p.h : 0.0, ev.zb, ev.dir, PM_TAYLOR_REACH, y1, k7,
+                                   &hstep);
             if (rc != CHUTE_OK) {
                 put_state(&p, t, y);
                 return rc;
