@@ -51,8 +51,8 @@ static inline double chute_i_pm_rho_poly(const chute_i_rho_anchor *a, double z)
     return c[0] + d * (c[1] + d * (c[2] + d * (c[3] + d * (c[4] + d * c[5]))));
 }
 
-/* rhs_general's arithmetic when nothing varies but the state: no stages, and each drag
- * point's wind one vector while its zone holds (wconst); the density from the anchors
+/* chute_i_pm_rhs_general's arithmetic when nothing varies but the state: no stages, each
+ * drag point's wind one vector while its zone holds (wconst); the density from the anchors
  * inline. kc, kp, mg are 0.5 cda_c, 0.5 cda_p, m g (0.5 scales exactly: the same bits). No
  * call on this path, so nothing to save and restore. */
 #if defined(__GNUC__)
@@ -62,7 +62,7 @@ static inline int chute_i_pm_rhs(chute_i_pm *p, double t, const double *y, doubl
 {
     const double zp = y[2], zc = y[2] + p->h;
     const chute_i_rho_anchor *ap = &p->rho_anchor[0], *ac = &p->rho_anchor[1];
-    /* anything else (a new anchor, another atmosphere: rhs_general asks for the density) */
+    /* anything else (a new anchor, another atmosphere): the general path asks for the density */
     if (!p->fast || !(zp >= ap->zlo && zp < ap->zhi) || (p->h > 0.0 && !(zc >= ac->zlo && zc < ac->zhi)))
         return chute_i_pm_rhs_general(p, t, y, dy);
     p->s->counter[CHUTE_COUNTER_RHS_EVALUATIONS]++;
