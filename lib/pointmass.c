@@ -19,9 +19,9 @@
  * triggers are located inside the step that crosses them.
  */
 #include <string.h>
-#include "atmosphere_density.h"
-#include "sim_internal.h"
-#include "vec3.h"
+#include "pointmass_internal.h"
+
+typedef chute_i_pm pm;
 
 /* A step that ends on an event (a zone boundary, the ground, a stage's altitude) is cut
  * where the event is predicted (quadratic in time from the step's start). If its point then
@@ -33,165 +33,31 @@
 #define PM_EVENT_TOL (s->pm_atol)
 #define PM_TAYLOR_REACH (100.0 * s->pm_atol)
 #define PM_ZONE_SLACK 10.0
-#define PM_H0 0.01 /* first trial step, s: the controller adapts it within a few steps */
-
-typedef struct pm {
-    chute_sim *s;
-    double m;             /* true mass: payload + canopy (+ massive confluence point) */
-    double ma_geo;        /* pi D0^3 / 12: the canopy's enclosed air per unit density (Eq. 3) */
-    double k_lat, k_ax;   /* the canopy's added-mass factors */
-    double cda_c, cda_p;  /* drag areas: canopy C_T(0) S0 (scaled), payload C_D A */
-    double h;             /* height of the canopy's drag point above the payload */
-    int zoned;
-    size_t zone[2];       /* gust zone each drag point (payload, canopy) is locked in */
-    double drag_c, wind_p[3]; /* diagnostics of the last evaluation */
-    chute_i_rho_anchor rho_anchor[2]; /* density near each drag point (atmosphere_density.h) */
-    int staged;           /* a stage sequence runs (s->st is its state, as in 6-DOF) */
-    int mean_fixed;       /* the mean wind is one vector everywhere (constant, no perturbation) */
-    double mean[3];       /* ...this one, scaled and turned */
-} pm;
-
-static int density(pm *p, int b, double z, double *rho)
-{
-    if (chute_i_rho_near(p->s->atm, z, &p->rho_anchor[b], rho) != CHUTE_OK)
-        return chute_i_fail(&p->s->err, CHUTE_E_DIVERGED, "altitude %g m is outside the atmosphere model", z);
-    return CHUTE_OK;
-}
-
-static int wind(pm *p, int b, const double pos[3], double t, double w[3])
-{
-    const chute_wind *wd = p->s->wind;
-    if (!wd) {
-        v3_set(w, 0, 0, 0);
-        return CHUTE_OK;
-    }
-    if (p->mean_fixed) {
-        /* chute_i_wind_eval_zone's arithmetic with the mean evaluated once (setup) */
-        v3_copy(w, p->mean);
-        if (p->zoned) {
-            w[0] += wd->zones[2 * p->zone[b]];
-            w[1] += wd->zones[2 * p->zone[b] + 1];
-        }
-        return CHUTE_OK;
-    }
-    int rc = p->zoned ? chute_i_wind_eval_zone(wd, pos, t, p->zone[b], w) : chute_i_wind_eval(wd, pos, t, w);
-    if (rc != CHUTE_OK)
-        return chute_i_fail(&p->s->err, rc, "the wind field failed for the %s at (%.6g, %.6g, %.6g) m, t = %.6g s",
-                            b ? "canopy" : "payload", pos[0], pos[1], pos[2], t);
-    return CHUTE_OK;
-}
-
-/* Eqs. 3D.1-3D.3: y = (r, v) of the payload's mass centre. With stages (Eq. 3D.5) the
- * canopy's drag area and enclosed air follow its fill, f and f^1.5 (0 while packed), and a
- * deployed drogue adds its drag at the payload. */
-static int rhs(pm *p, double t, const double *y, double *dy)
-{
-    chute_sim *s = p->s;
-    s->counter[CHUTE_COUNTER_RHS_EVALUATIONS]++;
-    double f = p->staged ? chute_i_area_fraction(s, t) : 1.0;
-    double cdd = p->staged ? chute_i_drogue_area(s, t) : 0.0;
-    double pc[3] = {y[0], y[1], y[2] + p->h};
-    double rho_p, rho_c, wp[3], wc[3];
-    CH_TRY(density(p, 0, y[2], &rho_p));
-    CH_TRY(wind(p, 0, y, t, wp));
-    double vp[3], vc[3] = {0, 0, 0}, Vc = 0.0;
-    v3_sub(vp, y + 3, wp);
-    double fc = 0.0, F[3];
-    if (f > 0.0) {
-        if (p->h > 0.0) CH_TRY(density(p, 1, pc[2], &rho_c));
-        else rho_c = rho_p;
-        CH_TRY(wind(p, 1, pc, t, wc));
-        v3_sub(vc, y + 3, wc);
-        Vc = v3_norm(vc);
-        fc = 0.5 * rho_c * f * p->cda_c * Vc;
-    } else {
-        rho_c = rho_p;
-    }
-    double fp = 0.5 * rho_p * (p->cda_p + cdd) * v3_norm(vp);
-    for (int k = 0; k < 3; k++) F[k] = -fc * vc[k] - fp * vp[k];
-    F[2] -= p->m * s->g;
-    double ma = p->ma_geo * rho_c;
-    if (f != 1.0) ma *= f * sqrt(f);
-    /* Eq. 3D.4: the enclosed air laterally on the horizontal motion, axially on the vertical
-     * (the canopy's axis vertical, as in a settled descent). */
-    v3_copy(dy, y + 3);
-    double ih = 1.0 / (p->m + p->k_lat * ma);
-    dy[3] = F[0] * ih;
-    dy[4] = F[1] * ih;
-    dy[5] = F[2] / (p->m + p->k_ax * ma);
-    p->drag_c = fc * Vc;
-    v3_copy(p->wind_p, wp);
-    return CHUTE_OK;
-}
-
-/* ---------------------------------------------------------------- Dormand-Prince 5(4) */
-
-/*
- * One step of h from (t, y) with k1 = f(t, y): the 5th-order solution y1, k7 = f(t + h, y1)
- * (the next step's k1: first same as last) and the error estimate's norm (<= 1 accepted).
- */
-static int dp5(pm *p, double t, const double *y, const double *k1, double h, double *y1, double *k7, double *err)
-{
-    double k2[6], k3[6], k4[6], k5[6], k6[6], yt[6];
-    for (int i = 0; i < 6; i++) yt[i] = y[i] + h * (1.0 / 5.0) * k1[i];
-    CH_TRY(rhs(p, t + h / 5.0, yt, k2));
-    for (int i = 0; i < 6; i++) yt[i] = y[i] + h * (3.0 / 40.0 * k1[i] + 9.0 / 40.0 * k2[i]);
-    CH_TRY(rhs(p, t + 3.0 * h / 10.0, yt, k3));
-    for (int i = 0; i < 6; i++) yt[i] = y[i] + h * (44.0 / 45.0 * k1[i] - 56.0 / 15.0 * k2[i] + 32.0 / 9.0 * k3[i]);
-    CH_TRY(rhs(p, t + 4.0 * h / 5.0, yt, k4));
-    for (int i = 0; i < 6; i++)
-        yt[i] = y[i] + h * (19372.0 / 6561.0 * k1[i] - 25360.0 / 2187.0 * k2[i] + 64448.0 / 6561.0 * k3[i] -
-                            212.0 / 729.0 * k4[i]);
-    CH_TRY(rhs(p, t + 8.0 * h / 9.0, yt, k5));
-    for (int i = 0; i < 6; i++)
-        yt[i] = y[i] + h * (9017.0 / 3168.0 * k1[i] - 355.0 / 33.0 * k2[i] + 46732.0 / 5247.0 * k3[i] +
-                            49.0 / 176.0 * k4[i] - 5103.0 / 18656.0 * k5[i]);
-    CH_TRY(rhs(p, t + h, yt, k6));
-    for (int i = 0; i < 6; i++)
-        y1[i] = y[i] + h * (35.0 / 384.0 * k1[i] + 500.0 / 1113.0 * k3[i] + 125.0 / 192.0 * k4[i] -
-                            2187.0 / 6784.0 * k5[i] + 11.0 / 84.0 * k6[i]);
-    CH_TRY(rhs(p, t + h, y1, k7));
-    const chute_sim *s = p->s;
-    double e = 0.0;
-    for (int i = 0; i < 6; i++) {
-        double d = h * (71.0 / 57600.0 * k1[i] - 71.0 / 16695.0 * k3[i] + 71.0 / 1920.0 * k4[i] -
-                        17253.0 / 339200.0 * k5[i] + 22.0 / 525.0 * k6[i] - 1.0 / 40.0 * k7[i]);
-        double a = fabs(y[i]) > fabs(y1[i]) ? fabs(y[i]) : fabs(y1[i]);
-        double r = fabs(d) / (s->pm_atol + s->pm_rtol * a);
-        if (!(r <= e)) e = r; /* a NaN propagates */
-    }
-    *err = e;
-    return CHUTE_OK;
-}
-
-/*
- * The step of h from (t, y, k1) ended at y1 with drag point zoff above the payload short of
- * or past altitude target (moving in direction dir) by more than tol: re-integrate from the
- * step's start to the sub-step tau whose end is within tol of it (Newton on tau, dz/dtau =
- * v_z, safeguarded by bisection once the crossing is bracketed). y1, k7 and *tau get that
- * sub-step's result.
- */
-static int locate(pm *p, double t, const double *y, const double *k1, double h, double zoff, double target, int dir,
-                  double tol, double *y1, double *k7, double *tau_out)
-{
-    double lo = 0.0, hi = HUGE_VAL, tau = h;
-    for (int it = 0; it < 40; it++) {
-        double g = y1[2] + zoff - target, gd = dir < 0 ? -g : g; /* gd > 0: past the target */
-        if (fabs(g) <= tol) break;
-        if (gd > 0.0) hi = tau;
-        else lo = tau;
-        double nt = y1[5] != 0.0 ? tau - g / y1[5] : -1.0;
-        if (!(nt > lo && nt < hi)) nt = isfinite(hi) ? 0.5 * (lo + hi) : 2.0 * tau;
-        if (isfinite(hi) && hi - lo <= 1e-15 * (1.0 + fabs(t))) break;
-        tau = nt;
-        double err;
-        CH_TRY(dp5(p, t, y, k1, tau, y1, k7, &err));
-    }
-    *tau_out = tau;
-    return CHUTE_OK;
-}
+/* First trial step, s: the controller adapts it within a few steps (at most 5-fold a step:
+ * a 100-fold first growth saved case P two steps but moved a thrown release's landing,
+ * examples/airdrop-dz.yaml, 27 cm from its converged one instead of 10). */
+#define PM_H0 0.01
 
 /* ---------------------------------------------------------------- the run */
+
+/* e^(-1/5) for the step factor (e > 0; beyond 1e+-250 a value past the factor's bounds): the
+ * exponent's fifth from the bits (within 6 %), then three Newton steps on y^-5 = e (error
+ * 3 d^2 each: ~1e-6), a third of pow's cost. The controller's factor needs no more. */
+static double inv_root5(double e)
+{
+    if (!(e > 1e-250)) return 1e50; /* any factor's cap */
+    if (!(e < 1e250)) return 0.0;
+    uint64_t b;
+    memcpy(&b, &e, sizeof b);
+    b = 0x3FF0000000000000u / 5u * 6u - b / 5u;
+    double y;
+    memcpy(&y, &b, sizeof y);
+    for (int i = 0; i < 3; i++) {
+        double y2 = y * y;
+        y *= 1.2 - 0.2 * e * (y2 * y2 * y);
+    }
+    return y;
+}
 
 /* The point mass's state as the simulation's (6-DOF layout: both bodies move with it). */
 static void put_state(pm *p, double t, const double *y)
@@ -211,7 +77,7 @@ static void put_state(pm *p, double t, const double *y)
     for (size_t i = 0; i < s->nlines; i++) s->tension[i] = 0.0;
     s->tension[s->nlines - 1] = p->drag_c; /* the riser holds the canopy's drag (quasi-static) */
     s->alpha_deg = 0.0;
-    v3_copy(s->wind_payload, p->wind_p);
+    v3_copy(s->wind_payload, p->fast ? p->wz[0] : p->wind_p); /* the last evaluation's */
     s->k1_valid = 0;
     s->zones_valid = 0;
     s->centroid_valid = 0;
@@ -261,9 +127,21 @@ static int setup(pm *p, chute_sim *s)
         if (w->mean_scale != 1.0) v3_scale(p->mean, p->mean, w->mean_scale);
         if (w->dir_offset_deg != 0.0 || w->speed_factor != 1.0) chute_i_wind_turn(w, p->mean);
     }
-    if (p->zoned) {
-        p->zone[0] = chute_i_wind_zone_of(s->wind, s->y[2]);
-        p->zone[1] = chute_i_wind_zone_of(s->wind, s->y[2] + p->h);
+    p->wconst = !w || p->mean_fixed;
+    p->fast = p->wconst && !p->staged;
+    p->kc = 0.5 * p->cda_c;
+    p->kp = 0.5 * p->cda_p;
+    p->mg = p->m * s->g;
+    for (int b = 0; b < 2; b++) {
+        chute_i_pm_set_zone(p, b, p->zoned ? chute_i_wind_zone_of(w, s->y[2] + (b ? p->h : 0.0)) : 0);
+        /* A point on a boundary (case P's payload at 1000 m) starts in the zone it moves
+         * into: locked in the other one, it would cross at once (a located step back to t). */
+        double z = s->y[2] + (b ? p->h : 0.0);
+        if (!p->zoned) continue;
+        if (s->y[5] < 0.0 && z - p->zlo[b] <= PM_EVENT_TOL && p->zone[b] + 1 < w->nzones)
+            chute_i_pm_set_zone(p, b, p->zone[b] + 1);
+        else if (s->y[5] > 0.0 && p->zhi[b] - z <= PM_EVENT_TOL && p->zone[b] > 0)
+            chute_i_pm_set_zone(p, b, p->zone[b] - 1);
     }
     return CHUTE_OK;
 }
@@ -299,14 +177,14 @@ static double trigger_z(const pm *p, const chute_i_stage *g)
 static int trigger_g(pm *p, const chute_i_stage *g, double t, const double *y, double *out)
 {
     double w[3], va[3], rho;
-    CH_TRY(wind(p, 0, y, t, w));
+    CH_TRY(chute_i_pm_wind(p, 0, y, t, w));
     v3_sub(va, y + 3, w);
     double V = v3_norm(va);
     if (g->trigger == CHUTE_TRIGGER_SPEED) {
         *out = V - g->value;
         return CHUTE_OK;
     }
-    CH_TRY(density(p, 0, y[2], &rho));
+    CH_TRY(chute_i_pm_density(p, 0, y[2], &rho));
     *out = 0.5 * rho * V * V - g->value;
     return CHUTE_OK;
 }
@@ -333,7 +211,7 @@ static void fire(pm *p, double t, const double *y)
     chute_i_stage_state *st = &s->st;
     size_t i = st->next;
     double w[3] = {0, 0, 0}, va[3];
-    if (wind(p, 0, y, t, w) != CHUTE_OK) v3_set(w, 0, 0, 0); /* it was just evaluated here */
+    if (chute_i_pm_wind(p, 0, y, t, w) != CHUTE_OK) v3_set(w, 0, 0, 0); /* it was just evaluated here */
     v3_sub(va, y + 3, w);
     double V = v3_norm(va);
     put_state(p, t, y); /* the fill reads the state (an instant fill's altitude) */
@@ -352,7 +230,7 @@ static void fire(pm *p, double t, const double *y)
         st->drogue_on = 0;
         st->phase = CH_PHASE_OPEN;
         chute_i_fill_start(s, t, V);
-        if (p->zoned) p->zone[1] = chute_i_wind_zone_of(s->wind, y[2] + p->h);
+        if (p->zoned) chute_i_pm_set_zone(p, 1, chute_i_wind_zone_of(s->wind, y[2] + p->h));
         break;
     default: /* CHUTE_STAGE_DISREEF */
         chute_i_fill_start(s, t, V);
@@ -372,7 +250,7 @@ static int fire_ready(pm *p, double t, const double *y, double *k1, int *fired)
         fire(p, t, y);
         *fired = 1;
     }
-    return *fired ? rhs(p, t, y, k1) : CHUTE_OK;
+    return *fired ? chute_i_pm_rhs(p, t, y, k1) : CHUTE_OK;
 }
 
 /* Begins the sequence at the run's start (chute_i_stages_begin for the point mass). */
@@ -413,7 +291,7 @@ static int locate_g(pm *p, const chute_i_stage *g, double t, const double *y, co
         tau = (lo * ghi - hi * glo) / (ghi - glo);
         if (!(tau > lo && tau < hi)) tau = 0.5 * (lo + hi);
         double err, gv;
-        CH_TRY(dp5(p, t, y, k1, tau, y1, k7, &err));
+        CH_TRY(chute_i_pm_dp5(p, t, y, k1, tau, y1, k7, &err));
         CH_TRY(trigger_g(p, g, t + tau, y1, &gv));
         if (gv <= 0.0 && gv >= -tol) break;
         if (gv > 0.0) {
@@ -427,7 +305,7 @@ static int locate_g(pm *p, const chute_i_stage *g, double t, const double *y, co
         }
         if (hi - lo <= 1e-15 * (1.0 + fabs(t))) {
             /* the bracket closed: its far end has crossed */
-            if (tau != hi) CH_TRY(dp5(p, t, y, k1, hi, y1, k7, &err));
+            if (tau != hi) CH_TRY(chute_i_pm_dp5(p, t, y, k1, hi, y1, k7, &err));
             tau = hi;
             break;
         }
@@ -451,13 +329,38 @@ static double past(const pm *p, const pm_event *e, const double *y)
     return e->dir < 0 ? e->zb - z : z - e->zb;
 }
 
+/* chute_i_crossing_time (sim_events.c), here where it inlines: the earliest root in (0, h]
+ * of z0 + v tau + a tau^2 / 2 = zb moving in direction dir, HUGE_VAL if none. */
+static inline double crossing_time(double z0, double v, double a, double zb, int dir, double h)
+{
+    double c = z0 - zb;
+    if (dir * c >= 0.0) return HUGE_VAL;
+    /* out of reach: |v tau + a tau^2 / 2| <= (|v| + |a| h / 2) h for tau <= h */
+    if (fabs(c) > (fabs(v) + 0.5 * fabs(a) * h) * h * (1.0 + 1e-12)) return HUGE_VAL;
+    double roots[2];
+    int n = 0;
+    if (fabs(a) * h < 1e-9 * fabs(v)) {
+        if (v != 0.0) roots[n++] = -c / v;
+    } else {
+        double disc = v * v - 2.0 * a * c;
+        if (disc < 0.0) return HUGE_VAL;
+        double sq = sqrt(disc);
+        roots[n++] = (-v - sq) / a;
+        roots[n++] = (-v + sq) / a;
+    }
+    double best = HUGE_VAL;
+    for (int i = 0; i < n; i++)
+        if (roots[i] > 0.0 && roots[i] <= h && roots[i] < best && dir * (v + a * roots[i]) > 0.0) best = roots[i];
+    return best;
+}
+
 /* The events of the next step from y (k1 its derivative): the earliest predicted within h. */
 static double predict(const pm *p, const double *y, const double *k1, double h, pm_event *ev)
 {
     const chute_sim *s = p->s;
     double best = HUGE_VAL;
     pm_event e = {-1, -1, s->ground};
-    double tau = chute_i_crossing_time(y[2], y[5], k1[5], s->ground, -1, h);
+    double tau = crossing_time(y[2], y[5], k1[5], s->ground, -1, h);
     if (tau < best) {
         best = tau;
         *ev = e;
@@ -465,7 +368,7 @@ static double predict(const pm *p, const double *y, const double *k1, double h, 
     const chute_i_stage *g = next_stage(p);
     if (g && is_z_trigger(g->trigger)) {
         double zb = trigger_z(p, g);
-        tau = chute_i_crossing_time(y[2], y[5], k1[5], zb, -1, h);
+        tau = crossing_time(y[2], y[5], k1[5], zb, -1, h);
         if (tau < best) {
             best = tau;
             *ev = (pm_event){2, -1, zb};
@@ -473,12 +376,11 @@ static double predict(const pm *p, const double *y, const double *k1, double h, 
     }
     for (int b = 0; p->zoned && b < 2; b++) {
         if (b == 1 && p->staged && s->st.phase == CH_PHASE_PACKED) continue; /* no canopy drag yet */
-        double z = y[2] + (b ? p->h : 0.0), below, above;
-        chute_i_wind_zone_bounds(s->wind, p->zone[b], &below, &above);
+        double z = y[2] + (b ? p->h : 0.0);
         int dir = y[5] < 0.0 ? -1 : 1;
-        double zb = dir < 0 ? below : above;
+        double zb = dir < 0 ? p->zlo[b] : p->zhi[b];
         if (!isfinite(zb)) continue;
-        tau = chute_i_crossing_time(z, y[5], k1[5], zb, dir, h);
+        tau = crossing_time(z, y[5], k1[5], zb, dir, h);
         if (tau < best) {
             best = tau;
             e.b = b;
@@ -498,12 +400,10 @@ static int resync_zones(pm *p, const double *y)
     const chute_wind *w = p->s->wind;
     int changed = 0;
     for (int b = 0; b < 2; b++) {
-        double z = y[2] + (b ? p->h : 0.0), below, above;
+        double z = y[2] + (b ? p->h : 0.0), slack = PM_ZONE_SLACK * p->s->pm_atol;
         for (;;) {
-            chute_i_wind_zone_bounds(w, p->zone[b], &below, &above);
-            double slack = PM_ZONE_SLACK * p->s->pm_atol;
-            if (z < below - slack && p->zone[b] + 1 < w->nzones) p->zone[b]++;
-            else if (z > above + slack && p->zone[b] > 0) p->zone[b]--;
+            if (z < p->zlo[b] - slack && p->zone[b] + 1 < w->nzones) chute_i_pm_set_zone(p, b, p->zone[b] + 1);
+            else if (z > p->zhi[b] + slack && p->zone[b] > 0) chute_i_pm_set_zone(p, b, p->zone[b] - 1);
             else break;
             changed = 1;
         }
@@ -520,7 +420,7 @@ int chute_i_pm_run(chute_sim *s, double dt, double t_max)
     memcpy(y, s->y, sizeof y);
     s->max_alpha_deg = 0.0;
     int rc = p.staged ? stages_begin(&p, t, y, k1) : CHUTE_OK;
-    if (rc == CHUTE_OK) rc = rhs(&p, t, y, k1);
+    if (rc == CHUTE_OK) rc = chute_i_pm_rhs(&p, t, y, k1);
     if (rc != CHUTE_OK) return rc;
     put_state(&p, t, y);
     CH_TRY(chute_i_sim_record(s, 1, 1));
@@ -550,7 +450,7 @@ int chute_i_pm_run(chute_sim *s, double dt, double t_max)
                                 (unsigned long long)s->max_steps, t);
         }
         if (resync_zones(&p, y)) {
-            rc = rhs(&p, t, y, k1);
+            rc = chute_i_pm_rhs(&p, t, y, k1);
             if (rc != CHUTE_OK) {
                 put_state(&p, t, y);
                 return rc;
@@ -583,14 +483,14 @@ int chute_i_pm_run(chute_sim *s, double dt, double t_max)
         int has_ev = tau <= hs;
         if (has_ev) hs = tau;
         double err;
-        rc = dp5(&p, t, y, k1, hs, y1, k7, &err);
+        rc = chute_i_pm_dp5(&p, t, y, k1, hs, y1, k7, &err);
         if (rc != CHUTE_OK) {
             put_state(&p, t, y);
             return rc;
         }
         if (!(err <= 1.0)) {
             steps--;
-            double f = err > 0.0 ? 0.9 * pow(err, -0.2) : 0.2; /* NaN: the smallest factor */
+            double f = err > 0.0 ? 0.9 * inv_root5(err) : 0.2; /* NaN: the smallest factor */
             h = hs * (f < 0.2 ? 0.2 : f);
             if (!(h > 1e-12 * (1.0 + fabs(t)))) {
                 put_state(&p, t, y);
@@ -609,10 +509,9 @@ int chute_i_pm_run(chute_sim *s, double dt, double t_max)
         if (has_ev) cand[nc++] = ev;
         if (y1[2] < s->ground - PM_EVENT_TOL) cand[nc++] = (pm_event){-1, -1, s->ground};
         for (int b = 0; p.zoned && b < 2; b++) {
-            double z1 = y1[2] + (b ? p.h : 0.0), below, above;
-            chute_i_wind_zone_bounds(s->wind, p.zone[b], &below, &above);
-            if (z1 < below - PM_EVENT_TOL) cand[nc++] = (pm_event){b, -1, below};
-            else if (z1 > above + PM_EVENT_TOL) cand[nc++] = (pm_event){b, 1, above};
+            double z1 = y1[2] + (b ? p.h : 0.0);
+            if (z1 < p.zlo[b] - PM_EVENT_TOL) cand[nc++] = (pm_event){b, -1, p.zlo[b]};
+            else if (z1 > p.zhi[b] + PM_EVENT_TOL) cand[nc++] = (pm_event){b, 1, p.zhi[b]};
         }
         /* A dynamic-pressure or speed trigger crossed inside the step: the step ends there. */
         int fire_now = 0;
@@ -643,7 +542,8 @@ int chute_i_pm_run(chute_sim *s, double dt, double t_max)
             }
         }
         if (has_ev && fabs(past(&p, &ev, y1)) > PM_TAYLOR_REACH) {
-            rc = locate(&p, t, y, k1, hs, ev.b == 1 ? p.h : 0.0, ev.zb, ev.dir, PM_TAYLOR_REACH, y1, k7, &hstep);
+            rc = chute_i_pm_locate(&p, t, y, k1, hs, ev.b == 1 ? p.h : 0.0, ev.zb, ev.dir, PM_TAYLOR_REACH, y1, k7,
+                                   &hstep);
             if (rc != CHUTE_OK) {
                 put_state(&p, t, y);
                 return rc;
@@ -659,7 +559,7 @@ int chute_i_pm_run(chute_sim *s, double dt, double t_max)
             s->max_riser_t = t;
         }
         /* Next step: the controller's answer to this step's error (a cut step keeps h). */
-        double f = err > 0.0 ? 0.9 * pow(err, -0.2) : 5.0;
+        double f = err > 0.0 ? 0.9 * inv_root5(err) : 5.0;
         if (!cut && !has_ev) h = hs * (f > 5.0 ? 5.0 : f);
         if (has_ev) {
             /* The last PM_TAYLOR_REACH or less to the event, forward or back, by a Taylor step
@@ -681,8 +581,8 @@ int chute_i_pm_run(chute_sim *s, double dt, double t_max)
         }
         if (has_ev && ev.b < 2) {
             /* The point moves to the next zone: the wind jumps, f(t, y) with it. */
-            p.zone[ev.b] = ev.dir < 0 ? p.zone[ev.b] + 1 : p.zone[ev.b] - 1;
-            rc = rhs(&p, t, y, k1);
+            chute_i_pm_set_zone(&p, ev.b, ev.dir < 0 ? p.zone[ev.b] + 1 : p.zone[ev.b] - 1);
+            rc = chute_i_pm_rhs(&p, t, y, k1);
             if (rc != CHUTE_OK) {
                 put_state(&p, t, y);
                 return rc;
