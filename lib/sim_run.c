@@ -253,7 +253,11 @@ int chute_sim_run_to_landing_retry(chute_sim *s, double dt, double t_max, int ma
     if (max_retries < 0 || max_retries > 30)
         return chute_i_fail(&s->err, CHUTE_E_INVALID_ARG, "max_retries must be in 0 .. 30, got %d", max_retries);
     int autostep = dt == CHUTE_STEP_AUTO;
-    if (autostep) {
+    if (autostep && s->model == CHUTE_MODEL_3DOF) {
+        /* No lines, no line mode to keep stable: the auto step's analysis (half the cost of a
+         * 3-DOF Monte Carlo sample) would only set the record grid; the default sets it. */
+        dt = chute_i_param_default(CHUTE_PARAM_SIM_STEP);
+    } else if (autostep) {
         int rc = chute_sim_get_auto_step(s, &dt);
         if (rc != CHUTE_OK)
             return chute_i_fail(&s->err, rc, "step auto: no stable step could be estimated for this system");

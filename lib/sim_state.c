@@ -35,23 +35,29 @@ void chute_i_body_point(const double *b, const double *R, const double p[3], dou
     v3_add(vel, b + 3, wxp);
 }
 
+/* chute_i_check_vec3 under the name "<who> <what>", the name formatted only for a message:
+ * every Monte Carlo sample sets its bodies' states, and formatting four names each time
+ * was 4 % of a 3-DOF sample. */
+static int check_body_vec(chute_sim *s, const char *who, const char *what, const double *v)
+{
+    if (v && isfinite(v[0]) && isfinite(v[1]) && isfinite(v[2])) return CHUTE_OK;
+    char name[64];
+    snprintf(name, sizeof name, "%s %s", who, what);
+    return chute_i_check_vec3(&s->err, name, v);
+}
+
 /* Validates a body state; on success writes it into block b (normalised quaternion). */
 static int check_body(chute_sim *s, const char *who, const double r[3], const double q[4], const double v[3],
                       const double w[3], double qn[4])
 {
-    char name[64];
-    snprintf(name, sizeof name, "%s position_m", who);
-    CH_TRY(chute_i_check_vec3(&s->err, name, r));
-    snprintf(name, sizeof name, "%s velocity_m_s", who);
-    CH_TRY(chute_i_check_vec3(&s->err, name, v));
-    snprintf(name, sizeof name, "%s omega_body_rad_s", who);
-    CH_TRY(chute_i_check_vec3(&s->err, name, w));
-    snprintf(name, sizeof name, "%s quaternion", who);
-    if (!q) return chute_i_fail(&s->err, CHUTE_E_INVALID_ARG, "%s must not be NULL", name);
+    CH_TRY(check_body_vec(s, who, "position_m", r));
+    CH_TRY(check_body_vec(s, who, "velocity_m_s", v));
+    CH_TRY(check_body_vec(s, who, "omega_body_rad_s", w));
+    if (!q) return chute_i_fail(&s->err, CHUTE_E_INVALID_ARG, "%s quaternion must not be NULL", who);
     memcpy(qn, q, 4 * sizeof *qn);
     if (quat_normalize(qn) != 0)
-        return chute_i_fail(&s->err, CHUTE_E_INVALID_ARG, "%s must be finite and non-zero, got (%g, %g, %g, %g)", name,
-                            q[0], q[1], q[2], q[3]);
+        return chute_i_fail(&s->err, CHUTE_E_INVALID_ARG, "%s quaternion must be finite and non-zero, got (%g, %g, %g, %g)",
+                            who, q[0], q[1], q[2], q[3]);
     return CHUTE_OK;
 }
 

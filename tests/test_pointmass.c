@@ -74,6 +74,34 @@ static void land(chute_sim *s, double *t, double pos[3], double vel[3])
 
 /* ---------------------------------------------------------------- the API */
 
+/*
+ * Step auto for the 3-DOF model: it has no lines, so the retry run takes the default step as
+ * its record grid, not the line-mode estimate (which a 60 kg payload on case P's lines puts
+ * below it), and lands exactly as the run at that fixed step.
+ */
+static void test_auto_step_is_the_default(void **state)
+{
+    (void)state;
+    double t_a, t_f, pa[3], pf[3], va[3], dt_auto_6dof, def = 0.0, used = 0.0;
+    int param = -1;
+    assert_ok(chute_param_find("sim.step_s", &param));
+    assert_ok(chute_param_get_info(param, &def, NULL, NULL, NULL));
+    chute_sim *s = case_p_3dof(NULL);
+    assert_ok(chute_sim_set_payload_mass(s, 60.0));
+    assert_ok(chute_sim_get_auto_step(s, &dt_auto_6dof));
+    assert_true(dt_auto_6dof < def); /* the 6-DOF model would take less */
+    assert_ok(chute_sim_run_to_landing_retry(s, CHUTE_STEP_AUTO, 1000.0, 3, &used));
+    assert_true(used == def);
+    assert_ok(chute_sim_get_landing(s, &t_a, pa, va));
+    chute_sim_destroy(s);
+    s = case_p_3dof(NULL);
+    assert_ok(chute_sim_set_payload_mass(s, 60.0));
+    assert_ok(chute_sim_run_to_landing(s, def, 1000.0));
+    assert_ok(chute_sim_get_landing(s, &t_f, pf, va));
+    chute_sim_destroy(s);
+    assert_true(t_a == t_f && pa[0] == pf[0] && pa[1] == pf[1] && pa[2] == pf[2]);
+}
+
 static int stop_at_third(void *user, double t, double height)
 {
     (void)t;
@@ -559,6 +587,7 @@ int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_model_api),
+        cmocka_unit_test(test_auto_step_is_the_default),
         cmocka_unit_test(test_terminal_velocity_constant_air),
         cmocka_unit_test(test_terminal_velocity_at_altitude),
         cmocka_unit_test(test_constant_wind_drift),

@@ -374,8 +374,9 @@ CHUTE_API int chute_sim_get_auto_step(const chute_sim *sim, double *dt_s);
  * CHUTE_E_SOLVER) is run again from the same initial state, exactly, with half the step, up
  * to max_retries times (0 .. 30), as long as the time limit fits sim.max_steps at the halved
  * step. dt_s = CHUTE_STEP_AUTO takes chute_sim_get_auto_step and cuts the steps that start
- * with the riser loaded beyond what the step keeps stable (an opening) into stable sub-steps.
- * *dt_used_s (may be NULL) gets the step of the last attempt. The status is the last
+ * with the riser loaded beyond what the step keeps stable (an opening) into stable sub-steps;
+ * a 3-DOF simulation (CHUTE_MODEL_3DOF, no line modes, its own adaptive step) takes the
+ * "sim.step_s" default as its record grid instead, and runs once. *dt_used_s (may be NULL) gets the step of the last attempt. The status is the last
  * attempt's; its message says how many halvings were tried. With a fixed step and a first
  * attempt that lands, the landing is chute_sim_run_to_landing's to the bit.
  */
