@@ -329,38 +329,13 @@ static double past(const pm *p, const pm_event *e, const double *y)
     return e->dir < 0 ? e->zb - z : z - e->zb;
 }
 
-/* chute_i_crossing_time (sim_events.c), here where it inlines: the earliest root in (0, h]
- * of z0 + v tau + a tau^2 / 2 = zb moving in direction dir, HUGE_VAL if none. */
-static inline double crossing_time(double z0, double v, double a, double zb, int dir, double h)
-{
-    double c = z0 - zb;
-    if (dir * c >= 0.0) return HUGE_VAL;
-    /* out of reach: |v tau + a tau^2 / 2| <= (|v| + |a| h / 2) h for tau <= h */
-    if (fabs(c) > (fabs(v) + 0.5 * fabs(a) * h) * h * (1.0 + 1e-12)) return HUGE_VAL;
-    double roots[2];
-    int n = 0;
-    if (fabs(a) * h < 1e-9 * fabs(v)) {
-        if (v != 0.0) roots[n++] = -c / v;
-    } else {
-        double disc = v * v - 2.0 * a * c;
-        if (disc < 0.0) return HUGE_VAL;
-        double sq = sqrt(disc);
-        roots[n++] = (-v - sq) / a;
-        roots[n++] = (-v + sq) / a;
-    }
-    double best = HUGE_VAL;
-    for (int i = 0; i < n; i++)
-        if (roots[i] > 0.0 && roots[i] <= h && roots[i] < best && dir * (v + a * roots[i]) > 0.0) best = roots[i];
-    return best;
-}
-
 /* The events of the next step from y (k1 its derivative): the earliest predicted within h. */
 static double predict(const pm *p, const double *y, const double *k1, double h, pm_event *ev)
 {
     const chute_sim *s = p->s;
     double best = HUGE_VAL;
     pm_event e = {-1, -1, s->ground};
-    double tau = crossing_time(y[2], y[5], k1[5], s->ground, -1, h);
+    double tau = chute_i_crossing_time(y[2], y[5], k1[5], s->ground, -1, h);
     if (tau < best) {
         best = tau;
         *ev = e;
@@ -368,7 +343,7 @@ static double predict(const pm *p, const double *y, const double *k1, double h, 
     const chute_i_stage *g = next_stage(p);
     if (g && is_z_trigger(g->trigger)) {
         double zb = trigger_z(p, g);
-        tau = crossing_time(y[2], y[5], k1[5], zb, -1, h);
+        tau = chute_i_crossing_time(y[2], y[5], k1[5], zb, -1, h);
         if (tau < best) {
             best = tau;
             *ev = (pm_event){2, -1, zb};
@@ -380,7 +355,7 @@ static double predict(const pm *p, const double *y, const double *k1, double h, 
         int dir = y[5] < 0.0 ? -1 : 1;
         double zb = dir < 0 ? p->zlo[b] : p->zhi[b];
         if (!isfinite(zb)) continue;
-        tau = crossing_time(z, y[5], k1[5], zb, dir, h);
+        tau = chute_i_crossing_time(z, y[5], k1[5], zb, dir, h);
         if (tau < best) {
             best = tau;
             e.b = b;

@@ -58,6 +58,18 @@ static inline double chute_i_pm_rho_poly(const chute_i_rho_anchor *a, double z)
 #if defined(__GNUC__)
 __attribute__((always_inline)) /* into the Dormand-Prince stages: no call, the state stays in registers */
 #endif
+/* Eq. 3D.4: dy = (v, F / (m + k m_a)), the enclosed air m_a laterally on the horizontal
+ * motion and axially on the vertical (the canopy's axis vertical, as in a settled descent);
+ * both evaluations, the fast one here and chute_i_pm_rhs_general, end with it. */
+static inline void chute_i_pm_accelerate(const chute_i_pm *p, const double *y, const double F[3], double ma, double *dy)
+{
+    v3_copy(dy, y + 3);
+    double ih = 1.0 / (p->m + p->k_lat * ma);
+    dy[3] = F[0] * ih;
+    dy[4] = F[1] * ih;
+    dy[5] = F[2] / (p->m + p->k_ax * ma);
+}
+
 static inline int chute_i_pm_rhs(chute_i_pm *p, double t, const double *y, double *dy)
 {
     const double zp = y[2], zc = y[2] + p->h;
@@ -74,12 +86,7 @@ static inline int chute_i_pm_rhs(chute_i_pm *p, double t, const double *y, doubl
     double Vc = v3_norm(vc), fc = rho_c * p->kc * Vc, fp = rho_p * p->kp * v3_norm(vp), F[3];
     for (int k = 0; k < 3; k++) F[k] = -fc * vc[k] - fp * vp[k];
     F[2] -= p->mg;
-    double ma = p->ma_geo * rho_c;
-    v3_copy(dy, y + 3);
-    double ih = 1.0 / (p->m + p->k_lat * ma);
-    dy[3] = F[0] * ih;
-    dy[4] = F[1] * ih;
-    dy[5] = F[2] / (p->m + p->k_ax * ma);
+    chute_i_pm_accelerate(p, y, F, p->ma_geo * rho_c, dy);
     p->drag_c = fc * Vc;
     return CHUTE_OK;
 }

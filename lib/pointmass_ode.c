@@ -98,13 +98,7 @@ int chute_i_pm_rhs_general(pm *p, double t, const double *y, double *dy)
     F[2] -= p->m * s->g;
     double ma = p->ma_geo * rho_c;
     if (f != 1.0) ma *= f * sqrt(f);
-    /* Eq. 3D.4: the enclosed air laterally on the horizontal motion, axially on the vertical
-     * (the canopy's axis vertical, as in a settled descent). */
-    v3_copy(dy, y + 3);
-    double ih = 1.0 / (p->m + p->k_lat * ma);
-    dy[3] = F[0] * ih;
-    dy[4] = F[1] * ih;
-    dy[5] = F[2] / (p->m + p->k_ax * ma);
+    chute_i_pm_accelerate(p, y, F, ma, dy);
     p->drag_c = fc * Vc;
     v3_copy(p->wind_p, wp);
     return CHUTE_OK;

@@ -88,33 +88,6 @@ const chute_i_event chute_i_landing_event = {"landing", -1, 1e-9, landing_value,
 
 /* ---------------------------------------------------------------- gust zones */
 
-/*
- * Smallest tau in (0, h] at which z0 + v tau + a tau^2 / 2 reaches zb moving in direction
- * dir (-1: down through a zone's lower boundary, +1: up through its upper one), or
- * HUGE_VAL. A body already on the far side (it reached the boundary within round-off of
- * the last cut) is not crossing again.
- */
-double chute_i_crossing_time(double z0, double v, double a, double zb, int dir, double h)
-{
-    double c = z0 - zb;
-    if (dir * c >= 0.0) return HUGE_VAL;
-    double roots[2];
-    int n = 0;
-    if (fabs(a) * h < 1e-9 * fabs(v)) {
-        if (v != 0.0) roots[n++] = -c / v;
-    } else {
-        double disc = v * v - 2.0 * a * c;
-        if (disc < 0.0) return HUGE_VAL;
-        double sq = sqrt(disc);
-        roots[n++] = (-v - sq) / a;
-        roots[n++] = (-v + sq) / a;
-    }
-    double best = HUGE_VAL;
-    for (int i = 0; i < n; i++)
-        if (roots[i] > 0.0 && roots[i] <= h && roots[i] < best && dir * (v + a * roots[i]) > 0.0) best = roots[i];
-    return best;
-}
-
 static size_t body_offset(const chute_sim *s, const void *ctx) { return *(const int *)ctx ? s->oc : 0; }
 
 /* Distance of the body's altitude to the nearer boundary of its locked zone (> 0 inside). */

@@ -18,6 +18,7 @@
  */
 #ifndef CHUTE_SIM_INTERNAL_H
 #define CHUTE_SIM_INTERNAL_H
+#include <math.h>
 #include <stdatomic.h>
 #include <stdint.h>
 #include "confluence.h"
@@ -206,10 +207,36 @@ int chute_i_sim_step_failed(chute_sim *s, int rc, double dt);
  *     by re-integrated sub-steps from the step's start (chute_i_event_locate).
  * A new trigger is one more event: a value function (and its rate, for the Newton search).
  */
-/* Smallest tau in (0, h] at which z0 + v tau + a tau^2 / 2 reaches zb moving in direction dir
- * (-1 down, +1 up), or HUGE_VAL: the zone and landing predictor of both steppers (6-DOF
- * sim_events.c, 3-DOF pointmass.c). */
-double chute_i_crossing_time(double z0, double v, double a, double zb, int dir, double h);
+/*
+ * Smallest tau in (0, h] at which z0 + v tau + a tau^2 / 2 reaches zb moving in direction dir
+ * (-1 down through a zone's lower boundary, +1 up through its upper one), or HUGE_VAL: the
+ * zone and landing predictor of both steppers (6-DOF sim_events.c, 3-DOF pointmass.c),
+ * inline because the 3-DOF step calls it for every boundary near each drag point. A body
+ * already on the far side (it reached the boundary within round-off of the last cut) is not
+ * crossing again; a boundary out of reach, |z0 - zb| > (|v| + |a| h / 2) h, is skipped
+ * before the square root (no root of the quadratic can lie in (0, h] then).
+ */
+static inline double chute_i_crossing_time(double z0, double v, double a, double zb, int dir, double h)
+{
+    double c = z0 - zb;
+    if (dir * c >= 0.0) return HUGE_VAL;
+    if (fabs(c) > (fabs(v) + 0.5 * fabs(a) * h) * h * (1.0 + 1e-12)) return HUGE_VAL;
+    double roots[2];
+    int n = 0;
+    if (fabs(a) * h < 1e-9 * fabs(v)) {
+        if (v != 0.0) roots[n++] = -c / v;
+    } else {
+        double disc = v * v - 2.0 * a * c;
+        if (disc < 0.0) return HUGE_VAL;
+        double sq = sqrt(disc);
+        roots[n++] = (-v - sq) / a;
+        roots[n++] = (-v + sq) / a;
+    }
+    double best = HUGE_VAL;
+    for (int i = 0; i < n; i++)
+        if (roots[i] > 0.0 && roots[i] <= h && roots[i] < best && dir * (v + a * roots[i]) > 0.0) best = roots[i];
+    return best;
+}
 
 typedef struct chute_i_event {
     const char *name;
