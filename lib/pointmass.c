@@ -29,8 +29,13 @@ typedef chute_i_pm pm;
  * a Taylor step puts it there; farther, Newton on re-integrated steps first. A point past a
  * boundary by more than PM_EVENT_TOL at a step's end crossed it unpredicted, and is located
  * the same way. A point is moved to the zone of its altitude when it is past its locked zone
- * by more than PM_ZONE_SLACK position tolerances (what every check missed). */
-#define PM_EVENT_TOL (s->pm_atol)
+ * by more than PM_ZONE_SLACK position tolerances (what every check missed).
+ * PM_EVENT_TOL is 1e-4 of the position tolerance (0.1 um at the default), not the tolerance
+ * itself: a body thrown level (v_z = 0) stays within a band tol of a boundary for
+ * sqrt(2 tol / g), and at 1 mm that is 14 ms, 0.7 m of a 50 m/s throw in the wrong zone's
+ * wind: the thrown examples landed up to 10 cm from their converged points (airdrop-dz),
+ * now within 5 mm, at no cost to case P (same steps). */
+#define PM_EVENT_TOL (1e-4 * s->pm_atol)
 #define PM_TAYLOR_REACH (100.0 * s->pm_atol)
 #define PM_ZONE_SLACK 10.0
 /* First trial step, s: the controller adapts it within a few steps (at most 5-fold a step:

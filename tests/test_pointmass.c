@@ -360,6 +360,38 @@ static void test_converged(void **state)
  * psi = 8, 4000 samples, standard error 1.1 %) lies below the bound, by a few per cent
  * (the 6-DOF T1 lies 4.7 % below); asserted in 0.88 .. 1.0 of it.
  */
+/*
+ * A level throw (50 m/s east, the aircraft's speed) from case P's 1000 m, where the payload
+ * sits on a gust-zone boundary with v_z = 0: the landing stays within 1 cm of the converged
+ * one. (Event positions were once located to the step tolerance, 1 mm, and a body thrown
+ * level stays that close to the boundary for 14 ms, 0.7 m of its track in the wrong zone's
+ * wind: such throws landed up to 10 cm off.)
+ */
+static void test_converged_thrown(void **state)
+{
+    (void)state;
+    double worst = 0.0;
+    chute_wind *w;
+    assert_ok(chute_case_p_wind_create(CHUTE_GUST_3D, 8.0, &w, NULL, 0));
+    for (uint64_t seed = 1; seed <= 8; seed++) {
+        assert_ok(chute_wind_draw(w, seed, 0));
+        double p[2][3], t[2], v[3];
+        for (int k = 0; k < 2; k++) {
+            chute_sim *s = case_p_3dof(w);
+            assert_ok(chute_sim_set_level_release(s, (const double[3]){0, 0, 1000}, (const double[3]){50, 0, 0}));
+            if (k) assert_ok(chute_i_pm_set_tolerance(s, CH_PM_RTOL * 1e-6, CH_PM_ATOL * 1e-6));
+            land(s, &t[k], p[k], v);
+            chute_sim_destroy(s);
+        }
+        double d = hypot(p[0][0] - p[1][0], p[0][1] - p[1][1]);
+        print_message("thrown, 3-D gust, seed %llu: landing %.3g m from the converged one\n", (unsigned long long)seed, d);
+        if (d > worst) worst = d;
+    }
+    chute_wind_destroy(w);
+    print_message("thrown: worst landing distance from the converged one: %.3g m\n", worst);
+    assert_true(worst < 0.01);
+}
+
 static void test_gust_std_below_perfect_drift(void **state)
 {
     (void)state;
@@ -592,6 +624,7 @@ int main(void)
         cmocka_unit_test(test_terminal_velocity_at_altitude),
         cmocka_unit_test(test_constant_wind_drift),
         cmocka_unit_test(test_converged),
+        cmocka_unit_test(test_converged_thrown),
         cmocka_unit_test(test_gust_std_below_perfect_drift),
         cmocka_unit_test(test_against_6dof),
         cmocka_unit_test(test_stages_inflation_closed_form),
