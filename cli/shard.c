@@ -81,8 +81,14 @@ static int header_text(const shard_header *h, char **text, size_t *len)
     *text = NULL;
     FILE *f = open_memstream(text, len);
     if (!f) return -1;
-    fprintf(f, "%s\nfingerprint %s\nlibrary %s\nconfig %s\n", h->version == 1 ? SHARD_MAGIC_1 : SHARD_MAGIC,
-            h->fingerprint, h->library, h->config ? h->config : "-");
+    fprintf(f, "%s\nfingerprint %s\nlibrary %s\nconfig ", h->version == 1 ? SHARD_MAGIC_1 : SHARD_MAGIC,
+            h->fingerprint, h->library);
+    /* Format 2 escapes the path as a set line (a newline in a file name would end the line);
+     * format 1 wrote it as it was. */
+    if (!h->config) fputc('-', f);
+    else if (h->version == 1) fputs(h->config, f);
+    else shard_escape(f, h->config);
+    fputc('\n', f);
     if (shard_has_sets(h)) {
         fprintf(f, "sets %zu\n", h->nsets);
         for (size_t i = 0; i < h->nsets; i++) {
@@ -236,6 +242,10 @@ int shard_read_header(FILE *f, const char *name, shard_header *h)
         case 2:
             if (strcmp(v, "-") != 0 && !(h->config = strdup(v))) {
                 bad_header(name, lineno, "out of memory");
+                goto done;
+            }
+            if (h->config && h->version != 1 && shard_unescape(h->config) != 0) {
+                bad_header(name, lineno, "a malformed escape in the config path");
                 goto done;
             }
             break;

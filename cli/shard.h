@@ -6,7 +6,7 @@
  *   chute-samples 2
  *   fingerprint <32 hex digits>         fingerprint.h
  *   library <version>
- *   config <path as given, or "-" for the built-in default>
+ *   config <path as given, escaped as a set line, or "-" for the built-in default>
  *   sets <n>                            the run's --set options, then n lines:
  *   set <key=value, escaped>            one a --set, in the order given (shard_escape)
  *   samples <N of the whole run>

@@ -267,6 +267,33 @@ static void escape_round_trip(void **state)
     }
 }
 
+/* A config path with a newline, a backslash and a control byte survives the header (escaped as
+ * a set line: one line, then the same bytes). */
+static void config_path_round_trip(void **state)
+{
+    (void)state;
+    enum { N = 3 };
+    mc_results a, b;
+    assert_int_equal(results_alloc(&a, N), 0);
+    assert_int_equal(results_alloc(&b, N), 0);
+    fill(&a, N);
+    shard_header h = header(0, N), got;
+    h.samples = N;
+    h.config = "runs/odd\nname\\with\x01" "bytes.yaml";
+    size_t len = 0;
+    char *text = write_file(&h, &a, &len);
+    assert_non_null(strstr(text, "config runs/odd\\x0aname\\\\with\\x01bytes.yaml\n"));
+    shard_read rd;
+    assert_int_equal(read_back(text, len, &b, &rd, &got), 0);
+    assert_string_equal(got.config, h.config);
+    assert_int_equal(rd.records, N);
+    same_bits(&a, &b, N);
+    shard_header_free(&got);
+    free(text);
+    results_free(&a);
+    results_free(&b);
+}
+
 /* The header of chute-samples 1 (chute 1.2.0: no sets lines), made here with its check line. */
 static char *format1_file(const shard_header *h, const mc_results *r, size_t *len)
 {
@@ -349,6 +376,7 @@ int main(void)
         cmocka_unit_test(ranges_cover_once),
         cmocka_unit_test(fingerprint_tracks_results),
         cmocka_unit_test(escape_round_trip),
+        cmocka_unit_test(config_path_round_trip),
         cmocka_unit_test(old_format_and_sets),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
