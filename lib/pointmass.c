@@ -208,39 +208,20 @@ static int trigger_holds(pm *p, const chute_i_stage *g, double t, const double *
     return CHUTE_OK;
 }
 
-/* Fires the next stage at (t, y): what stages.c's fire does, for the point mass (at line
- * stretch the canopy's drag point is the lines' length above the payload). */
+/* Fires the next stage at (t, y): the stage state as stages.c's fire sets it (chute_i_stage_fired);
+ * at line stretch the canopy's drag point, the lines' length above the payload, takes its zone. */
 static void fire(pm *p, double t, const double *y)
 {
     chute_sim *s = p->s;
-    chute_i_stage_state *st = &s->st;
-    size_t i = st->next;
+    size_t i = s->st.next;
     double w[3] = {0, 0, 0}, va[3];
     if (chute_i_pm_wind(p, 0, y, t, w) != CHUTE_OK) v3_set(w, 0, 0, 0); /* it was just evaluated here */
     v3_sub(va, y + 3, w);
     double V = v3_norm(va);
     put_state(p, t, y); /* the fill reads the state (an instant fill's altitude) */
-    st->t_fired[i] = t;
-    st->z_fired[i] = y[2];
-    st->next = i + 1;
-    switch (s->stages[i].kind) {
-    case CHUTE_STAGE_DROGUE:
-        st->drogue_on = 1;
-        st->drogue_t0 = t;
-        break;
-    case CHUTE_STAGE_DEPLOY:
-        st->drogue_on = 0;
-        break;
-    case CHUTE_STAGE_LINE_STRETCH:
-        st->drogue_on = 0;
-        st->phase = CH_PHASE_OPEN;
-        chute_i_fill_start(s, t, V);
-        if (p->zoned) chute_i_pm_set_zone(p, 1, chute_i_wind_zone_of(s->wind, y[2] + p->h));
-        break;
-    default: /* CHUTE_STAGE_DISREEF */
-        chute_i_fill_start(s, t, V);
-        break;
-    }
+    chute_i_stage_fired(s, i, t, y[2], V);
+    if (s->stages[i].kind == CHUTE_STAGE_LINE_STRETCH && p->zoned)
+        chute_i_pm_set_zone(p, 1, chute_i_wind_zone_of(s->wind, y[2] + p->h));
 }
 
 /* Fires every stage in turn whose trigger holds at (t, y); k1 = f(t, y) afterwards. */

@@ -288,6 +288,9 @@ double chute_i_area_fraction(const chute_sim *s, double t);
 double chute_i_drogue_area(const chute_sim *s, double t);
 /* Starts the canopy's next fill at time t with the payload air speed v (line stretch, disreef). */
 void chute_i_fill_start(chute_sim *s, double t, double v_air);
+/* The stage state's part of firing stage i at time t, payload altitude z and payload air speed V,
+ * for both models (stages.c): when and where it fired, the drogue, the phase, the fill. */
+void chute_i_stage_fired(chute_sim *s, size_t i, double t, double z, double V);
 /* Earliest instant after t where a drag-area schedule has a kink: the end of a fill, of the
  * drogue's fill. HUGE_VAL if none. */
 double chute_i_fill_next_kink(const chute_sim *s, double t);

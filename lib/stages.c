@@ -396,31 +396,37 @@ static void pack(chute_sim *s)
     s->zones_valid = 0;
 }
 
-static void fire(chute_sim *s, size_t i)
+void chute_i_stage_fired(chute_sim *s, size_t i, double t, double z, double V)
 {
     chute_i_stage_state *st = &s->st;
-    st->t_fired[i] = s->t;
-    st->z_fired[i] = s->y[2];
+    st->t_fired[i] = t;
+    st->z_fired[i] = z;
     st->next = i + 1;
-    double vair[3], V = payload_air_speed(s, vair);
     switch (s->stages[i].kind) {
     case CHUTE_STAGE_DROGUE:
         st->drogue_on = 1;
-        st->drogue_t0 = s->t;
+        st->drogue_t0 = t;
         break;
     case CHUTE_STAGE_DEPLOY:
         st->drogue_on = 0;
         break;
     case CHUTE_STAGE_LINE_STRETCH:
         st->drogue_on = 0;
-        stretch_lines(s, vair, V);
         st->phase = CH_PHASE_OPEN;
-        chute_i_fill_start(s, s->t, V);
+        chute_i_fill_start(s, t, V);
         break;
     default: /* CHUTE_STAGE_DISREEF */
-        chute_i_fill_start(s, s->t, V);
+        chute_i_fill_start(s, t, V);
         break;
     }
+}
+
+static void fire(chute_sim *s, size_t i)
+{
+    double vair[3], V = payload_air_speed(s, vair);
+    /* The canopy body laid out first: the stage state does not read it, nor it the state. */
+    if (s->stages[i].kind == CHUTE_STAGE_LINE_STRETCH) stretch_lines(s, vair, V);
+    chute_i_stage_fired(s, i, s->t, s->y[2], V);
     s->k1_valid = 0; /* the equations of motion changed */
 }
 

@@ -319,6 +319,23 @@ static void test_constant_wind_drift(void **state)
  * tighter (the converged solution; measured at most 1.3 mm over 100 draws,
  * docs/performance.md), with a small fraction of the 6-DOF model's ~5300 steps.
  */
+/* Case P's 3-DOF landing in the drawn wind w, released as case P (v NULL) or level from 1000 m
+ * at velocity v, against the run at tolerances 10^-6 times tighter: the horizontal distance,
+ * the landing times (t[0] at the default tolerances) and the default run's steps. */
+static double from_converged(const chute_wind *w, const double *v, double t[2], uint64_t *steps)
+{
+    double p[2][3], vel[3];
+    for (int k = 0; k < 2; k++) {
+        chute_sim *s = case_p_3dof(w);
+        if (v) assert_ok(chute_sim_set_level_release(s, (const double[3]){0, 0, 1000}, v));
+        if (k) assert_ok(chute_i_pm_set_tolerance(s, CH_PM_RTOL * 1e-6, CH_PM_ATOL * 1e-6));
+        land(s, &t[k], p[k], vel);
+        if (!k) assert_ok(chute_sim_get_counter(s, CHUTE_COUNTER_STEPS, steps));
+        chute_sim_destroy(s);
+    }
+    return hypot(p[0][0] - p[1][0], p[0][1] - p[1][1]);
+}
+
 static void test_converged(void **state)
 {
     (void)state;
@@ -328,16 +345,9 @@ static void test_converged(void **state)
         assert_ok(chute_case_p_wind_create(mode ? CHUTE_GUST_2D : CHUTE_GUST_3D, 8.0, &w, NULL, 0));
         for (uint64_t seed = 1; seed <= 12; seed++) {
             assert_ok(chute_wind_draw(w, seed, 0));
-            double p[2][3], t[2], v[3];
+            double t[2];
             uint64_t steps = 0;
-            for (int k = 0; k < 2; k++) {
-                chute_sim *s = case_p_3dof(w);
-                if (k) assert_ok(chute_i_pm_set_tolerance(s, CH_PM_RTOL * 1e-6, CH_PM_ATOL * 1e-6));
-                land(s, &t[k], p[k], v);
-                if (!k) assert_ok(chute_sim_get_counter(s, CHUTE_COUNTER_STEPS, &steps));
-                chute_sim_destroy(s);
-            }
-            double d = hypot(p[0][0] - p[1][0], p[0][1] - p[1][1]);
+            double d = from_converged(w, NULL, t, &steps);
             print_message("%s gust, seed %llu: %llu steps, landing %.3g m from the converged one, time %.2g s\n",
                           mode ? "2-D" : "3-D", (unsigned long long)seed, (unsigned long long)steps, d, t[0] - t[1]);
             assert_true(steps < 500);
@@ -350,16 +360,6 @@ static void test_converged(void **state)
     assert_true(worst < 0.01);
 }
 
-/* ---------------------------------------------------------------- the gust study */
-
-/*
- * Perfect drift (docs/validation.md, the study): a body that moved with each zone's wind
- * at once would land with std(x) = psi / sqrt(12) sqrt(sum_j (d_l / v(z_j))^2) over the 20
- * zones below the 1000 m release, v the terminal speed at the zone's middle. A point mass
- * lags each gust a little and so averages it with its neighbours: its std(x) (2-D gust,
- * psi = 8, 4000 samples, standard error 1.1 %) lies below the bound, by a few per cent
- * (the 6-DOF T1 lies 4.7 % below); asserted in 0.88 .. 1.0 of it.
- */
 /*
  * A level throw (50 m/s east, the aircraft's speed) from case P's 1000 m, where the payload
  * sits on a gust-zone boundary with v_z = 0: the landing stays within 1 cm of the converged
@@ -375,15 +375,9 @@ static void test_converged_thrown(void **state)
     assert_ok(chute_case_p_wind_create(CHUTE_GUST_3D, 8.0, &w, NULL, 0));
     for (uint64_t seed = 1; seed <= 8; seed++) {
         assert_ok(chute_wind_draw(w, seed, 0));
-        double p[2][3], t[2], v[3];
-        for (int k = 0; k < 2; k++) {
-            chute_sim *s = case_p_3dof(w);
-            assert_ok(chute_sim_set_level_release(s, (const double[3]){0, 0, 1000}, (const double[3]){50, 0, 0}));
-            if (k) assert_ok(chute_i_pm_set_tolerance(s, CH_PM_RTOL * 1e-6, CH_PM_ATOL * 1e-6));
-            land(s, &t[k], p[k], v);
-            chute_sim_destroy(s);
-        }
-        double d = hypot(p[0][0] - p[1][0], p[0][1] - p[1][1]);
+        double t[2];
+        uint64_t steps = 0;
+        double d = from_converged(w, (const double[3]){50, 0, 0}, t, &steps);
         print_message("thrown, 3-D gust, seed %llu: landing %.3g m from the converged one\n", (unsigned long long)seed, d);
         if (d > worst) worst = d;
     }
