@@ -294,6 +294,28 @@ static void config_path_round_trip(void **state)
     results_free(&b);
 }
 
+/* A format-2 header whose config path holds a malformed escape (its check line right): refused. */
+static void config_path_bad_escape(void **state)
+{
+    (void)state;
+    static const char *const bad[] = {"a\\q.yaml", "a\\x0.yaml", "a\\x00.yaml", "trailing\\"};
+    for (size_t i = 0; i < sizeof bad / sizeof bad[0]; i++) {
+        char head[512];
+        int n = snprintf(head, sizeof head,
+                         "chute-samples 2\nfingerprint 0123456789abcdef0123456789abcdef\nlibrary %s\nconfig %s\nsets 0\n"
+                         "samples 3\nseed 1\nrange 0 3\nextra_columns 0\ncolumns 11\n",
+                         chute_version(), bad[i]);
+        assert_true(n > 0 && (size_t)n < sizeof head);
+        char text[600];
+        int m = snprintf(text, sizeof text, "%send %08x\n", head, (unsigned)fingerprint_fnv32(head, (size_t)n));
+        FILE *f = fmemopen(text, (size_t)m, "r");
+        assert_non_null(f);
+        shard_header h;
+        if (shard_read_header(f, "mem", &h) == 0) fail_msg("config '%s' with a malformed escape was read", bad[i]);
+        fclose(f);
+    }
+}
+
 /* The header of chute-samples 1 (chute 1.2.0: no sets lines), made here with its check line. */
 static char *format1_file(const shard_header *h, const mc_results *r, size_t *len)
 {
@@ -377,6 +399,7 @@ int main(void)
         cmocka_unit_test(fingerprint_tracks_results),
         cmocka_unit_test(escape_round_trip),
         cmocka_unit_test(config_path_round_trip),
+        cmocka_unit_test(config_path_bad_escape),
         cmocka_unit_test(old_format_and_sets),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
