@@ -10,7 +10,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
-#include "../lib/numlocale.h" /* numbers in the C locale whatever the caller's */
+#include "numlocale.h" /* numbers in the C locale whatever the caller's */
 
 #define DEG (3.14159265358979323846 / 180.0)
 

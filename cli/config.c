@@ -11,7 +11,7 @@
 #include <string.h>
 #include "schema.h"
 #include "terrain_cfg.h"
-#include "../lib/numlocale.h" /* numbers in the C locale whatever the caller's */
+#include "numlocale.h" /* numbers in the C locale whatever the caller's */
 
 /* ---------------------------------------------------------------- small helpers */
 

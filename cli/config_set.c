@@ -13,7 +13,7 @@
 #include <stdlib.h>
 #include <string.h>
 #include "config_value.h"
-#include "../lib/numlocale.h" /* numbers in the C locale whatever the caller's */
+#include "numlocale.h" /* numbers in the C locale whatever the caller's */
 
 /* A dotted key of plain words ("wind.gust.psi_m_s"): list items are set as a whole list. */
 static int plain_key(const char *key)

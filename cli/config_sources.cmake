@@ -49,11 +49,11 @@ add_library(chute_config_core STATIC
   ${chute_cli_dir}/terrain_cfg.c
   # Numbers in the C locale whatever the embedding application's (its own copy: libchute's
   # internal symbols are not exported).
-  ${PROJECT_SOURCE_DIR}/lib/numlocale.c)
+  ${PROJECT_SOURCE_DIR}/lib/shared/numlocale.c)
 set_target_properties(chute_config_core PROPERTIES POSITION_INDEPENDENT_CODE ON)
 # POSIX for open/fstat/read. CHUTE_EXPERIMENTAL: the case-P fixtures (the defaults are case P).
 target_compile_definitions(chute_config_core PUBLIC _POSIX_C_SOURCE=200809L CHUTE_EXPERIMENTAL)
-target_include_directories(chute_config_core PUBLIC ${chute_cli_dir})
+target_include_directories(chute_config_core PUBLIC ${chute_cli_dir} PRIVATE ${PROJECT_SOURCE_DIR}/lib/shared)
 target_link_libraries(chute_config_core PUBLIC chute ${CHUTE_CONFIG_YAML} m)
 # GRIB2 profiles through the optional component (lib/grib), when this build has it.
 if(TARGET chute_grib)

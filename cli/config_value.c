@@ -13,7 +13,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
-#include "../lib/numlocale.h" /* numbers in the C locale whatever the caller's */
+#include "numlocale.h" /* numbers in the C locale whatever the caller's */
 
 /* ---------------------------------------------------------------- nodes and messages */
 

@@ -6,7 +6,7 @@
 #include <stdlib.h>
 #include <string.h>
 #include "config_value.h"
-#include "../lib/tablelimits.h"
+#include "tablelimits.h"
 
 #define CSV_MAX_COLS 5
 #define CSV_MAX_ROWS CHUTE_I_TABLE_MAX_ROWS /* the library's profile readers stop at the same row */

@@ -11,7 +11,7 @@
 #include "deploy_rules.h"
 #include "plan_rules.h"
 #include "terrain_cfg.h"
-#include "../lib/numlocale.h" /* numbers in the C locale whatever the caller's */
+#include "numlocale.h" /* numbers in the C locale whatever the caller's */
 
 /* Shorthands for the rows. */
 #define AT(f) .has_offset = 1, .base = CFG_IN_CONFIG, .offset = offsetof(cli_config, f)

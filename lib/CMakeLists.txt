@@ -1,51 +1,8 @@
-# The core library: plain C11, libc + libm + pthreads only.
-set(CHUTE_SOURCES
-  status.c
-  params.c
-  random.c
-  table.c
-  atmosphere.c
-  canopy.c
-  canopy_csv.c
-  payload.c
-  network.c
-  confluence.c
-  wind.c
-  sim.c
-  sim_state.c
-  sim_rhs.c
-  sim_modes.c
-  sim_step.c
-  sim_events.c
-  sim_run.c
-  pointmass.c
-  pointmass_ode.c
-  pointmass_peaks.c
-  stages.c
-  inflation.c
-  stable_step.c
-  peaks.c
-  cases.c
-  mc.c
-  mc_io.c
-  mc_sample.c
-  mc_step.c
-  mc_seeds.c
-  sensitivity.c
-  stats.c
-  units.c
-  profile.c
-  profile_csv.c
-  plausible.c
-  levels.c
-  numlocale.c
-  sounding.c
-  atmosphere_day.c
-  perturb.c
-  turbulence.c
-  mc_ensemble.c
-  terrain.c
-)
+# The core library: plain C11, libc + libm + pthreads only. It is the union of the component
+# object libraries, one per folder, each made by chute_component(): a component sees its own
+# headers, those of the components it names (all below it), lib/shared, the public API
+# (include/) and the generated headers, nothing else, so that an include pointing up the
+# stack fails to compile. Bottom to top: base -> model -> io, solve -> sim -> mc.
 find_package(Threads REQUIRED)
 configure_file(${PROJECT_SOURCE_DIR}/include/chute/version.h.in ${PROJECT_BINARY_DIR}/include/chute/version.h @ONLY)
 
@@ -54,25 +11,50 @@ set(CHUTE_MAP ${CMAKE_CURRENT_SOURCE_DIR}/chute.map)
 function(chute_configure_library target)
   target_include_directories(${target}
     PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include> $<BUILD_INTERFACE:${PROJECT_BINARY_DIR}/include>
-           $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>
-    PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+           $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
   set_target_properties(${target} PROPERTIES C_VISIBILITY_PRESET hidden OUTPUT_NAME chute)
   target_link_libraries(${target} PRIVATE Threads::Threads m)
 endfunction()
 
-# Objects compiled once with -fPIC for both libraries.
-add_library(chute_objects OBJECT ${CHUTE_SOURCES})
-set_target_properties(chute_objects PROPERTIES POSITION_INDEPENDENT_CODE ON C_VISIBILITY_PRESET hidden)
-target_include_directories(chute_objects PRIVATE ${PROJECT_SOURCE_DIR}/include ${PROJECT_BINARY_DIR}/include
-  ${CMAKE_CURRENT_SOURCE_DIR})
-if(CHUTE_ABI_CHECK)
-  # DWARF for abidiff (tests/abi/check_abidiff.sh, tools/abi-baseline.sh). -g does not
-  # change the generated code (GCC's -fcompare-debug exists to check exactly that), so the
-  # library under test computes what a build without it computes, to the bit.
-  target_compile_options(chute_objects PRIVATE -g)
-endif()
+# Every component's objects compiled once with -fPIC for both libraries.
+# chute_component(NAME SOURCES files... USES lower components...): the object library
+# chute_NAME of the folder lib/NAME.
+function(chute_component name)
+  cmake_parse_arguments(C "" "" "SOURCES;USES" ${ARGN})
+  add_library(chute_${name} OBJECT ${C_SOURCES})
+  set_target_properties(chute_${name} PROPERTIES POSITION_INDEPENDENT_CODE ON C_VISIBILITY_PRESET hidden)
+  set(dirs ${CMAKE_CURRENT_SOURCE_DIR})
+  foreach(lower ${C_USES})
+    list(APPEND dirs ${PROJECT_SOURCE_DIR}/lib/${lower})
+  endforeach()
+  target_include_directories(chute_${name} PRIVATE ${dirs} ${PROJECT_SOURCE_DIR}/lib/shared
+    ${PROJECT_SOURCE_DIR}/include ${PROJECT_BINARY_DIR}/include)
+  if(CHUTE_ABI_CHECK)
+    # DWARF for abidiff (tests/abi/check_abidiff.sh, tools/abi-baseline.sh). -g does not
+    # change the generated code (GCC's -fcompare-debug exists to check exactly that), so the
+    # library under test computes what a build without it computes, to the bit.
+    target_compile_options(chute_${name} PRIVATE -g)
+  endif()
+  set_property(GLOBAL APPEND PROPERTY CHUTE_COMPONENTS chute_${name})
+endfunction()
 
-add_library(chute SHARED $<TARGET_OBJECTS:chute_objects>)
+# lib/shared first: libchute's own copy of the sources compiled into several binaries.
+foreach(c shared base model io solve sim mc)
+  add_subdirectory(${c})
+endforeach()
+# Every component folder, for the unit tests: they reach internal functions of all of them.
+set(CHUTE_INTERNAL_INCLUDE_DIRS "")
+foreach(c shared base model io solve sim mc)
+  list(APPEND CHUTE_INTERNAL_INCLUDE_DIRS ${CMAKE_CURRENT_SOURCE_DIR}/${c})
+endforeach()
+set(CHUTE_INTERNAL_INCLUDE_DIRS ${CHUTE_INTERNAL_INCLUDE_DIRS} PARENT_SCOPE)
+get_property(chute_components GLOBAL PROPERTY CHUTE_COMPONENTS)
+set(chute_objects "")
+foreach(c ${chute_components})
+  list(APPEND chute_objects $<TARGET_OBJECTS:${c}>)
+endforeach()
+
+add_library(chute SHARED ${chute_objects})
 chute_configure_library(chute)
 set_target_properties(chute PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION ${CHUTE_SOVERSION}
   LINK_DEPENDS ${CHUTE_MAP})
@@ -83,7 +65,7 @@ if(NOT APPLE)
   target_link_options(chute PRIVATE "LINKER:--version-script=${CHUTE_MAP}" "LINKER:--no-undefined")
 endif()
 
-add_library(chute_static STATIC $<TARGET_OBJECTS:chute_objects>)
+add_library(chute_static STATIC ${chute_objects})
 chute_configure_library(chute_static)
 target_link_libraries(chute_static INTERFACE Threads::Threads m)
 

@@ -15,7 +15,7 @@ list(REMOVE_ITEM CHUTE_TEST_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/test_modes_confi
 foreach(src ${CHUTE_TEST_SOURCES})
   get_filename_component(name ${src} NAME_WE)
   add_executable(${name} ${src} test_util.c)
-  target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/lib ${CMOCKA_INCLUDE_DIR} ${CMAKE_CURRENT_SOURCE_DIR})
+  target_include_directories(${name} PRIVATE ${CHUTE_INTERNAL_INCLUDE_DIRS} ${CMOCKA_INCLUDE_DIR} ${CMAKE_CURRENT_SOURCE_DIR})
   target_link_libraries(${name} PRIVATE chute_static ${CMOCKA_LIBRARY} m)
   target_compile_definitions(${name} PRIVATE
     CHUTE_SHARED_DIR="${CHUTE_SHARED_DIR}" CHUTE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

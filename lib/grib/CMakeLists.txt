@@ -20,10 +20,10 @@ if(NOT CHUTE_WITH_GRIB)
 endif()
 
 # numlocale.c: its own copy of the C-locale number formatting (libchute's is not exported).
-add_library(chute_grib SHARED grib.c grib_field.c grib_check.c ../numlocale.c)
+add_library(chute_grib SHARED grib.c grib_field.c grib_check.c ../shared/numlocale.c)
 target_include_directories(chute_grib PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-target_include_directories(chute_grib PRIVATE ${ECCODES_INCLUDE_DIR})
+target_include_directories(chute_grib PRIVATE ${ECCODES_INCLUDE_DIR} ${PROJECT_SOURCE_DIR}/lib/shared)
 target_link_libraries(chute_grib PUBLIC chute PRIVATE ${ECCODES_LIBRARY} m)
 # INSTALL_RPATH $ORIGIN: the installed component finds libchute beside it in any prefix.
 set_target_properties(chute_grib PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION 1 C_VISIBILITY_PRESET hidden INSTALL_RPATH "$ORIGIN"

@@ -12,7 +12,7 @@
  */
 #include "chute_grib.h"
 #include "grib_internal.h"
-#include "../numlocale.h"
+#include "numlocale.h"
 #include <eccodes.h>
 #include <eccodes_version.h>
 #include <math.h>
