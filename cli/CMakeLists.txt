@@ -1,7 +1,6 @@
 # The `chute` command-line tool: YAML config in, landing-dispersion files out.
 # Needs libyaml (Debian: libyaml-dev). Configure with -DCHUTE_BUILD_CLI=OFF to skip it.
-# The config reader is chute_config_core (config_sources.cmake), shared with libchute_config.
-include(${CMAKE_CURRENT_SOURCE_DIR}/config_sources.cmake)
+# The config reader is chute_config_core (lib/config/CMakeLists.txt), shared with libchute_config.
 
 # Everything but main() is a static library, so that the unit tests (tests/cli) can call
 # the schema, the config reader and the drift estimate directly.

@@ -1,7 +1,7 @@
 /*
  * The profile columns of `chute wind` and `chute atmosphere` in the units the profile was
  * given in (weather_build.h). Printing, so part of the tool, not of the config reader that
- * libchute_config shares (cli/config_sources.cmake).
+ * libchute_config shares (lib/config: chute_config_core).
  */
 #include "weather_build.h"
 #include <math.h>

@@ -46,7 +46,7 @@ endif()
 if(CMOCKA_LIBRARY AND CMOCKA_INCLUDE_DIR)
   add_executable(test_cli_nogrib test_cli_nogrib.c ${CMAKE_CURRENT_SOURCE_DIR}/../test_util.c)
   target_include_directories(test_cli_nogrib PRIVATE ${CMOCKA_INCLUDE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/..
-    ${PROJECT_SOURCE_DIR}/cli)
+    ${PROJECT_SOURCE_DIR}/lib/config)
   target_link_libraries(test_cli_nogrib PRIVATE chute_static ${CMOCKA_LIBRARY} m)
   add_test(NAME test_cli_nogrib COMMAND test_cli_nogrib)
   set_tests_properties(test_cli_nogrib PROPERTIES TIMEOUT 60 LABELS cli)

@@ -1,5 +1,5 @@
 /*
- * A build without the GRIB2 component: the tool's GRIB entry point (cli/weather_grib.c,
+ * A build without the GRIB2 component: the tool's GRIB entry point (lib/config/weather_grib.c,
  * compiled here without CHUTE_CLI_HAVE_GRIB whatever this build has) refuses with
  * CHUTE_E_UNSUPPORTED and says what to install.
  */
