@@ -70,7 +70,8 @@ endif()
 # POSIX for fsync, isatty, sigaction, clock_gettime, mkdir. CHUTE_EXPERIMENTAL: the case-P
 # fixtures (the defaults and `chute study` are reference case P).
 target_compile_definitions(chute_cli_core PUBLIC _POSIX_C_SOURCE=200809L CHUTE_EXPERIMENTAL)
-target_include_directories(chute_cli_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+# lib/shared: now_s (now.h), the one clock of the tool and of the Monte Carlo driver.
+target_include_directories(chute_cli_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/lib/shared)
 target_link_libraries(chute_cli_core PUBLIC chute_config_core chute m)
 
 # The target is chute_cli (the name `chute` belongs to the library); the program is `chute`.

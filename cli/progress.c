@@ -10,13 +10,6 @@
 static int g_mode = PROGRESS_AUTO;
 static double g_interval = PROGRESS_INTERVAL_DEFAULT_S;
 
-double now_s(void)
-{
-    struct timespec ts;
-    clock_gettime(CLOCK_MONOTONIC, &ts);
-    return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
-}
-
 void progress_set_mode(int mode) { g_mode = mode; }
 void progress_set_interval(double seconds) { g_interval = seconds; }
 

@@ -24,8 +24,8 @@ typedef struct progress {
     char label[48];
 } progress;
 
-/* Monotonic clock, seconds. */
-double now_s(void);
+/* Monotonic clock, seconds: now_s(), lib/shared's (libchute's Monte Carlo driver has its copy). */
+#include "now.h"
 
 /* The process-wide mode and line interval (args.c sets them from --progress, --quiet, --progress-interval). */
 void progress_set_mode(int mode);

@@ -36,6 +36,7 @@
 #include "mc_internal.h"
 #include "sim_internal.h" /* the base's release state */
 #include "numlocale.h"
+#include "now.h" /* now_s */
 
 /* Shortest time between two progress reports, also for a requested interval of 0, so that
  * the calling thread never spins. */
@@ -351,13 +352,6 @@ static void *worker_main(void *arg)
     if (--sh->active == 0) pthread_cond_signal(&sh->cond);
     pthread_mutex_unlock(&sh->lock);
     return NULL;
-}
-
-static double now_s(void)
-{
-    struct timespec ts;
-    clock_gettime(CLOCK_MONOTONIC, &ts);
-    return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
 }
 
 static struct timespec timespec_of(double s)
