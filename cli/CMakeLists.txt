@@ -3,53 +3,56 @@
 # The config reader is chute_config_core (lib/config/CMakeLists.txt), shared with libchute_config.
 
 # Everything but main() is a static library, so that the unit tests (tests/cli) can call
-# the schema, the config reader and the drift estimate directly.
+# the schema, the config reader and the drift estimate directly. By role: cmd/ the commands
+# (arguments, the run_* of each command, execution, progress, shards, MPI), out/ the outputs
+# (results files, JSON, SVG plots, report.html and its assets, geographic files); the
+# planning parts (zones, CARP, --until, the streaming statistics) at the top.
 add_library(chute_cli_core STATIC
-  args.c
-  configjson.c
-  mcexec.c
-  run_mc.c
-  run_sim.c
-  run_study.c
-  run_sensitivity.c
-  sensitivity_out.c
+  cmd/args.c
+  out/configjson.c
+  cmd/mcexec.c
+  cmd/run_mc.c
+  cmd/run_sim.c
+  cmd/run_study.c
+  cmd/run_sensitivity.c
+  out/sensitivity_out.c
   until.c
-  run_sweep.c
-  weather_columns.c
-  run_profile.c
-  run_keys.c
-  drift.c
-  results.c
-  report.c
-  stability.c
-  opening.c
-  outfile.c
-  json.c
-  svg.c
-  plot.c
-  figures.c
-  geofile.c
-  interrupt.c
-  limits.c
-  progress.c
+  cmd/run_sweep.c
+  out/weather_columns.c
+  cmd/run_profile.c
+  cmd/run_keys.c
+  cmd/drift.c
+  out/results.c
+  out/report.c
+  cmd/stability.c
+  cmd/opening.c
+  out/outfile.c
+  out/json.c
+  out/svg.c
+  out/plot.c
+  out/figures.c
+  out/geofile.c
+  cmd/interrupt.c
+  cmd/limits.c
+  cmd/progress.c
   zone.c
-  utm.c
+  out/utm.c
   carp.c
-  carp_out.c
-  run_carp.c
-  geotrack.c
-  fingerprint.c
-  shard.c
-  checkpoint.c
-  run_scale.c
-  run_merge.c
+  out/carp_out.c
+  cmd/run_carp.c
+  out/geotrack.c
+  cmd/fingerprint.c
+  cmd/shard.c
+  cmd/checkpoint.c
+  cmd/run_scale.c
+  cmd/run_merge.c
   stream.c
   stream_stats.c
-  mpi_env.c
-  html_data.c
-  html_page.c
-  html_report.c
-  nominal.c
+  cmd/mpi_env.c
+  out/html_data.c
+  out/html_page.c
+  out/html_report.c
+  cmd/nominal.c
   ${CMAKE_CURRENT_BINARY_DIR}/html_assets.c)
 # report.html's script, style sheet and map library, read into the program at build time
 # (cmake/EmbedAssets.cmake): the program needs no file at run time. Leaflet is Debian's
@@ -58,8 +61,8 @@ set(CHUTE_LEAFLET_DIR /usr/share/javascript/leaflet CACHE PATH
     "Leaflet (leaflet.js/leaflet.min.js and leaflet.css) inlined into report.html; empty: none")
 include(${PROJECT_SOURCE_DIR}/cmake/EmbedAssets.cmake)
 chute_embed_assets(OUT ${CMAKE_CURRENT_BINARY_DIR}/html_assets.c LEAFLET_DIR "${CHUTE_LEAFLET_DIR}"
-  ASSETS report_js=${CMAKE_CURRENT_SOURCE_DIR}/report/report.js
-         report_css=${CMAKE_CURRENT_SOURCE_DIR}/report/report.css)
+  ASSETS report_js=${CMAKE_CURRENT_SOURCE_DIR}/out/report/report.js
+         report_css=${CMAKE_CURRENT_SOURCE_DIR}/out/report/report.css)
 set(CHUTE_REPORT_HAS_LEAFLET ${CHUTE_REPORT_HAS_LEAFLET} CACHE INTERNAL "report.html has Leaflet inside")
 if(CHUTE_REPORT_HAS_LEAFLET)
   message(STATUS "chute: report.html with Leaflet from ${CHUTE_LEAFLET_DIR}")
@@ -71,17 +74,18 @@ endif()
 # fixtures (the defaults and `chute study` are reference case P).
 target_compile_definitions(chute_cli_core PUBLIC _POSIX_C_SOURCE=200809L CHUTE_EXPERIMENTAL)
 # lib/shared: now_s (now.h), the one clock of the tool and of the Monte Carlo driver.
-target_include_directories(chute_cli_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/lib/shared)
+target_include_directories(chute_cli_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/cmd
+  ${CMAKE_CURRENT_SOURCE_DIR}/out ${PROJECT_SOURCE_DIR}/lib/shared)
 target_link_libraries(chute_cli_core PUBLIC chute_config_core chute m)
 
 # The target is chute_cli (the name `chute` belongs to the library); the program is `chute`.
-add_executable(chute_cli main.c)
+add_executable(chute_cli cmd/main.c)
 set_target_properties(chute_cli PROPERTIES OUTPUT_NAME chute
   INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
 target_link_libraries(chute_cli PRIVATE chute_cli_core)
 install(TARGETS chute_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 
-# `chute mc` over MPI ranks (cli/mpi_run.c, compiled into the program only: the
+# `chute mc` over MPI ranks (cli/cmd/mpi_run.c, compiled into the program only: the
 # core library and its tests stay without MPI). AUTO builds it when find_package(MPI) finds
 # an MPI (Debian: libopenmpi-dev, openmpi-bin; tools/deps.sh installs them).
 set(CHUTE_WITH_MPI AUTO CACHE STRING "chute mc over MPI ranks: AUTO (when MPI is found), ON, OFF")
@@ -94,7 +98,7 @@ if(NOT CHUTE_WITH_MPI STREQUAL "OFF")
     find_package(MPI QUIET COMPONENTS C)
   endif()
   if(MPI_C_FOUND)
-    target_sources(chute_cli PRIVATE mpi_run.c)
+    target_sources(chute_cli PRIVATE cmd/mpi_run.c)
     target_compile_definitions(chute_cli PRIVATE CHUTE_WITH_MPI)
     target_link_libraries(chute_cli PRIVATE MPI::MPI_C)
     set(CHUTE_CLI_HAS_MPI ON CACHE INTERNAL "the chute program was built with MPI")

@@ -18,7 +18,7 @@
 #include <stdlib.h>
 #include <string.h>
 #include "test_util.h"
-#include "../../cli/utm.h"
+#include "../../cli/out/utm.h"
 
 static void test_snyder(void **state)
 {
