@@ -1,7 +1,7 @@
 /*
  * The statistics of a streamed run from its scratch file of landed points (stream.h).
  *
- * Every figure is computed with lib/stats.c's arithmetic, operation for operation and in the
+ * Every figure is computed with lib/mc/stats.c's arithmetic, operation for operation and in the
  * same (index) order, so it is the in-memory run's to the bit (tests/cli/test_stream.sh
  * compares summary.json's numbers):
  * - mean and covariance: the corrected two-pass algorithm of chute_stats_mean_cov (the first
@@ -25,7 +25,7 @@
 #include <string.h>
 #include "stream.h"
 
-/* lib/stats.c's CH_Z95: the two-sided 95 % normal quantile of the CEP and Wilson intervals. */
+/* lib/mc/stats.c's CH_Z95: the two-sided 95 % normal quantile of the CEP and Wilson intervals. */
 #define STREAM_Z95 1.959964
 /* Points read at a time. */
 #define CHUNK 8192
@@ -59,7 +59,7 @@ static size_t read_chunk(reader *rd, size_t left)
     return want;
 }
 
-/* Wilson score interval at z (lib/stats.c wilson_at, Eq. 40). */
+/* Wilson score interval at z (lib/mc/stats.c wilson_at, Eq. 40). */
 static void wilson(size_t k, size_t n, double *fraction, double *lo, double *hi)
 {
     const double z = STREAM_Z95;

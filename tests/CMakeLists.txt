@@ -1,5 +1,5 @@
 # Every tests/test_*.c is one cmocka program and one ctest test. Tests link the static
-# library so that they can reach internal functions (lib/*.h) as well as the public API.
+# library so that they can reach internal functions (lib/*/*.h: every component folder, CHUTE_INTERNAL_INCLUDE_DIRS) as well as the public API.
 # The top level comes here only when it found cmocka (CHUTE_BUILD_TESTS, CMakeLists.txt).
 if(NOT CMOCKA_INCLUDE_DIR OR NOT CMOCKA_LIBRARY)
   message(FATAL_ERROR "cmocka not found: on Debian, apt-get install -y libcmocka-dev")

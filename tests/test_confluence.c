@@ -1,5 +1,5 @@
 /*
- * Tests of the massless confluence-point solver (lib/confluence.c; paper Eqs. 17-21, the
+ * Tests of the massless confluence-point solver (lib/solve/confluence.c; paper Eqs. 17-21, the
  * conventions of docs/reference-cases.md: tension-only lines, T = f(L - L0) for L > L0).
  *
  * Without damping the balance sum_i T_i u_i = 0 (Eq. 21) is the stationarity condition of the

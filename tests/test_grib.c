@@ -305,7 +305,7 @@ static void test_precheck(void **state)
 }
 
 /* An application in a decimal-comma locale (setlocale): the same profile to the bit, the
- * component's messages with a '.' (lib/numlocale.h). Skipped without such a locale. */
+ * component's messages with a '.' (lib/shared/numlocale.h). Skipped without such a locale. */
 static void test_comma_locale(void **state)
 {
     (void)state;

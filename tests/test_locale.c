@@ -1,6 +1,6 @@
 /*
  * The library reads and writes numbers as its file formats spell them whatever the locale
- * of the application that embeds it (lib/numlocale.h, docs/reliability.md "Locale"): with
+ * of the application that embeds it (lib/shared/numlocale.h, docs/reliability.md "Locale"): with
  * the process in a decimal-comma locale (setlocale(LC_ALL, "de_DE.UTF-8"), as a GUI does),
  * a canopy coefficient CSV, a CSV profile, a Wyoming and an IGRA 2 sounding read
  * the same values, to the bit, as in the C locale, also from a second thread in that locale

@@ -1,5 +1,5 @@
 /*
- * Tests of the Monte Carlo driver (lib/mc.c, lib/mc_sample.c) on reference case P: the
+ * Tests of the Monte Carlo driver (lib/mc/mc.c, lib/mc/mc_sample.c) on reference case P: the
  * threaded run, reproducibility, the thread contract of the const queries, cancellation,
  * the per-sample wind hook. tools/test.sh also runs this program under ThreadSanitizer, so
  * every test that involves threads lives here. The handle's API (names, settings, result

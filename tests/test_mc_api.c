@@ -92,7 +92,7 @@ static void test_names_round_trip(void **state)
     assert_status(chute_mc_input_find("mass", &k), CHUTE_E_INVALID_ARG);
 }
 
-/* Defaults are the registry's (lib/params.c), the getters report the settings. */
+/* Defaults are the registry's (lib/base/params.c), the getters report the settings. */
 static void test_defaults_and_getters(void **state)
 {
     (void)state;

@@ -131,7 +131,7 @@ static void test_default_case(void **state)
 static void test_quick_example(void **state)
 {
     (void)state;
-    /* examples/quick.yaml as the old cli/build.c built it: the case P components, the
+    /* examples/quick.yaml as the old lib/config/build.c built it: the case P components, the
      * U.S. 1976 atmosphere, a calm mean wind, the level release of the payload at the
      * release point (confluence where the tightest bridle is just unstretched, canopy above
      * with the riser unstretched), now chute_sim_set_level_release. */

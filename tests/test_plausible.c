@@ -1,5 +1,5 @@
 /*
- * Plausible weather (lib/plausible.c, docs/reliability.md "Plausible weather"): soundings,
+ * Plausible weather (lib/mc/plausible.c, docs/reliability.md "Plausible weather"): soundings,
  * CSV profiles and the profile setters refuse what the Earth's atmosphere cannot have, with
  * file:line (or the level) and the value; CHUTE_PLAUSIBILITY_OFF takes it. Each case starts
  * from the real sample files of tests/data (which load in both modes) and changes one value.

@@ -1,5 +1,5 @@
 /*
- * The 3-DOF point-mass model (lib/pointmass.c, docs/model.md Eqs. 3D.1-3D.4) against closed
+ * The 3-DOF point-mass model (lib/sim/pointmass.c, docs/model.md Eqs. 3D.1-3D.4) against closed
  * forms and against the 6-DOF model: terminal velocity in a constant and in the 1976
  * atmosphere, drift in a constant wind, convergence of the adaptive integrator, the
  * perfect-drift bound of the gust study, and landings of case P T1 sample by sample.

@@ -1,5 +1,5 @@
 /*
- * The 3-DOF model's anchored density (lib/atmosphere_density.h, chute_i_rho_near): the
+ * The 3-DOF model's anchored density (lib/model/atmosphere_density.h, chute_i_rho_near): the
  * degree-5 polynomial in geometric altitude about an anchor against the 1976 standard
  * atmosphere of chute_atmosphere_at, in every layer and across the anchor's whole reach.
  *

@@ -2,7 +2,7 @@
  * Physical ranges of the component setters (issue 8, finding 5): a denormal or an absurd
  * value (1e-310 kg, a 1e200 m^2 area that turns the drag into inf) is refused with a message
  * that names the parameter, gives the range with its unit and the value; both ends of each
- * range are accepted (docs/api.md, "Physical ranges"; lib/internal.h holds the numbers).
+ * range are accepted (docs/api.md, "Physical ranges"; lib/base/internal.h holds the numbers).
  * A refused value leaves the previous one in place.
  */
 #define CHUTE_EXPERIMENTAL

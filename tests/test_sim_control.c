@@ -441,7 +441,7 @@ static void test_failed_split_step_restores(void **state)
 
 /* ---------------------------------------------------------------- wind fields */
 
-/* The mean wind table of lib/table.c (chute_i_table_eval_hold) re-implemented, same arithmetic. */
+/* The mean wind table of lib/base/table.c (chute_i_table_eval_hold) re-implemented, same arithmetic. */
 typedef struct table_field {
     size_t n;
     const double *z, *col[3];

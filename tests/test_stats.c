@@ -1,5 +1,5 @@
 /*
- * Tests of lib/stats.c (include/chute/stats.h): hand-computed small sets, closed-form
+ * Tests of lib/mc/stats.c (include/chute/stats.h): hand-computed small sets, closed-form
  * ellipses, and a large circular-normal sample whose CEP and circle fractions are known
  * analytically. The sample comes from a deterministic SplitMix64 + Box-Muller generator
  * defined here, so the test does not depend on the library's own random module.

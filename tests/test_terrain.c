@@ -1,5 +1,5 @@
 /*
- * Landing on a terrain (lib/terrain.c, chute_sim_set_terrain; docs/model.md "Terrain"):
+ * Landing on a terrain (lib/model/terrain.c, chute_sim_set_terrain; docs/model.md "Terrain"):
  * a plane sloping along the drift against the straight line of the steady descent, in both
  * models; a flat terrain against the constant ground; a cliff edge; a seam of two .hgt tiles
  * against an independent bilinear interpolation of the merged samples; voids refused and

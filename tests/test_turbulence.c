@@ -1,5 +1,5 @@
 /*
- * Continuous turbulence (lib/turbulence.c) against its definition: the spectra (Welch
+ * Continuous turbulence (lib/model/turbulence.c) against its definition: the spectra (Welch
  * estimates of many realisations against the exact expectation of the estimator, computed
  * from the target covariance), the variances and the correlation lengths, each within its
  * statistical error; the von Karman mixture against the closed-form spectra; the altitude
@@ -64,7 +64,7 @@ static double rho_mixture(int model, int lateral, double r, double L)
 
 /* The mixture's spectra reproduce the von Karman forms: the variance fractions sum to 1 and
  * the spectra are within 0.6 % (longitudinal) and 1.1 % (lateral) for 0 <= Omega L <= 1000,
- * the fit's stated accuracy (lib/turbulence.c). */
+ * the fit's stated accuracy (lib/model/turbulence.c). */
 static void test_von_karman_mixture(void **state)
 {
     (void)state;

@@ -3,7 +3,7 @@
  * so that it opens offline in any browser. The map is Leaflet (BSD-2-clause, Debian's
  * libjs-leaflet, read into the program at build time by cmake/EmbedAssets.cmake, its licence
  * notice in the page); a build that did not find it gives a page whose view is the script's
- * own SVG plot, and the page says so. The script and style sheet are cli/report/report.js and
+ * own SVG plot, and the page says so. The script and style sheet are cli/out/report/report.js and
  * report.css, embedded the same way.
  */
 #include "html_report.h"

@@ -8,7 +8,7 @@
  *   html_data.c    the run's files embedded as one JSON document (landings subsampled,
  *                  the GeoJSON without its landing points, which landings.csv carries)
  *   html_page.c    the page around it: style, the inline Leaflet (when the build found it),
- *                  the page's script (cli/report/report.js, embedded at build time)
+ *                  the page's script (cli/out/report/report.js, embedded at build time)
  *   html_report.c  the entry points below and `chute report DIR`
  */
 #ifndef CLI_HTML_REPORT_H

@@ -21,7 +21,7 @@
 #define CFG_MAX_HORIZONTAL_M 1e8
 /* Default of release.max_range_m (docs/reliability.md, "CLI: values"): the farthest a
  * target or a zone may be from the release. sim.time_limit_s (3600 s) at the largest
- * plausible wind (150 m/s, lib/plausible.c) is 540 km of drift; 1000 km is nearly twice that. */
+ * plausible wind (150 m/s, lib/mc/plausible.c) is 540 km of drift; 1000 km is nearly twice that. */
 #define CFG_DEFAULT_MAX_RANGE_M 1e6
 
 /* A short list of numbers. */

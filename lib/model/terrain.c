@@ -151,7 +151,7 @@ int chute_terrain_set_origin(chute_terrain *t, double lat0_deg, double lon0_deg,
     if (t->ntiles)
         return chute_i_fail(&t->err, CHUTE_E_STATE, "terrain origin: set it before the first tile (%zu added)",
                             t->ntiles);
-    /* The CLI's flat-earth frame (cli/geo.c), arithmetic for arithmetic. */
+    /* The CLI's flat-earth frame (lib/config/geo.c), arithmetic for arithmetic. */
     double e2 = WGS84_F * (2.0 - WGS84_F);
     double s = sin(lat0_deg * DEG), w = sqrt(1.0 - e2 * s * s);
     double n = WGS84_A / w, m = WGS84_A * (1.0 - e2) / (w * w * w);

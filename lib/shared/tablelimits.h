@@ -1,6 +1,6 @@
 /*
  * Row limits of the text tables every reader shares (internal; also included by the CLI's
- * cli/csvtable.c, so that a profile, a sounding and a CLI table stop at the same row with the
+ * lib/config/csvtable.c, so that a profile, a sounding and a CLI table stop at the same row with the
  * same message: "FILE:LINE: more than 1000000 rows").
  */
 #ifndef CHUTE_TABLELIMITS_H

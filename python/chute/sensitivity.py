@@ -2,7 +2,7 @@
 
 sobol(f_a, f_b, f_ab) and src(x, y) are the library's estimators over arrays (any model);
 sobol_study(mc, ...) (also MonteCarlo.sobol) runs the pick-freeze matrices on a Monte Carlo
-run's per-group seeds exactly as `chute sensitivity` does (cli/run_sensitivity.c): matrix A
+run's per-group seeds exactly as `chute sensitivity` does (cli/cmd/run_sensitivity.c): matrix A
 is the run with seed S, B the run with S_B = S + 0x9E3779B97F4A7C15 (mod 2^64), and AB_g the
 run with seed S and group g's seed S_B; rows where a sample of any matrix failed are left out
 of every estimate. So on the same config the indices equal those of sensitivity.json.
@@ -116,7 +116,7 @@ class SobolStudy:
 
 
 def _wind_is_random(mc):
-    """As cli/run_sensitivity.c: gusts with psi > 0, a perturbation sd > 0 or > 1 ensemble member."""
+    """As cli/cmd/run_sensitivity.c: gusts with psi > 0, a perturbation sd > 0 or > 1 ensemble member."""
     w = getattr(mc, "_wind", None)
     if w is not None:
         mode, psi = w.gust[:2]

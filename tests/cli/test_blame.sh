@@ -53,7 +53,7 @@ rm -rf o
 # A landing at 1.7e307 m in a shard: the merge names the sample (in memory and streamed).
 run 0 "$CHUTE" mc quick.yaml --samples 10 --shard 1/2 --out sh1 --quiet
 run 0 "$CHUTE" mc quick.yaml --samples 10 --shard 2/2 --out sh2 --quiet
-# Sample 0's x, and its row's FNV-1a checksum (cli/shard.c), rewritten: 32-bit arithmetic
+# Sample 0's x, and its row's FNV-1a checksum (cli/cmd/shard.c), rewritten: 32-bit arithmetic
 # in POSIX awk (doubles: the product split so that it stays below 2^53, xor bit by bit).
 awk 'function bxor(a, b,   r, k) { r = 0; for (k = 1; k < 256; k *= 2) if ((int(a / k) % 2) != (int(b / k) % 2)) r += k; return r }
      function fnv(s,   h, i, lo) { h = 2166136261

@@ -1,5 +1,5 @@
 /*
- * The perfect-drift estimate of `chute study` (cli/drift.c) reads the system it describes:
+ * The perfect-drift estimate of `chute study` (cli/cmd/drift.c) reads the system it describes:
  * the canopy's own C_T(0) and reference area, not a fixed 0.83 (issue 7). The estimate is
  * proportional to sqrt(C_T(0) S0 + C_D A) exactly (every fall time t_j scales with it), so
  * changing the canopy's C_T or its diameter must change it by that factor.

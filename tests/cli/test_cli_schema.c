@@ -1,5 +1,5 @@
 /*
- * The config schema (cli/schema.c): the rows that name a library setting take its default
+ * The config schema (lib/config/schema.c): the rows that name a library setting take its default
  * and bounds from the library, the tree of keys is whole (every key's parent is a table or
  * a list), every row can be converted, and the uncertain inputs are the library's, however
  * many it has.

@@ -1,5 +1,5 @@
 /*
- * UTM and MGRS of the tool (cli/utm.c) against published points:
+ * UTM and MGRS of the tool (cli/out/utm.c) against published points:
  * - Snyder, Map Projections: A Working Manual (USGS PP 1395, 1987), p. 269, the transverse
  *   Mercator example on the Clarke 1866 ellipsoid: phi = 40.5 N, lambda = 73.5 W, lambda0 =
  *   75 W, k0 = 0.9996 gives x = 127 106.5 m, y = 4 484 124.4 m (printed to 0.1 m).

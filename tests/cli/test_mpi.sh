@@ -10,7 +10,7 @@ mpi() { "$MPIRUN" --allow-run-as-root --oversubscribe "$@"; }
 # Open MPI itself leaks at exit (its dlopen'ed components: LeakSanitizer reports them from an
 # "<unknown module>", so no suppression can name them): no leak check in a sanitizer build
 # for the runs under mpirun. chute's own code under MPI is the same as in the other tests but
-# cli/mpi_run.c, which frees what it allocates.
+# cli/cmd/mpi_run.c, which frees what it allocates.
 export ASAN_OPTIONS="${ASAN_OPTIONS:+$ASAN_OPTIONS:}detect_leaks=0"
 
 N=300

@@ -1,4 +1,4 @@
-# Progress on stderr (cli/progress.c): the bar on a terminal (a pty of 60, 36, 20 and 200 columns)
+# Progress on stderr (cli/cmd/progress.c): the bar on a terminal (a pty of 60, 36, 20 and 200 columns)
 # redraws one line that never reaches the last column and erases what a longer one left, and
 # is removed at the end; into a pipe, plain lines every --progress-interval and a last one;
 # --progress=none and --quiet print nothing; --progress=bar into a pipe takes $COLUMNS.

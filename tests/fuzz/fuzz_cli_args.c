@@ -1,5 +1,5 @@
 /*
- * The chute tool's command-line parser (cli/args.c): the input is the argument list, NUL
+ * The chute tool's command-line parser (cli/cmd/args.c): the input is the argument list, NUL
  * separated; the first byte picks the subcommand and so the options it allows. A parse that
  * goes on is followed by the overrides of the default config (args_load_config, with no
  * config file: the fuzzer does not name files to read) and the output directory rule.

@@ -1,5 +1,5 @@
 /*
- * The chute tool's config loader (cli/config.c, config_load) on a whole YAML text: default
+ * The chute tool's config loader (lib/config/config.c, config_load) on a whole YAML text: default
  * config, the file over it, free. The loader prints its errors (silenced here, see
  * fuzz_util.h) and returns 0 or -1; either is fine, a crash, leak or hang is not. The file
  * sits in DIR/cfg with the project's tables in DIR/data, so the examples' relative CSV paths

@@ -1,5 +1,5 @@
 /*
- * The chute tool's numeric CSV tables (cli/csvtable.c: atmosphere and mean-wind profiles
+ * The chute tool's numeric CSV tables (lib/config/csvtable.c: atmosphere and mean-wind profiles
  * given as files). The first byte picks the column set: the atmosphere's (2 required, 2
  * optional) or the mean wind's (3 required, 1 optional).
  */

@@ -1,6 +1,6 @@
 /*
  * Drop-zone polygons on any bytes, two ways:
- *   - the tool's zone rules (cli/plan_cfg.c through config_load): the bytes become the
+ *   - the tool's zone rules (lib/config/plan_cfg.c through config_load): the bytes become the
  *     vertices of a zone in metres or in degrees around a release at 45 N 7 E (16-bit
  *     integers scaled by a factor the second byte picks, from 1e-6 to 1e7, some special
  *     values), with or without a closing vertex; a zone that loads must have >= 3 vertices

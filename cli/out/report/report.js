@@ -1,5 +1,5 @@
 /*
- * chute's report page (cli/html_page.c puts it inline, after the data block). It reads the
+ * chute's report page (cli/out/html_page.c puts it inline, after the data block). It reads the
  * run's files from the data block (id chute-data), builds a scene in local metres (x east, y north)
  * and draws it on a Leaflet map (geographic runs: Web Mercator, OpenStreetMap tiles when they
  * load, else a latitude/longitude grid; other runs: x/y metres with a grid) or, in a build
