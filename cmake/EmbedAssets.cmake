@@ -1,5 +1,5 @@
 # The report page's assets as C arrays (cli/out/html_page.c): the page's own script and style
-# sheet (cli/report/) and, when found, Leaflet from Debian's libjs-leaflet, read at configure
+# sheet (cli/out/report/) and, when found, Leaflet from Debian's libjs-leaflet, read at configure
 # time into ${out}. The chute program then needs no file at run time: a machine without
 # Leaflet gets a report whose view is the page's own SVG plot (the page says so).
 #

@@ -22,6 +22,9 @@ foreach(src ${CHUTE_TEST_SOURCES})
   add_test(NAME ${name} COMMAND ${name})
   set_tests_properties(${name} PROPERTIES TIMEOUT 600)
 endforeach()
+# The component folders of lib/: no include or source crosses one but through its include path.
+add_test(NAME test_layering COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/test_layering.sh ${PROJECT_SOURCE_DIR})
+set_tests_properties(test_layering PROPERTIES TIMEOUT 60)
 
 # Without a decimal-comma locale installed test_locale has nothing to test: ctest shows it as
 # skipped (its message), not as passed.
