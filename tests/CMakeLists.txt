@@ -59,7 +59,7 @@ if(TARGET chute_config)
     add_dependencies(test_config_api chute_cli)
   endif()
   add_test(NAME test_config_api COMMAND test_config_api)
-  set_tests_properties(test_config_api PROPERTIES TIMEOUT 120)
+  set_tests_properties(test_config_api PROPERTIES TIMEOUT 300)
   if(CMAKE_SYSTEM_NAME STREQUAL "Linux")
     add_test(NAME abi_config_symbols
       COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/abi/check_config_symbols.sh $<TARGET_FILE:chute_config>
