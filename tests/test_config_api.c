@@ -302,7 +302,8 @@ static void test_set(void **state)
     double xa[6], ya[6];
     six_landings(cfg, xa, ya);
     for (int i = 0; i < 6; i++) assert_true(same_bits(xa[i], x4[i]) && same_bits(ya[i], y4[i]));
-    assert_string_equal(chute_config_last_error(cfg), "");
+    /* The getters write nothing: the refused set's message stays until the next set. */
+    assert_string_equal(chute_config_last_error(cfg), "--set wind.gust.psi_m_s=-1: wind.gust.psi_m_s: must be >= 0, got -1");
 
     assert_int_equal(chute_config_set(cfg, "wind.gust.psi", "4"), CHUTE_E_INVALID_ARG);
     assert_contains(chute_config_last_error(cfg), "--set wind.gust.psi=4: wind.gust.psi: unknown key");
@@ -376,6 +377,59 @@ static void test_comma_locale(void **state)
     setlocale(LC_ALL, "C");
 }
 
+/*
+ * The handles are built by load and set, never by a getter: a getter only reads. A set that is
+ * half of a pair (a heading whose speed comes next) succeeds; the getters then fail, with the
+ * reason already in chute_config_last_error before any getter ran, and twice the same; the
+ * other half builds the handles, which every later getter returns unchanged.
+ */
+static void test_getters_write_nothing(void **state)
+{
+    (void)state;
+    chute_config *cfg = NULL;
+    char err[512] = "";
+    assert_ok(chute_config_load(QUICK, &cfg, err, sizeof err));
+    chute_sim *sim = NULL, *sim2 = NULL;
+    chute_mc *mc = NULL, *mc2 = NULL;
+    chute_wind *wind = NULL;
+    assert_ok(chute_config_get_sim(cfg, &sim));
+    assert_ok(chute_config_get_sim(cfg, &sim2));
+    assert_ptr_equal(sim, sim2);
+
+    assert_ok(chute_config_set(cfg, "release.heading_deg", "90"));
+    char why[1024];
+    snprintf(why, sizeof why, "%s", chute_config_last_error(cfg));
+    assert_contains(why, "release.heading_deg");
+    sim = (chute_sim *)1;
+    assert_int_equal(chute_config_get_sim(cfg, &sim), CHUTE_E_INVALID_ARG);
+    assert_null(sim);
+    assert_int_equal(chute_config_get_mc(cfg, &mc), CHUTE_E_INVALID_ARG);
+    assert_int_equal(chute_config_get_wind(cfg, &wind), CHUTE_E_INVALID_ARG);
+    assert_null(mc);
+    assert_null(wind);
+    assert_string_equal(chute_config_last_error(cfg), why);
+
+    assert_ok(chute_config_set(cfg, "release.ground_speed_m_s", "40"));
+    assert_string_equal(chute_config_last_error(cfg), "");
+    assert_ok(chute_config_get_mc(cfg, &mc));
+    assert_ok(chute_config_get_sim(cfg, &sim));
+    assert_ok(chute_config_get_mc(cfg, &mc2));
+    assert_ok(chute_config_get_sim(cfg, &sim2));
+    assert_ptr_equal(mc, mc2);
+    assert_ptr_equal(sim, sim2);
+    /* The release the pair gave: 40 m/s toward the east. */
+    double v[3];
+    assert_ok(chute_sim_get_payload_state(sim, NULL, NULL, v, NULL));
+    assert_true(fabs(v[0] - 40.0) < 1e-9 && fabs(v[1]) < 1e-9);
+
+    /* A value each key accepts, that the library refuses when the handles are built: the set
+     * succeeds, and the message is there at once. */
+    assert_ok(chute_config_set(cfg, "max_steps", "10"));
+    assert_contains(chute_config_last_error(cfg), "exceeds max_steps");
+    assert_int_equal(chute_config_get_mc(cfg, &mc), CHUTE_E_INVALID_ARG);
+    chute_config_destroy(cfg);
+}
+
 /* Many cycles (the ASan build finds any leak; flat memory otherwise). */
 static void test_cycles(void **state)
 {
@@ -401,6 +455,7 @@ int main(void)
         cmocka_unit_test(test_bad_file),
         cmocka_unit_test(test_missing_file),
         cmocka_unit_test(test_set),
+        cmocka_unit_test(test_getters_write_nothing),
         cmocka_unit_test(test_cycles),
         cmocka_unit_test(test_comma_locale),
     };

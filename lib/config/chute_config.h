@@ -31,7 +31,10 @@ typedef struct chute_config chute_config;
  */
 CHUTE_API int chute_config_load(const char *path, chute_config **out, char *errbuf, size_t errbuf_size);
 CHUTE_API void chute_config_destroy(chute_config *cfg);
-/** The message of the last failed call on cfg ("" when none). Valid until the next call. */
+/**
+ * The message of the last failed load or set on cfg; else, when the config cannot be built,
+ * why (what chute_config_get_* fail with); "" when neither. Valid until the next set.
+ */
 CHUTE_API const char *chute_config_last_error(const chute_config *cfg);
 
 /**
@@ -48,13 +51,15 @@ CHUTE_API const char *chute_config_last_error(const chute_config *cfg);
 CHUTE_API int chute_config_set(chute_config *cfg, const char *key, const char *value);
 
 /**
- * Builds (on first use, or again after chute_config_set) and lends the handles of the
- * config: the base simulation (mean wind, release state set), the wind sampler (mean wind +
- * gusts) and the Monte Carlo run (samples, seed, threads, uncertain inputs, weather hooks
- * set). They belong to cfg: valid until chute_config_set or chute_config_destroy; the caller
- * may change their settings (threads, progress, bound columns) but must not destroy them.
- * A config the library refuses when they are built fails here (CHUTE_E_INVALID_ARG, the
- * message in chute_config_last_error).
+ * Lend the handles of the config: the base simulation (mean wind, release state set), the
+ * wind sampler (mean wind + gusts) and the Monte Carlo run (samples, seed, threads, uncertain
+ * inputs, weather hooks set). chute_config_load and each chute_config_set build them; these
+ * getters only read cfg (they change nothing in it, so several may run at once). The handles
+ * belong to cfg: valid until chute_config_set or chute_config_destroy; the caller may change
+ * their settings (threads, progress, bound columns) but must not destroy them. A config the
+ * library refuses when they are built fails here (CHUTE_E_INVALID_ARG, the handle NULL), and
+ * chute_config_last_error says why from the load or set that built it on (unless a later set
+ * failed: then that set's message).
  */
 CHUTE_API int chute_config_get_sim(chute_config *cfg, chute_sim **sim);
 CHUTE_API int chute_config_get_wind(chute_config *cfg, chute_wind **wind);

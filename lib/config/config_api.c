@@ -5,6 +5,11 @@
  * config_set, the handles are build_model's with the Monte Carlo run, exactly what
  * `chute mc FILE --set ...` runs, so the landings are the same to the bit.
  *
+ * The handles are built by the calls that change the config (load, and every set), never by
+ * a getter: chute_config_get_* only read the handle, so they write nothing and two of them
+ * may run at once. A config that cannot be built keeps why (build_err) for the getters to
+ * return and chute_config_last_error to say.
+ *
  * The reader's messages go to this handle's sink (cli_config.sink) instead of stderr: all of
  * a call's messages are kept, newline-separated, up to MSG_MAX bytes, and become errbuf or
  * chute_config_last_error when the call fails. Notes on success are dropped.
@@ -25,7 +30,9 @@ struct chute_config {
     size_t nsets, capsets;    /* overrides applied so far, replayed to undo a failed one */
     char **set_key, **set_value;
     cli_model model;
-    int built;
+    int built;                /* model holds the handles of cfg as it is */
+    int build_rc;             /* else why not: the status the getters return */
+    char build_err[MSG_MAX];  /* and the reader's messages about it */
     char msg[MSG_MAX];        /* the messages of the current call */
     size_t msg_len;
     int msg_cut;
@@ -87,6 +94,27 @@ static void drop_model(chute_config *h)
     h->built = 0;
 }
 
+/*
+ * The handles of the config as it is now (after a load or a set; the getters only read them).
+ * The rules between keys that separate sets may each complete (a heading, then a speed) run
+ * first, as after the last --set of the tool. A failure is kept for the getters, not returned:
+ * a set may be half of a pair whose other half comes next.
+ */
+static void build(chute_config *h)
+{
+    drop_model(h);
+    msg_clear(h);
+    if (config_overrides_done(&h->cfg) != 0 || build_model(&h->cfg, 1, &h->model) != 0) {
+        msg_copy(h, h->build_err, sizeof h->build_err, "cannot build the configuration");
+        h->build_rc = CHUTE_E_INVALID_ARG;
+    } else {
+        h->build_err[0] = '\0';
+        h->build_rc = CHUTE_OK;
+        h->built = 1;
+    }
+    msg_clear(h);
+}
+
 /* Default, the file, the overrides 0 .. nsets-1: the config as the calls so far made it. */
 static int reload(chute_config *h, size_t nsets)
 {
@@ -121,7 +149,7 @@ int chute_config_load(const char *path, chute_config **out, char *errbuf, size_t
         chute_config_destroy(h);
         return rc;
     }
-    msg_clear(h);
+    build(h);
     *out = h;
     return CHUTE_OK;
 }
@@ -141,7 +169,13 @@ void chute_config_destroy(chute_config *h)
     free(h);
 }
 
-const char *chute_config_last_error(const chute_config *h) { return h ? h->err : ""; }
+/* The last failed load or set's messages; else, when the config cannot be built, why (what
+ * the getters fail with). */
+const char *chute_config_last_error(const chute_config *h)
+{
+    if (!h) return "";
+    return h->err[0] ? h->err : h->build_err;
+}
 
 static int remember_set(chute_config *h, const char *key, const char *value)
 {
@@ -188,54 +222,48 @@ int chute_config_set(chute_config *h, const char *key, const char *value)
         int rc = reload(h, h->nsets);
         memcpy(h->err, keep, sizeof keep);
         msg_clear(h);
+        if (rc == CHUTE_OK) build(h); /* the handles of the config as it was */
         return rc == CHUTE_OK ? CHUTE_E_INVALID_ARG : rc;
     }
     if (remember_set(h, key, value) != 0) {
         fail(h, "chute_config_set: out of memory");
         return CHUTE_E_NOMEM;
     }
-    msg_clear(h);
+    build(h);
     return CHUTE_OK;
 }
 
-/* The handles of the config, built once (again after a set). */
-static int built(chute_config *h)
+/* The getters lend what the last load or set built; they change nothing in h. */
+static int lend(const chute_config *h, void *handle, void **out)
 {
-    if (h->built) return CHUTE_OK;
-    msg_clear(h);
-    h->err[0] = '\0';
-    /* The rules between keys that separate sets may each complete (a heading, then a speed). */
-    if (config_overrides_done(&h->cfg) != 0 || build_model(&h->cfg, 1, &h->model) != 0) {
-        fail(h, "cannot build the configuration");
-        msg_clear(h);
-        return CHUTE_E_INVALID_ARG;
-    }
-    msg_clear(h);
-    h->built = 1;
-    return CHUTE_OK;
+    *out = h->built ? handle : NULL;
+    return h->built ? CHUTE_OK : h->build_rc;
 }
 
 int chute_config_get_sim(chute_config *h, chute_sim **sim)
 {
     if (!h || !sim) return CHUTE_E_INVALID_ARG;
-    int rc = built(h);
-    *sim = rc == CHUTE_OK ? h->model.sim : NULL;
+    void *p;
+    int rc = lend(h, h->model.sim, &p);
+    *sim = p;
     return rc;
 }
 
 int chute_config_get_wind(chute_config *h, chute_wind **wind)
 {
     if (!h || !wind) return CHUTE_E_INVALID_ARG;
-    int rc = built(h);
-    *wind = rc == CHUTE_OK ? h->model.wind : NULL;
+    void *p;
+    int rc = lend(h, h->model.wind, &p);
+    *wind = p;
     return rc;
 }
 
 int chute_config_get_mc(chute_config *h, chute_mc **mc)
 {
     if (!h || !mc) return CHUTE_E_INVALID_ARG;
-    int rc = built(h);
-    *mc = rc == CHUTE_OK ? h->model.mc : NULL;
+    void *p;
+    int rc = lend(h, h->model.mc, &p);
+    *mc = p;
     return rc;
 }
 
