@@ -14,9 +14,6 @@ int rule_zones(cfg_walk *w, const cfg_key *k, const yaml_node_t *n, const char *
 int rule_check_carp(cfg_walk *w, const char *key);
 /* After the whole file: every zone in x/y, >= 3 vertices and a non-degenerate area. */
 int plan_resolve(cli_config *cfg);
-/* "zones": the resolved polygons (x/y), and "carp": its settings, when the config has them. */
-struct json_w;
-void plan_write_json(struct json_w *w, const cli_config *cfg);
 /* Name of zone i for output ("DZ north", or "zone 1"). */
 const char *plan_zone_name(const cli_config *cfg, size_t i, char *buf, size_t size);
 

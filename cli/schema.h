@@ -52,6 +52,45 @@ typedef struct cfg_bounds {
 /* Where a value goes: into the config, or into the list item being read (a cfg_line). */
 typedef enum cfg_base { CFG_IN_CONFIG = 0, CFG_IN_ITEM = 1 } cfg_base;
 
+/*
+ * How the resolved config (configjson.c: summary.json's "config", the run's fingerprint) shows
+ * a key. The rows are walked in order; most keys need nothing (CFG_DUMP_VALUE).
+ */
+typedef enum cfg_dump {
+    CFG_DUMP_VALUE = 0,      /* its value by its type, under its name (a table: its keys; a list: its items) */
+    CFG_DUMP_NONE,           /* left out: an input resolved into other keys (release.altitude_ft) */
+    CFG_DUMP_IF_SET,         /* only while it holds a value: a number not NaN, rows or a list not empty,
+                                an enum, whole number or bool not 0, a string not NULL */
+    CFG_DUMP_IF_GIVEN,       /* only when the file or an override gave the key itself */
+    /* Only in some configurations (configjson.c, shown()): */
+    CFG_DUMP_IF_PAYLOAD_DRAG,  /* payload.drag: no coefficient table */
+    CFG_DUMP_IF_PAYLOAD_TABLE, /* payload.coefficients: a coefficient table */
+    CFG_DUMP_IF_CONSTANT,    /* atmosphere.model constant */
+    CFG_DUMP_IF_TABLE,       /* atmosphere.model table */
+    CFG_DUMP_IF_US1976,      /* atmosphere.model us1976 */
+    CFG_DUMP_IF_TURBULENCE,  /* wind.turbulence.model not none */
+    CFG_DUMP_IF_PROFILE,     /* a profile source given */
+    CFG_DUMP_IF_ROWS,        /* the profile as inline rows */
+    CFG_DUMP_IF_GRIB,        /* the profile from a GRIB2 file */
+    CFG_DUMP_IF_RELEASE_GEO, /* a geographic release */
+    CFG_DUMP_IF_TARGET_GEO,  /* a target given as latitude, longitude */
+    CFG_DUMP_IF_STAGE,       /* a deployment stage with its trigger given (the drogue: given) */
+    CFG_DUMP_IF_REEFING,     /* reefing fractions given */
+    /* Written their own way (configjson.c, special()): */
+    CFG_DUMP_VARIANT,        /* canopy.variant: null for a table of the file's */
+    CFG_DUMP_DRAG_AREA,      /* canopy.drag_area_m2 when given, with what it derived */
+    CFG_DUMP_SOURCE,         /* a profile source (cfg_source): its file under its kind's key */
+    CFG_DUMP_SOURCE_DATE,    /* an IGRA 2 source's date (null: the first sounding) */
+    CFG_DUMP_UNIT,           /* profile.units.*: as declared, when declared */
+    CFG_DUMP_PROFILE_WIND,   /* profile.wind as read */
+    CFG_DUMP_HEADING,        /* release.heading_deg when given, its reference and declination */
+    CFG_DUMP_TARGET_ZONE,    /* target.zone, as zone_centroid, when the target is a zone's */
+    CFG_DUMP_ZONE_NAME,      /* zones[i].name, or its default */
+    CFG_DUMP_ZONE_POINTS,    /* how a zone was given, and its vertices in metres */
+    CFG_DUMP_FILL,           /* deployment.inflation.fill_time_s (null: the canopy opens at once) */
+    CFG_DUMP_STEP            /* step_s: auto or the step */
+} cfg_dump;
+
 typedef struct cfg_choice {
     const char *name;   /* matched without regard to case */
     int value;
@@ -98,7 +137,9 @@ struct cfg_key {
     cfg_bounds bounds;         /* bounds when there is no setting */
     int has_offset;            /* the value goes to offset: */
     cfg_base base;
-    size_t offset;             /* of the value in cli_config (or in the cfg_line item) */
+    size_t offset;             /* of the value in cli_config (or in the cfg_line item); CFG_LIST: of
+                                  the items' pointer; CFG_DIST: of the inputs' pointer */
+    size_t count_offset, item_size; /* CFG_LIST: of the number of items in cli_config; an item's size */
     size_t len, len_max;       /* CFG_VEC: length; CFG_ROWS: numbers per row, min and max */
     const char *shape;         /* CFG_ROWS: "[alpha_deg, c_t, c_n]" for messages */
     const cfg_choice *choices; /* CFG_ENUM, ended by {NULL, 0} */
@@ -107,6 +148,7 @@ struct cfg_key {
     const char *group;         /* at most one key of a group per table */
     const char *def;           /* default as text, when it is not a plain value of the config */
     const char *doc;           /* one line */
+    cfg_dump dump;             /* in the resolved config: CFG_DUMP_VALUE (0) unless said */
 };
 
 /* Every row, the root ("", the whole file) first; *n gets the count. */
