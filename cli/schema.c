@@ -31,17 +31,17 @@
 /* The six triggers of a deployment stage ("drogue", CFG_STAGE_DROGUE): give one (a group). */
 #define TRIGGERS(stage, S)                                                                                          \
     {.path = "deployment." stage ".time_s", .type = CFG_NUMBER, GE(0), AT(deploy.trigger[S][0]), .group = "trigger",  \
-     DUMP(IF_GIVEN), .doc = "time since release, s"},                                                                \
+     DUMP(IF_GIVEN), .def = "", .doc = "time since release, s"},                                                                \
     {.path = "deployment." stage ".after_previous_s", .type = CFG_NUMBER, GE(0), AT(deploy.trigger[S][1]),            \
-     .group = "trigger", DUMP(IF_GIVEN), .doc = "time since the previous stage (or release), s"},                    \
+     .group = "trigger", DUMP(IF_GIVEN), .def = "", .doc = "time since the previous stage (or release), s"},                    \
     {.path = "deployment." stage ".altitude_m", .type = CFG_NUMBER, AT(deploy.trigger[S][2]), .group = "trigger",     \
-     DUMP(IF_GIVEN), .doc = "payload mass centre descending to this altitude (above z = 0), m"},                    \
+     DUMP(IF_GIVEN), .def = "", .doc = "payload mass centre descending to this altitude (above z = 0), m"},                    \
     {.path = "deployment." stage ".height_m", .type = CFG_NUMBER, GT(0), AT(deploy.trigger[S][3]), .group = "trigger", \
-     DUMP(IF_GIVEN), .doc = "payload mass centre descending to this height above the ground, m"},                   \
+     DUMP(IF_GIVEN), .def = "", .doc = "payload mass centre descending to this height above the ground, m"},                   \
     {.path = "deployment." stage ".dynamic_pressure_Pa", .type = CFG_NUMBER, GT(0), AT(deploy.trigger[S][4]),         \
-     .group = "trigger", DUMP(IF_GIVEN), .doc = "payload dynamic pressure falling to this value, Pa"},               \
+     .group = "trigger", DUMP(IF_GIVEN), .def = "", .doc = "payload dynamic pressure falling to this value, Pa"},               \
     {.path = "deployment." stage ".speed_m_s", .type = CFG_NUMBER, GT(0), AT(deploy.trigger[S][5]),                   \
-     .group = "trigger", DUMP(IF_GIVEN), .doc = "payload air speed falling to this value, m/s"}
+     .group = "trigger", DUMP(IF_GIVEN), .def = "", .doc = "payload air speed falling to this value, m/s"}
 
 static const cfg_choice void_rules[] = {{"refuse", CHUTE_TERRAIN_VOID_REFUSE}, {"fill", CHUTE_TERRAIN_VOID_FILL}, {NULL, 0}};
 static const cfg_choice variants[] = {{"T1", 1}, {"T2", 2}, {"T3", 3}, {NULL, 0}};
@@ -284,11 +284,11 @@ static const cfg_key rows[] = {
      .doc = "payload mass centre at release"},
     {.path = "release.altitude_m", .type = CFG_NUMBER, AT(release.position_m[2]), .group = "position",
      DUMP(NONE), .doc = "the z of position_m alone"},
-    {.path = "release.altitude_ft", .type = CFG_NUMBER, AT(release.altitude_ft), .group = "position",
+    {.path = "release.altitude_ft", .type = CFG_NUMBER, AT(release.altitude_ft), .group = "position", .def = "",
      DUMP(NONE), .doc = "release altitude above mean sea level in feet (instead of altitude_m)"},
-    {.path = "release.height_agl_m", .type = CFG_NUMBER, GT(0), AT(release.height_agl_m), .group = "position",
+    {.path = "release.height_agl_m", .type = CFG_NUMBER, GT(0), AT(release.height_agl_m), .group = "position", .def = "",
      DUMP(NONE), .doc = "release height above release.ground_altitude_m, metres"},
-    {.path = "release.height_agl_ft", .type = CFG_NUMBER, GT(0), AT(release.height_agl_ft), .group = "position",
+    {.path = "release.height_agl_ft", .type = CFG_NUMBER, GT(0), AT(release.height_agl_ft), .group = "position", .def = "",
      DUMP(NONE), .doc = "release height above release.ground_altitude_m, feet"},
     {.path = "release.velocity_m_s", .type = CFG_VEC, .len = 3, AT(release.velocity_m_s), .group = "velocity",
      .doc = "velocity of both bodies at release"},
@@ -342,7 +342,7 @@ static const cfg_key rows[] = {
      DUMP(IF_GIVEN), .doc = "stages of the descent (docs/model.md, Stages); without it the canopy is fully open at release"},
     {.path = "deployment.drogue", .type = CFG_TABLE, .check = rule_check_drogue,
      DUMP(IF_STAGE), .doc = "a drogue: a drag area pulling at a payload point, released at the deploy (or line stretch)"},
-    {.path = "deployment.drogue.cd_area_m2", .type = CFG_NUMBER, GT(0), AT(deploy.drogue_cd_area_m2),
+    {.path = "deployment.drogue.cd_area_m2", .type = CFG_NUMBER, GT(0), AT(deploy.drogue_cd_area_m2), .def = "",
      .group = "drag", .doc = "drag area C_D S of the drogue, m^2"},
     {.path = "deployment.drogue.c_d", .type = CFG_NUMBER, GT(0), AT(deploy.drogue_c_d), .group = "drag", .def = "",
      DUMP(NONE), .doc = "instead of cd_area_m2: the drogue's drag coefficient, with diameter_m"},
@@ -361,9 +361,9 @@ static const cfg_key rows[] = {
     TRIGGERS("line_stretch", CFG_STAGE_LINE_STRETCH),
     {.path = "deployment.inflation", .type = CFG_TABLE,
      .doc = "the fill from line stretch: S/S0 = (t / t_f)^exponent; without it the canopy opens at once"},
-    {.path = "deployment.inflation.fill_time_s", .type = CFG_NUMBER, GT(0), AT(deploy.fill_time_s), .group = "fill",
+    {.path = "deployment.inflation.fill_time_s", .type = CFG_NUMBER, GT(0), AT(deploy.fill_time_s), .group = "fill", .def = "",
      DUMP(FILL), .doc = "fill time t_f, s"},
-    {.path = "deployment.inflation.fill_distance", .type = CFG_NUMBER, GT(0), AT(deploy.fill_distance),
+    {.path = "deployment.inflation.fill_distance", .type = CFG_NUMBER, GT(0), AT(deploy.fill_distance), .def = "",
      .group = "fill", DUMP(IF_GIVEN), .doc = "Knacke's fill distance n: t_f = n D0 / v at line stretch"},
     {.path = "deployment.inflation.exponent", .type = CFG_NUMBER, OPEN(0, 100), AT(deploy.exponent),
      .doc = "shape exponent of the drag-area growth (1 linear, 2 quadratic)"},
