@@ -238,12 +238,6 @@ static int case_p_defaults(cli_config *cfg, const chute_canopy *canopy, const ch
                                   &cfg->network.riser.damping_N_s_m) == CHUTE_OK;
     ok &= chute_network_get_confluence_mass(net, &cfg->network.confluence_mass_kg) == CHUTE_OK;
 
-    /* The default constant atmosphere is the US1976 sea level. */
-    cfg->atmosphere.model = CHUTE_ATMOSPHERE_US1976;
-    cfg->atmosphere.density_kg_m3 = 1.225;
-    cfg->atmosphere.temperature_K = 288.15;
-    cfg->atmosphere.pressure_Pa = 101325.0;
-
     cfg->wind.mean_kind = CFG_MEAN_CONSTANT;
     ok &= chute_wind_get_mean_scale(wind, &cfg->wind.mean_scale) == CHUTE_OK;
     double zbottom;
@@ -255,15 +249,12 @@ static int case_p_defaults(cli_config *cfg, const chute_canopy *canopy, const ch
     ok &= chute_sim_get_ground_altitude(sim, &cfg->release.ground_altitude_m) == CHUTE_OK;
     cfg->target.x_m = cfg->release.position_m[0];
     cfg->target.y_m = cfg->release.position_m[1];
-    cfg->release.heading_deg = NAN;
-    cfg->canopy.drag_area_m2 = cfg->canopy.c_d = NAN;
     cfg->canopy.coef_scale = 1.0;
     cfg->canopy.ref_mass_kg = cfg->canopy.mass_kg;
     memcpy(cfg->canopy.ref_inertia, cfg->canopy.inertia, sizeof cfg->canopy.ref_inertia);
     cfg->canopy.ref_diameter_m = cfg->canopy.diameter_m;
     cfg->canopy.ref_cp_offset_m = cfg->canopy.cp_offset_m;
     memcpy(cfg->canopy.ref_riser_attach_m, cfg->canopy.riser_attach_m, sizeof cfg->canopy.ref_riser_attach_m);
-    cfg->release.max_range_m = CFG_DEFAULT_MAX_RANGE_M;
     return ok ? 0 : -1;
 }
 
@@ -299,15 +290,9 @@ int config_default_to(cli_config *cfg, void (*sink)(void *user, const char *text
     if (!cfg->inputs) goto done;
     for (size_t i = 0; i < cfg->ninputs; i++) cfg->inputs[i].distribution = CHUTE_DIST_NONE;
 
-    /* Step, time limit, samples, seed, threads, gravity, solver: the library's own defaults. */
-    if (schema_set_library_defaults(cfg) != 0) goto done;
-
-    cfg->outputs.plots = 1;
-    cfg->outputs.record_interval_s = 0.05;
-    cfg->outputs.convergence_points = 60;
-    static const double radii[] = {10, 25, 50, 100, 200};
-    cfg->outputs.radii_m.n = sizeof radii / sizeof radii[0];
-    memcpy(cfg->outputs.radii_m.v, radii, sizeof radii);
+    /* The schema's defaults: the tool's own (outputs, atmosphere constants, carp, ...) and the
+     * library's of its settings (step, time limit, samples, seed, threads, gravity, solver). */
+    if (schema_set_defaults(cfg) != 0) goto done;
     rc = 0;
 done:
     chute_canopy_destroy(canopy);

@@ -13,9 +13,7 @@ const char *const deploy_stage_keys[CFG_NSTAGES] = {"drogue", "deploy", "line_st
 void deploy_cfg_default(cfg_deploy *d)
 {
     memset(d, 0, sizeof *d);
-    d->exponent = 1.0;
-    d->step_auto = 1; /* step_s: auto */
-    d->retries = 3;
+    d->step_auto = 1; /* step_s: auto (the keys' own defaults are the schema's, INIT) */
 }
 
 static int given(const cli_config *cfg, const char *key) { return config_find_mark(cfg, key) != NULL; }

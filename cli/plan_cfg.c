@@ -13,17 +13,7 @@ typedef yaml_node_t node_t;
 
 void plan_cfg_default(cfg_plan *p)
 {
-    memset(p, 0, sizeof *p);
-    p->carp.heading_deg = NAN;      /* from release.velocity_m_s when not given */
-    p->carp.ground_speed_kt = NAN;
-    p->carp.ground_speed_m_s = NAN; /* likewise */
-    p->carp.threshold = 0.9;
-    p->carp.aim = CARP_AIM_MEAN;
-    p->carp.aim_point = -1;         /* target if given, else the zone's centroid */
-    p->carp.half_length_m = 2000;
-    p->carp.step_m = 5;
-    p->carp.max_iterations = 10;
-    p->carp.tolerance_m = 0.01;
+    memset(p, 0, sizeof *p); /* the carp keys' defaults are the schema's (INIT) */
 }
 
 static void zone_free(cfg_zone *z)

@@ -26,6 +26,10 @@
 /* A list: its items' pointer, their number and type. */
 #define LIST(f, nf, T) .has_offset = 1, .base = CFG_IN_CONFIG, .offset = offsetof(cli_config, f), \
                        .count_offset = offsetof(cli_config, nf), .item_size = sizeof(T)
+/* The tool's own default: a value, or (INITS) a list of numbers. */
+#define INIT(v) .has_init = 1, .init = (v)
+#define INITS(...) .has_init = 1, .init_v = (const double[]){__VA_ARGS__}, \
+                   .init_n = sizeof((const double[]){__VA_ARGS__}) / sizeof(double)
 /* How the resolved config shows it (schema.h, cfg_dump). */
 #define DUMP(how) .dump = CFG_DUMP_##how
 /* The six triggers of a deployment stage ("drogue", CFG_STAGE_DROGUE): give one (a group). */
@@ -80,10 +84,10 @@ static const cfg_key rows[] = {
     {.path = "canopy.diameter_m", .type = CFG_NUMBER, GT(0), AT(canopy.diameter_m),
      .doc = "constructed diameter D0; S0 = pi D0^2 / 4"},
     {.path = "canopy.drag_area_m2", .type = CFG_NUMBER, GT(0), AT(canopy.drag_area_m2), .def = "",
-     DUMP(DRAG_AREA), .doc = "C_D S0, m^2: scales the table (with diameter_m) or gives D0 = sqrt(4 C_D S0 / (pi C_T(0))), and then "
+     DUMP(DRAG_AREA), INIT(NAN), .doc = "C_D S0, m^2: scales the table (with diameter_m) or gives D0 = sqrt(4 C_D S0 / (pi C_T(0))), and then "
             "mass, inertia and geometry scaled from case P's canopy unless given"},
     {.path = "canopy.c_d", .type = CFG_NUMBER, GT(0), AT(canopy.c_d), .group = "coefficients", .def = "",
-     DUMP(IF_SET), .doc = "a pure-drag canopy: C_T = c_d cos alpha, C_N = c_d sin alpha (T2's shape)"},
+     DUMP(IF_SET), INIT(NAN), .doc = "a pure-drag canopy: C_T = c_d cos alpha, C_N = c_d sin alpha (T2's shape)"},
     {.path = "canopy.cp_offset_m", .type = CFG_NUMBER, AT(canopy.cp_offset_m),
      .doc = "centre of pressure above the mass centre along +z_b (toward the apex)"},
     {.path = "canopy.riser_attach_m", .type = CFG_VEC, .len = 3, AT(canopy.riser_attach_m),
@@ -147,13 +151,13 @@ static const cfg_key rows[] = {
 
     {.path = "atmosphere", .type = CFG_TABLE, .check = rule_check_atmosphere, .doc = "the atmosphere model"},
     {.path = "atmosphere.model", .type = CFG_ENUM, .choices = models, AT(atmosphere.model),
-     .doc = "may be left out when the keys below make it plain"},
+     INIT(CHUTE_ATMOSPHERE_US1976), .doc = "may be left out when the keys below make it plain"},
     {.path = "atmosphere.density_kg_m3", .type = CFG_NUMBER, GE(0), AT(atmosphere.density_kg_m3),
-     DUMP(IF_CONSTANT), .doc = "model constant only"},
+     DUMP(IF_CONSTANT), INIT(1.225), .doc = "model constant only"},
     {.path = "atmosphere.temperature_K", .type = CFG_NUMBER, GT(0), AT(atmosphere.temperature_K),
-     DUMP(IF_CONSTANT), .doc = "model constant only"},
+     DUMP(IF_CONSTANT), INIT(288.15), .doc = "model constant only"},
     {.path = "atmosphere.pressure_Pa", .type = CFG_NUMBER, GE(0), AT(atmosphere.pressure_Pa),
-     DUMP(IF_CONSTANT), .doc = "model constant only"},
+     DUMP(IF_CONSTANT), INIT(101325.0), .doc = "model constant only"},
     {.path = "atmosphere.table_csv", .type = CFG_PATH, .apply = rule_atmosphere_csv, .group = "table",
      AT(atmosphere.table_csv), DUMP(IF_TABLE), .doc = "the table as a file with header altitude_m,density_kg_m3[,pressure_Pa,temperature_K]"},
     {.path = "atmosphere.table", .type = CFG_ROWS, .len = 2, .len_max = 4,
@@ -183,7 +187,7 @@ static const cfg_key rows[] = {
     {.path = "wind.direction_offset_deg", .type = CFG_NUMBER, IN(-360, 360), AT(weather.direction_offset_deg),
      .doc = "the mean wind turned clockwise (a wind from 270 becomes one from 270 + offset)"},
     {.path = "wind.speed_factor", .type = CFG_NUMBER, IN(0, 100), AT(weather.speed_factor),
-     .doc = "factor on the horizontal mean wind speed"},
+     INIT(1), .doc = "factor on the horizontal mean wind speed"},
     {.path = "wind.perturbation", .type = CFG_TABLE,
      .doc = "altitude-correlated random wind, drawn per sample (first-order autoregressive in altitude)"},
     {.path = "wind.perturbation.sd_m_s", .type = CFG_NUMBER, IN(0, 100), AT(weather.pert_sd_m_s),
@@ -191,7 +195,7 @@ static const cfg_key rows[] = {
     {.path = "wind.perturbation.correlation_length_m", .type = CFG_NUMBER, GE(0), AT(weather.pert_correlation_m),
      .doc = "correlation exp(-lag / length); 0 = independent nodes"},
     {.path = "wind.perturbation.spacing_m", .type = CFG_NUMBER, GE(0.1), AT(weather.pert_spacing_m),
-     .doc = "altitude between nodes, linear in between"},
+     INIT(25), .doc = "altitude between nodes, linear in between"},
     {.path = "wind.turbulence", .type = CFG_TABLE,
      DUMP(IF_TURBULENCE), .doc = "continuous turbulence (MIL-F-8785C Dryden or von Karman), a frozen field of altitude drawn per sample"},
     {.path = "wind.turbulence.model", .type = CFG_ENUM, .choices = turb_models, AT(weather.turb_model),
@@ -201,18 +205,18 @@ static const cfg_key rows[] = {
             "w20_m_s and exceedance override"},
     {.path = "wind.turbulence.w20_m_s", .type = CFG_NUMBER, IN(0, 100), AT(weather.turb_w20_m_s),
      .def = "7.71667 (15 kt), or the severity's",
-     DUMP(IF_SET), .doc = "mean wind at 20 ft: the low-altitude intensities (sigma_w = 0.1 W20)"},
+     DUMP(IF_SET), INIT(NAN), .doc = "mean wind at 20 ft: the low-altitude intensities (sigma_w = 0.1 W20)"},
     {.path = "wind.turbulence.exceedance", .type = CFG_NUMBER, IN(1e-6, 0.2), AT(weather.turb_exceedance),
      .def = "0.01, or the severity's",
-     DUMP(IF_SET), .doc = "probability of exceedance of the medium/high-altitude intensity (above 2000 ft)"},
+     DUMP(IF_SET), INIT(NAN), .doc = "probability of exceedance of the medium/high-altitude intensity (above 2000 ft)"},
     {.path = "wind.turbulence.sigma_horizontal_m_s", .type = CFG_NUMBER, IN(0, 100), AT(weather.turb_sigma_h),
-     .def = "the standard's laws", DUMP(IF_SET), .doc = "constant intensity of each horizontal component instead of the laws"},
+     .def = "the standard's laws", DUMP(IF_SET), INIT(NAN), .doc = "constant intensity of each horizontal component instead of the laws"},
     {.path = "wind.turbulence.sigma_vertical_m_s", .type = CFG_NUMBER, IN(0, 100), AT(weather.turb_sigma_v),
-     .def = "the standard's laws", DUMP(IF_SET), .doc = "constant intensity of the vertical component"},
+     .def = "the standard's laws", DUMP(IF_SET), INIT(NAN), .doc = "constant intensity of the vertical component"},
     {.path = "wind.turbulence.length_horizontal_m", .type = CFG_NUMBER, IN(0.1, 1e5), AT(weather.turb_len_h),
-     .def = "the standard's laws", DUMP(IF_SET), .doc = "constant scale L of the horizontal components"},
+     .def = "the standard's laws", DUMP(IF_SET), INIT(NAN), .doc = "constant scale L of the horizontal components"},
     {.path = "wind.turbulence.length_vertical_m", .type = CFG_NUMBER, IN(0.1, 1e5), AT(weather.turb_len_v),
-     .def = "the standard's laws", DUMP(IF_SET), .doc = "constant scale L of the vertical component"},
+     .def = "the standard's laws", DUMP(IF_SET), INIT(NAN), .doc = "constant scale L of the vertical component"},
     {.path = "wind.turbulence.factor", .type = CFG_NUMBER, IN(0, 100), AT(weather.turb_factor),
      .doc = "factor on every intensity"},
     {.path = "wind.turbulence.spacing_m", .type = CFG_NUMBER, IN(0.01, 1000), AT(weather.turb_spacing_m),
@@ -245,11 +249,11 @@ static const cfg_key rows[] = {
     {.path = "profile.units.pressure", .type = CFG_STRING, .apply = rule_profile_unit, AT(weather.units[5]), .def = "", DUMP(UNIT), .doc = "Pa, hPa, inHg"},
     {.path = "profile.units.dewpoint", .type = CFG_STRING, .apply = rule_profile_unit, AT(weather.units[6]), .def = "", DUMP(UNIT), .doc = "K, C, F"},
     {.path = "profile.ground_altitude_m", .type = CFG_NUMBER, AT(weather.ground_altitude_m),
-     .def = "release.ground_altitude_m", .doc = "what agl heights are above"},
+     .def = "release.ground_altitude_m", INIT(NAN), .doc = "what agl heights are above"},
     {.path = "profile.latitude_deg", .type = CFG_NUMBER, IN(-90, 90), AT(weather.latitude_deg),
-     .def = "release.latitude_deg", DUMP(IF_GRIB), .doc = "GRIB2: where the profile is taken (bilinear between grid nodes)"},
+     .def = "release.latitude_deg", DUMP(IF_GRIB), INIT(NAN), .doc = "GRIB2: where the profile is taken (bilinear between grid nodes)"},
     {.path = "profile.longitude_deg", .type = CFG_NUMBER, IN(-180, 360), AT(weather.longitude_deg),
-     .def = "release.longitude_deg", DUMP(IF_GRIB), .doc = "GRIB2: where the profile is taken"},
+     .def = "release.longitude_deg", DUMP(IF_GRIB), INIT(NAN), .doc = "GRIB2: where the profile is taken"},
     {.path = "profile.grib_next", .type = CFG_PATH, .apply = rule_profile_grib_next,
      AT(weather.grib_next), DUMP(IF_GRIB), .doc = "GRIB2: the next forecast time, for a wind linear in time between the two"},
     {.path = "profile.time_fraction", .type = CFG_NUMBER, IN(0, 1), AT(weather.time_fraction),
@@ -258,7 +262,7 @@ static const cfg_key rows[] = {
      DUMP(IF_GRIB), .doc = "GRIB2: the wind as the forecast's 3-D field (varies with the body's position; with profile.grib_next "
             "also in time along the descent), not the profile at a point"},
     {.path = "profile.wind", .type = CFG_BOOL, .apply = rule_profile_wind, AT(weather.wind_key),
-     DUMP(PROFILE_WIND), .doc = "take the mean wind from the profile (false: only its atmosphere)"},
+     DUMP(PROFILE_WIND), INIT(1), .doc = "take the mean wind from the profile (false: only its atmosphere)"},
     {.path = "profile.plausibility", .type = CFG_ENUM, .choices = plausibility, AT(weather.plausibility),
      .def = "earth", DUMP(IF_SET), .doc = "earth: refuse weather the Earth cannot have (docs/reliability.md); off: only T, p > 0 (a planet)"},
 
@@ -309,14 +313,14 @@ static const cfg_key rows[] = {
     {.path = "release.longitude_deg", .type = CFG_NUMBER, .def = "", IN(-180, 180), AT(release.longitude_deg),
      DUMP(IF_RELEASE_GEO), .doc = "WGS84 longitude of the release point"},
     {.path = "release.heading_deg", .type = CFG_NUMBER, IN(-360, 360), AT(release.heading_deg), .def = "",
-     DUMP(HEADING), .doc = "with a speed: the aircraft's heading, clockwise from north (true unless heading_reference: magnetic); "
+     DUMP(HEADING), INIT(NAN), .doc = "with a speed: the aircraft's heading, clockwise from north (true unless heading_reference: magnetic); "
             "track over the ground with ground_speed, heading through the air with airspeed"},
     {.path = "release.heading_reference", .type = CFG_ENUM, .choices = heading_refs, AT(release.heading_magnetic),
      DUMP(NONE), .doc = "north of release.heading_deg and carp.heading_deg: true or magnetic (then magnetic_declination_deg)"},
     {.path = "release.magnetic_declination_deg", .type = CFG_NUMBER, IN(-180, 180), AT(release.declination_deg),
      DUMP(NONE), .doc = "magnetic declination at the site, east positive: true heading = magnetic heading + declination"},
     {.path = "release.max_range_m", .type = CFG_NUMBER, IN(1, 2.1e7), AT(release.max_range_m),
-     DUMP(NONE), .doc = "a target or zone vertex farther from the release is refused (a typing error: [lon, lat] for [lat, lon]); raise it to allow one"},
+     DUMP(NONE), INIT(CFG_DEFAULT_MAX_RANGE_M), .doc = "a target or zone vertex farther from the release is refused (a typing error: [lon, lat] for [lat, lon]); raise it to allow one"},
 
     {.path = "terrain", .type = CFG_TABLE, DUMP(NONE), .doc = "land on a DEM instead of the constant ground altitude"},
     {.path = "terrain.hgt", .type = CFG_PATH, .apply = rule_terrain_hgt, .def = "none",
@@ -366,7 +370,7 @@ static const cfg_key rows[] = {
     {.path = "deployment.inflation.fill_distance", .type = CFG_NUMBER, GT(0), AT(deploy.fill_distance), .def = "",
      .group = "fill", DUMP(IF_GIVEN), .doc = "Knacke's fill distance n: t_f = n D0 / v at line stretch"},
     {.path = "deployment.inflation.exponent", .type = CFG_NUMBER, OPEN(0, 100), AT(deploy.exponent),
-     .doc = "shape exponent of the drag-area growth (1 linear, 2 quadratic)"},
+     INIT(1), .doc = "shape exponent of the drag-area growth (1 linear, 2 quadratic)"},
     {.path = "deployment.reefing", .type = CFG_TABLE, .check = rule_check_reefing,
      DUMP(IF_REEFING), .doc = "reefing stages: hold each fraction until its disreef, then fill to the next (1 after the last)"},
     {.path = "deployment.reefing.fractions", .type = CFG_NUMBERS, .bounds = {CFG_GT | CFG_LE, 0, 1},
@@ -383,7 +387,7 @@ static const cfg_key rows[] = {
      DUMP(STEP), .doc = "RK4 step, s, or auto: the stable step of the stiffest line mode, capped at the library's default "
             "(docs/model.md, Step control)"},
     {.path = "step_retries", .type = CFG_INT, IN(0, 30), AT(deploy.retries),
-     .doc = "a diverging sample runs again at half the step, up to this many times"},
+     INIT(3), .doc = "a diverging sample runs again at half the step, up to this many times"},
     {.path = "time_limit_s", .type = CFG_NUMBER, LIB("sim.time_limit_s"), AT(time_limit_s),
      .doc = "a sample that has not landed by then fails with time_limit"},
     {.path = "max_steps", .type = CFG_U64, LIB("sim.max_steps"), AT(max_steps),
@@ -395,13 +399,13 @@ static const cfg_key rows[] = {
     {.path = "outputs", .type = CFG_TABLE, .doc = "what the tool writes"},
     {.path = "outputs.dir", .type = CFG_STRING, AT(outputs.dir), .def = "chute-out",
      DUMP(NONE), .doc = "output directory, relative to the working directory (--out overrides)"},
-    {.path = "outputs.plots", .type = CFG_BOOL, AT(outputs.plots), .doc = "write the SVG plots"},
+    {.path = "outputs.plots", .type = CFG_BOOL, AT(outputs.plots), INIT(1), .doc = "write the SVG plots"},
     {.path = "outputs.record_interval_s", .type = CFG_NUMBER, GT(0), AT(outputs.record_interval_s),
-     .doc = "trajectory rows of chute sim (rounded to whole steps)"},
+     INIT(0.05), .doc = "trajectory rows of chute sim (rounded to whole steps)"},
     {.path = "outputs.convergence_points", .type = CFG_SIZE, IN(2, 100000), AT(outputs.convergence_points),
-     .doc = "rows of convergence.csv (log-spaced N)"},
+     INIT(60), .doc = "rows of convergence.csv (log-spaced N)"},
     {.path = "outputs.radii_m", .type = CFG_NUMBERS, GT(0), AT(outputs.radii_m),
-     .doc = "radii about the target for the fractions in summary.json"},
+     INITS(10, 25, 50, 100, 200), .doc = "radii about the target for the fractions in summary.json"},
 
     /* Mission planning: plan_cfg.c. */
     {.path = "zones", .type = CFG_LIST, .apply = rule_zones, .def = "none",
@@ -415,27 +419,27 @@ static const cfg_key rows[] = {
      DUMP(IF_GIVEN), .doc = "chute carp: the computed air release point and the release window along the aircraft's track"},
     {.path = "carp.heading_deg", .type = CFG_NUMBER, IN(-360, 360), AT(plan.carp.heading_deg),
      .def = "release velocity's",
-     .doc = "aircraft track, clockwise from north (true unless release.heading_reference: magnetic)"},
+     INIT(NAN), .doc = "aircraft track, clockwise from north (true unless release.heading_reference: magnetic)"},
     {.path = "carp.ground_speed_m_s", .type = CFG_NUMBER, IN(0, 1000), AT(plan.carp.ground_speed_m_s),
      .group = "speed", .def = "release velocity's",
-     .doc = "aircraft ground speed: the release velocity's horizontal part along the track (0: no times)"},
+     INIT(NAN), .doc = "aircraft ground speed: the release velocity's horizontal part along the track (0: no times)"},
     {.path = "carp.ground_speed_kt", .type = CFG_NUMBER, IN(0, 2000), AT(plan.carp.ground_speed_kt),
-     .group = "speed", .def = "", DUMP(NONE), .doc = "aircraft ground speed in knots"},
+     .group = "speed", .def = "", DUMP(NONE), INIT(NAN), .doc = "aircraft ground speed in knots"},
     {.path = "carp.threshold", .type = CFG_NUMBER, OPEN(0, 1), AT(plan.carp.threshold),
-     .doc = "the release window is where P(in zone) >= threshold"},
+     INIT(0.9), .doc = "the release window is where P(in zone) >= threshold"},
     {.path = "carp.aim", .type = CFG_ENUM, .choices = carp_aims, AT(plan.carp.aim),
-     .doc = "mean: the mean landing on the aim point; max_p: the along-track point of highest P(in zone)"},
+     INIT(CARP_AIM_MEAN), .doc = "mean: the mean landing on the aim point; max_p: the along-track point of highest P(in zone)"},
     {.path = "carp.aim_point", .type = CFG_ENUM, .choices = carp_points, AT(plan.carp.aim_point),
-     .def = "target if given, else zone", .doc = "target: the target key; zone: the centroid of carp.zone"},
+     .def = "target if given, else zone", INIT(-1), .doc = "target: the target key; zone: the centroid of carp.zone"},
     {.path = "carp.zone", .type = CFG_SIZE, IN(0, 1000000), AT(plan.carp.zone),
      .doc = "the zone (index into zones) of P and the window"},
     {.path = "carp.half_length_m", .type = CFG_NUMBER, OPEN(0, 1e6), AT(plan.carp.half_length_m),
-     .doc = "the along-track grid reaches this far before and after the CARP"},
-    {.path = "carp.step_m", .type = CFG_NUMBER, OPEN(0, 1e5), AT(plan.carp.step_m), .doc = "along-track grid step"},
+     INIT(2000), .doc = "the along-track grid reaches this far before and after the CARP"},
+    {.path = "carp.step_m", .type = CFG_NUMBER, OPEN(0, 1e5), AT(plan.carp.step_m), INIT(5), .doc = "along-track grid step"},
     {.path = "carp.max_iterations", .type = CFG_INT, IN(2, 100), AT(plan.carp.max_iterations),
-     .doc = "most Monte Carlo runs of the fixed-point iteration when the wind varies in space"},
+     INIT(10), .doc = "most Monte Carlo runs of the fixed-point iteration when the wind varies in space"},
     {.path = "carp.tolerance_m", .type = CFG_NUMBER, GT(0), AT(plan.carp.tolerance_m),
-     .doc = "the iteration stops when the mean landing is this close to the aim point"},
+     INIT(0.01), .doc = "the iteration stops when the mean landing is this close to the aim point"},
 };
 
 #define NROWS (sizeof rows / sizeof rows[0])
@@ -683,10 +687,33 @@ void schema_value_text(const cfg_key *k, const cli_config *cfg, char *buf, size_
     }
 }
 
-int schema_set_library_defaults(cli_config *cfg)
+/* The tool's own default of row k (INIT, INITS) into t. */
+static void set_init(const cfg_key *k, void *t)
+{
+    double v = k->init;
+    switch (k->type) {
+    case CFG_NUMBER: *(double *)t = v; break;
+    case CFG_INT:
+    case CFG_BOOL:
+    case CFG_ENUM: *(int *)t = (int)v; break;
+    case CFG_SIZE: *(size_t *)t = (size_t)v; break;
+    case CFG_U64: *(uint64_t *)t = (uint64_t)v; break;
+    case CFG_NUMBERS: {
+        cfg_numbers *nv = t;
+        nv->n = k->init_n < CFG_MAX_NUMBERS ? k->init_n : CFG_MAX_NUMBERS;
+        memcpy(nv->v, k->init_v, nv->n * sizeof *nv->v);
+        break;
+    }
+    default: break;
+    }
+}
+
+int schema_set_defaults(cli_config *cfg)
 {
     for (size_t i = 0; i < NROWS; i++) {
         const cfg_key *k = &rows[i];
+        if (k->has_init && k->base == CFG_IN_CONFIG && schema_target(k, cfg, NULL))
+            set_init(k, schema_target(k, cfg, NULL));
         if (!k->setting) continue;
         int p = schema_param(k);
         double v;

@@ -149,6 +149,10 @@ struct cfg_key {
     const char *def;           /* default as text, when it is not a plain value of the config */
     const char *doc;           /* one line */
     cfg_dump dump;             /* in the resolved config: CFG_DUMP_VALUE (0) unless said */
+    int has_init;              /* the tool's own default (keys the library has none for): */
+    double init;               /* a number, whole number, bool or enum value (NaN: not given) */
+    const double *init_v;      /* CFG_NUMBERS: init_n numbers */
+    size_t init_n;
 };
 
 /* Every row, the root ("", the whole file) first; *n gets the count. */
@@ -179,8 +183,11 @@ const char *schema_type_name(const cfg_key *k, char *buf, size_t size);
 void schema_value_text(const cfg_key *k, const cli_config *cfg, char *buf, size_t size);
 /* The library's id of the row's setting; -1 without one (or one this library lacks). */
 int schema_param(const cfg_key *k);
-/* Writes the library's default of every setting row into cfg. 0, or -1 (unknown setting). */
-int schema_set_library_defaults(cli_config *cfg);
+/*
+ * Writes the default of every row that has one into cfg: the tool's own (INIT in schema.c),
+ * and the library's for a setting row. 0, or -1 (a setting this library lacks).
+ */
+int schema_set_defaults(cli_config *cfg);
 
 /* Target of row k in cfg (or in item for CFG_IN_ITEM rows); NULL for rows without one. */
 void *schema_target(const cfg_key *k, cli_config *cfg, void *item);

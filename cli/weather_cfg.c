@@ -20,20 +20,14 @@ void weather_cfg_default(cfg_weather *w)
 {
     memset(w, 0, sizeof *w);
     w->profile.weight = 1.0;
-    w->speed_factor = 1.0;
-    w->pert_spacing_m = 25.0;
-    w->turb_sigma_h = w->turb_sigma_v = w->turb_len_h = w->turb_len_v = NAN;
-    /* the library's defaults (a new wind's) */
+    /* the library's defaults (a new wind's); the keys' own defaults are the schema's (INIT) */
     chute_wind *d = NULL;
-    w->turb_w20_m_s = w->turb_exceedance = NAN, w->turb_factor = 1.0, w->turb_spacing_m = 1.0;
+    w->turb_factor = 1.0, w->turb_spacing_m = 1.0;
     if (chute_wind_create(&d, NULL, 0) == CHUTE_OK) {
         chute_wind_get_turbulence(d, NULL, NULL, NULL, &w->turb_spacing_m);
         chute_wind_get_turbulence_factor(d, &w->turb_factor);
         chute_wind_destroy(d);
     }
-    w->latitude_deg = w->longitude_deg = NAN;
-    w->ground_altitude_m = NAN;
-    w->wind_key = 1;
 }
 
 void weather_cfg_free(cfg_weather *w)
