@@ -99,18 +99,6 @@ static int shown(const cli_config *cfg, const cfg_key *k, const void *t)
     }
 }
 
-/* The key a profile source was given under (profile.csv, ensemble[i].wyoming, ...). */
-static const char *source_key(int kind)
-{
-    switch (kind) {
-    case CFG_SRC_CSV: return "csv";
-    case CFG_SRC_WYOMING: return "wyoming";
-    case CFG_SRC_IGRA2: return "igra2";
-    case CFG_SRC_GRIB: return "grib";
-    default: return NULL;
-    }
-}
-
 /* The keys written their own way; 0, or 1 for a row written by its type. */
 static int special(json_w *w, const cli_config *cfg, const cfg_key *k, const char *name, const void *t)
 {
@@ -127,7 +115,7 @@ static int special(json_w *w, const cli_config *cfg, const cfg_key *k, const cha
         return 0;
     case CFG_DUMP_SOURCE: { /* the row points at the source's kind */
         const cfg_source *src = (const cfg_source *)((const char *)t - offsetof(cfg_source, kind));
-        const char *key = source_key(src->kind);
+        const char *key = weather_source_name(src->kind); /* rows: no row of this kind */
         if (key && strcmp(key, name) == 0) json_string(w, name, src->path);
         return 0;
     }

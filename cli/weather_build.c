@@ -13,16 +13,12 @@
 
 static int given(const cli_config *cfg, const char *key) { return config_find_mark(cfg, key) != NULL; }
 
-static const char *source_key(int kind)
+/* The key the profile was given under, for messages ("profile.wyoming"). */
+static const char *source_key(int kind, char *buf, size_t size)
 {
-    switch (kind) {
-    case CFG_SRC_CSV: return "profile.csv";
-    case CFG_SRC_WYOMING: return "profile.wyoming";
-    case CFG_SRC_IGRA2: return "profile.igra2";
-    case CFG_SRC_GRIB: return "profile.grib";
-    case CFG_SRC_ROWS: return "profile.rows";
-    default: return "profile";
-    }
+    const char *name = weather_source_name(kind);
+    snprintf(buf, size, "profile%s%s", name ? "." : "", name ? name : "");
+    return buf;
 }
 
 /* Reads one source into a new profile; key names it in messages. */
@@ -94,7 +90,8 @@ int weather_load(const cli_config *cfg, chute_profile **out, void **grib_field)
         }
         return 0;
     }
-    if (load_source(cfg, &cfg->weather.profile, source_key(cfg->weather.profile.kind), out) != 0) return -1;
+    char key[32];
+    if (load_source(cfg, &cfg->weather.profile, source_key(cfg->weather.profile.kind, key, sizeof key), out) != 0) return -1;
     if (!cfg->weather.grib_3d) return 0;
     /* The 3-D field: the release point (x, y) is at the release's latitude and longitude. */
     const cfg_weather *wc = &cfg->weather;
@@ -160,8 +157,9 @@ int weather_atmosphere(const cli_config *cfg, chute_atmosphere *a, const chute_p
     }
     if (cfg->atmosphere.model != CHUTE_ATMOSPHERE_PROFILE) return 0;
     if (chute_atmosphere_set_profile(a, p) != CHUTE_OK) {
+        char key[32];
         config_error(cfg, "atmosphere.model", "model: profile: %s (%s)", chute_atmosphere_last_error(a),
-                     source_key(wc->profile.kind));
+                     source_key(wc->profile.kind, key, sizeof key));
         return -1;
     }
     double lo = 0.0, hi = 0.0, ttop;
@@ -234,7 +232,8 @@ int weather_wind(const cli_config *cfg, chute_wind *w, const chute_profile *p, v
             return -1;
         }
         if (chute_wind_set_mean_profile(w, p) != CHUTE_OK) {
-            config_error(cfg, source_key(wc->profile.kind), "%s (profile.wind: false uses only its atmosphere)",
+            char key[32];
+            config_error(cfg, source_key(wc->profile.kind, key, sizeof key), "%s (profile.wind: false uses only its atmosphere)",
                          chute_wind_last_error(w));
             return -1;
         }

@@ -46,20 +46,30 @@ static const char *last_part(const char *path)
     return dot ? dot + 1 : path;
 }
 
+const char *weather_source_name(int kind)
+{
+    switch (kind) {
+    case CFG_SRC_CSV: return "csv";
+    case CFG_SRC_WYOMING: return "wyoming";
+    case CFG_SRC_IGRA2: return "igra2";
+    case CFG_SRC_GRIB: return "grib";
+    case CFG_SRC_ROWS: return "rows";
+    default: return NULL;
+    }
+}
+
 /* profile.csv, .wyoming, .igra2, .grib (and the same in an ensemble item). */
 int rule_profile_source(cfg_walk *w, const cfg_key *k, const node_t *n, const char *key, void *target)
 {
     (void)target;
-    static const struct { const char *name; int kind; } kinds[] = {
-        {"csv", CFG_SRC_CSV}, {"wyoming", CFG_SRC_WYOMING}, {"igra2", CFG_SRC_IGRA2}, {"grib", CFG_SRC_GRIB}};
     cfg_source *src = w->item ? (cfg_source *)w->item : &w->cfg->weather.profile;
     const char *file = NULL;
     if (cv_string(w, n, key, &file) != 0) return -1;
     char *path = cv_resolve_path(w, file);
     if (!path) return cv_no_memory(w);
     int kind = CFG_SRC_NONE;
-    for (size_t i = 0; i < sizeof kinds / sizeof kinds[0]; i++)
-        if (strcmp(last_part(k->path), kinds[i].name) == 0) kind = kinds[i].kind;
+    for (int i = CFG_SRC_CSV; i <= CFG_SRC_GRIB; i++)
+        if (strcmp(last_part(k->path), weather_source_name(i)) == 0) kind = i;
     free(src->path);
     src->path = path;
     src->kind = kind;

@@ -64,6 +64,8 @@ typedef struct cfg_weather {
     double temperature_offset_K;
 } cfg_weather;
 
+/* The key of a source kind under profile (and an ensemble item): "csv", ... "rows"; NULL for none. */
+const char *weather_source_name(int kind);
 /* Names of the quantities in profile.units, in the library's order. */
 extern const char *const weather_quantities[CFG_NQUANTITIES];
 /* The defaults of the weather keys (speed factor 1, spacing 25 m, member weight 1, NaN = "the release's"). */
