@@ -1,6 +1,27 @@
 /*
  * The config schema: every key of the YAML config, one row each (see schema.h), and the
- * queries on it. Keys appear here in the order the "known keys here" messages list them.
+ * queries on it. Keys appear here in the order the "known keys here" messages, `chute
+ * config-keys` and the resolved config (summary.json's "config") list them.
+ *
+ * Adding a key is one row here plus the code that uses its value. For a number the wind
+ * sampler takes, say wind.gust.decay_m:
+ *
+ *   1. config.h: its storage, a field of cli_config (double decay_m in the wind struct);
+ *   2. here, in its table's rows, where it should appear:
+ *        {.path = "wind.gust.decay_m", .type = CFG_NUMBER, GT(0), AT(wind.decay_m), INIT(100),
+ *         .doc = "e-folding height of the gusts above z_top_m, m"},
+ *      AT() says where the value lives; the bounds (GT, GE, IN, OPEN) are checked when it is
+ *      read; INIT() is the tool's default (LIB("sim.name") instead takes the library's setting,
+ *      its default and bounds); .def is the default as text when it is no plain value;
+ *   3. its use: build.c (or weather_build.c, deploy_build.c) hands it to the library's setter
+ *      and names the key when the setter refuses it;
+ *   4. docs/cli.md: a line in the key table of its section (cli_dockeys checks it is there,
+ *      with this row's default and bounds).
+ *
+ * Nothing else: reading the YAML, --set, `chute config-keys`, the defaults and the resolved
+ * config JSON walk these rows. A key that the JSON shows only in some configurations, or in a
+ * shape of its own, says so with DUMP() (schema.h, cfg_dump); an input that is resolved into
+ * other keys (release.altitude_ft into release.position_m) is DUMP(NONE).
  */
 #include "schema.h"
 #include <math.h>

@@ -3,12 +3,15 @@
  * dotted path, its type, its bounds (asked from the library, chute_param_get_info, when the
  * library owns the setting), where its value goes (an offset into cli_config, or a
  * conversion function with side effects), the rules it takes part in, and a one-line
- * description. Everything else is generic and driven by the rows: walking the YAML
- * (config_yaml.c), converting values (config_value.c), the defaults of library settings
- * (config_default), `chute config-keys` and the check of docs/cli.md against the keys.
+ * description, its default, and how the resolved config shows it. Everything else is generic
+ * and driven by the rows: walking the YAML (config_yaml.c) and --set (config_set.c),
+ * converting values (config_value.c), the defaults (schema_set_defaults: the tool's own and
+ * the library's settings), `chute config-keys`, the resolved-config JSON (configjson.c) and the
+ * check of docs/cli.md against the keys, their defaults and bounds (tests/cli/test_dockeys.sh).
  *
- * A new key is one row. A new uncertain input of the library is a new key with no row at all
- * ("uncertain.*" stands for every name chute_mc_input_name() gives).
+ * A new key is one row plus its use (schema.c's first comment says what to edit). A new
+ * uncertain input of the library is a new key with no row at all ("uncertain.*" stands for
+ * every name chute_mc_input_name() gives).
  */
 #ifndef CLI_SCHEMA_H
 #define CLI_SCHEMA_H

@@ -1,12 +1,15 @@
 /*
  * The config schema (cli/schema.c): the rows that name a library setting take its default
  * and bounds from the library, the tree of keys is whole (every key's parent is a table or
- * a list), every row can be converted, and the uncertain inputs are the library's, however
- * many it has.
+ * a list), every row can be converted, the uncertain inputs are the library's, however
+ * many it has, and the resolved-config JSON is the rows' values.
  */
 #include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 #include "config_value.h"
+#include "configjson.h"
 #include "schema.h"
 #include "test_util.h"
 
@@ -164,12 +167,72 @@ static void bounds_text(void **state)
     assert_string_equal(buf, "each > 0, at most 16");
 }
 
+/* Row k and every table above it are in the dump whatever the config (CFG_DUMP_VALUE). */
+static int always_dumped(const cfg_key *k)
+{
+    char path[256];
+    snprintf(path, sizeof path, "%s", k->path);
+    for (;;) {
+        const cfg_key *r = schema_find(path);
+        if (!r || r->dump != CFG_DUMP_VALUE) return 0;
+        char *dot = strrchr(path, '.');
+        if (!dot) return 1;
+        *dot = '\0';
+    }
+}
+
+/*
+ * The resolved config JSON walks the rows: every number a row always shows is read where the
+ * row says its value lives (a value of its own for each, found under the key's name), and a
+ * DUMP(NONE) row's is not written.
+ */
+static void dump_walks_the_rows(void **state)
+{
+    (void)state;
+    cli_config cfg;
+    assert_int_equal(config_default(&cfg), 0);
+    size_t n;
+    const cfg_key *rows = schema_rows(&n);
+    int shown = 0, hidden = 0;
+    for (size_t i = 0; i < n; i++) {
+        const cfg_key *k = &rows[i];
+        if (k->type != CFG_NUMBER || k->base != CFG_IN_CONFIG || !k->has_offset || k->apply) continue;
+        if (always_dumped(k) || k->dump == CFG_DUMP_NONE) *(double *)schema_target(k, &cfg, NULL) = 1000.25 + (double)i;
+    }
+    char *text = NULL;
+    size_t len = 0;
+    FILE *f = open_memstream(&text, &len);
+    assert_non_null(f);
+    json_w w;
+    json_init(&w, f);
+    config_write_json(&w, NULL, &cfg);
+    json_finish(&w);
+    assert_int_equal(fclose(f), 0);
+    for (size_t i = 0; i < n; i++) {
+        const cfg_key *k = &rows[i];
+        if (k->type != CFG_NUMBER || k->base != CFG_IN_CONFIG || !k->has_offset || k->apply) continue;
+        int always = always_dumped(k);
+        if (!always && k->dump != CFG_DUMP_NONE) continue;
+        char member[128];
+        const char *dot = strrchr(k->path, '.');
+        snprintf(member, sizeof member, "\"%s\": %.17g", dot ? dot + 1 : k->path, 1000.25 + (double)i);
+        if (always && !strstr(text, member)) fail_msg("%s: no %s in the dump", k->path, member);
+        if (!always && strstr(text, member)) fail_msg("%s is DUMP(NONE), but the dump has %s", k->path, member);
+        always ? shown++ : hidden++;
+    }
+    assert_true(shown >= 25); /* canopy, payload, network, wind, release, target, run settings, outputs */
+    assert_true(hidden >= 8); /* release.altitude_ft, height_agl_*, the speeds, max_range_m, ... */
+    free(text);
+    config_free(&cfg);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(settings_are_the_librarys), cmocka_unit_test(defaults_are_the_librarys),
         cmocka_unit_test(tree_is_whole),             cmocka_unit_test(inputs_are_the_librarys),
         cmocka_unit_test(options_take_the_librarys_range), cmocka_unit_test(bounds_text),
+        cmocka_unit_test(dump_walks_the_rows),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
