@@ -54,18 +54,18 @@
 /* How the resolved config shows it (schema.h, cfg_dump). */
 #define DUMP(how) .dump = CFG_DUMP_##how
 /* The six triggers of a deployment stage ("drogue", CFG_STAGE_DROGUE): give one (a group). */
-#define TRIGGERS(stage, S)                                                                                          \
-    {.path = "deployment." stage ".time_s", .type = CFG_NUMBER, GE(0), AT(deploy.trigger[S][0]), .group = "trigger",  \
-     DUMP(IF_GIVEN), .def = "", .doc = "time since release, s"},                                                                \
-    {.path = "deployment." stage ".after_previous_s", .type = CFG_NUMBER, GE(0), AT(deploy.trigger[S][1]),            \
-     .group = "trigger", DUMP(IF_GIVEN), .def = "", .doc = "time since the previous stage (or release), s"},                    \
-    {.path = "deployment." stage ".altitude_m", .type = CFG_NUMBER, AT(deploy.trigger[S][2]), .group = "trigger",     \
-     DUMP(IF_GIVEN), .def = "", .doc = "payload mass centre descending to this altitude (above z = 0), m"},                    \
-    {.path = "deployment." stage ".height_m", .type = CFG_NUMBER, GT(0), AT(deploy.trigger[S][3]), .group = "trigger", \
-     DUMP(IF_GIVEN), .def = "", .doc = "payload mass centre descending to this height above the ground, m"},                   \
-    {.path = "deployment." stage ".dynamic_pressure_Pa", .type = CFG_NUMBER, GT(0), AT(deploy.trigger[S][4]),         \
-     .group = "trigger", DUMP(IF_GIVEN), .def = "", .doc = "payload dynamic pressure falling to this value, Pa"},               \
-    {.path = "deployment." stage ".speed_m_s", .type = CFG_NUMBER, GT(0), AT(deploy.trigger[S][5]),                   \
+#define TRIGGERS(stage, S)                                                                                                       \
+    {.path = "deployment." stage ".time_s", .type = CFG_NUMBER, GE(0), AT(deploy.trigger[S][0]),                                 \
+     .group = "trigger", DUMP(IF_GIVEN), .def = "", .doc = "time since release, s"},                                             \
+    {.path = "deployment." stage ".after_previous_s", .type = CFG_NUMBER, GE(0), AT(deploy.trigger[S][1]),                       \
+     .group = "trigger", DUMP(IF_GIVEN), .def = "", .doc = "time since the previous stage (or release), s"},                     \
+    {.path = "deployment." stage ".altitude_m", .type = CFG_NUMBER, AT(deploy.trigger[S][2]), .group = "trigger",                \
+     DUMP(IF_GIVEN), .def = "", .doc = "payload mass centre descending to this altitude (above z = 0), m"},                      \
+    {.path = "deployment." stage ".height_m", .type = CFG_NUMBER, GT(0), AT(deploy.trigger[S][3]),                               \
+     .group = "trigger", DUMP(IF_GIVEN), .def = "", .doc = "payload mass centre descending to this height above the ground, m"}, \
+    {.path = "deployment." stage ".dynamic_pressure_Pa", .type = CFG_NUMBER, GT(0), AT(deploy.trigger[S][4]),                    \
+     .group = "trigger", DUMP(IF_GIVEN), .def = "", .doc = "payload dynamic pressure falling to this value, Pa"},                \
+    {.path = "deployment." stage ".speed_m_s", .type = CFG_NUMBER, GT(0), AT(deploy.trigger[S][5]),                              \
      .group = "trigger", DUMP(IF_GIVEN), .def = "", .doc = "payload air speed falling to this value, m/s"}
 
 static const cfg_choice void_rules[] = {{"refuse", CHUTE_TERRAIN_VOID_REFUSE}, {"fill", CHUTE_TERRAIN_VOID_FILL}, {NULL, 0}};
