@@ -181,6 +181,13 @@ static int always_dumped(const cfg_key *k)
     }
 }
 
+/* A number of the config itself, converted by its type: the rows dump_walks_the_rows sets. */
+static int tested(const cfg_key *k)
+{
+    if (k->type != CFG_NUMBER || k->base != CFG_IN_CONFIG || !k->has_offset || k->apply) return 0;
+    return always_dumped(k) || k->dump == CFG_DUMP_NONE;
+}
+
 /*
  * The resolved config JSON walks the rows: every number a row always shows is read where the
  * row says its value lives (a value of its own for each, found under the key's name), and a
@@ -194,11 +201,8 @@ static void dump_walks_the_rows(void **state)
     size_t n;
     const cfg_key *rows = schema_rows(&n);
     int shown = 0, hidden = 0;
-    for (size_t i = 0; i < n; i++) {
-        const cfg_key *k = &rows[i];
-        if (k->type != CFG_NUMBER || k->base != CFG_IN_CONFIG || !k->has_offset || k->apply) continue;
-        if (always_dumped(k) || k->dump == CFG_DUMP_NONE) *(double *)schema_target(k, &cfg, NULL) = 1000.25 + (double)i;
-    }
+    for (size_t i = 0; i < n; i++)
+        if (tested(&rows[i])) *(double *)schema_target(&rows[i], &cfg, NULL) = 1000.25 + (double)i;
     char *text = NULL;
     size_t len = 0;
     FILE *f = open_memstream(&text, &len);
@@ -210,9 +214,8 @@ static void dump_walks_the_rows(void **state)
     assert_int_equal(fclose(f), 0);
     for (size_t i = 0; i < n; i++) {
         const cfg_key *k = &rows[i];
-        if (k->type != CFG_NUMBER || k->base != CFG_IN_CONFIG || !k->has_offset || k->apply) continue;
+        if (!tested(k)) continue;
         int always = always_dumped(k);
-        if (!always && k->dump != CFG_DUMP_NONE) continue;
         char member[128];
         const char *dot = strrchr(k->path, '.');
         snprintf(member, sizeof member, "\"%s\": %.17g", dot ? dot + 1 : k->path, 1000.25 + (double)i);
