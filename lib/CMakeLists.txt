@@ -18,6 +18,7 @@ set(CHUTE_SOURCES
   sim_step.c
   sim_events.c
   sim_run.c
+  sim_dispatch.c
   pointmass.c
   pointmass_ode.c
   pointmass_peaks.c
@@ -25,6 +26,7 @@ set(CHUTE_SOURCES
   inflation.c
   stable_step.c
   peaks.c
+  peaks_opening.c
   cases.c
   mc.c
   mc_io.c

@@ -17,8 +17,8 @@
  *
  * Cancel: chute_mc_cancel is one atomic store, so it is async-signal-safe. Workers test the
  * flag before each sample and, through the progress callback of their simulation
- * (chute_sim_set_progress, every MC_CANCEL_POLL_STEPS steps; a 3-DOF descent every
- * MC_CANCEL_POLL_3DOF_S of flight), within one; when the calling
+ * (chute_sim_set_progress, every MC_CANCEL_POLL_STEPS steps; a 3-DOF descent every 30 s of
+ * flight, its model table's min_poll_s), within one; when the calling
  * thread itself cancels (its progress callback asked to) it also interrupts every worker's
  * simulation (chute_sim_interrupt), which stops them within a step. An abandoned sample is
  * NOT_RUN, like those never started. The run clears the flag when it returns.
@@ -43,7 +43,6 @@
 /* A cancel stops a sample in flight within this many steps (well under 1 ms of work for
  * case P; the poll is one relaxed atomic load). */
 #define MC_CANCEL_POLL_STEPS 64
-#define MC_CANCEL_POLL_3DOF_S 30.0 /* s of flight between polls of a 3-DOF descent */
 
 /* ------------------------------------------------------------------------------------ */
 /* Names                                                                                  */
@@ -467,13 +466,10 @@ static int make_workers(chute_mc *mc, mc_shared *sh, mc_worker *wk, int nthreads
         wk[nsims].failed_sample = SIZE_MAX;
         char msg[CH_ERRMSG_SIZE];
         if (chute_sim_clone(mc->base, &wk[nsims].sim, msg, sizeof msg) != CHUTE_OK) break;
-        /* A 3-DOF step is about a second of flight and a fraction of a microsecond: polling
-         * at the 6-DOF's interval would poll every step (3 % of a sample); every
-         * MC_CANCEL_POLL_3DOF_S of flight keeps a cancel within microseconds. */
-        int model = CHUTE_MODEL_6DOF;
-        chute_sim_get_model(mc->base, &model);
-        double poll_s = MC_CANCEL_POLL_STEPS * mc->dt;
-        if (model == CHUTE_MODEL_3DOF && poll_s < MC_CANCEL_POLL_3DOF_S) poll_s = MC_CANCEL_POLL_3DOF_S;
+        /* Polling at the 6-DOF's interval would poll a model whose own steps are longer (the
+         * 3-DOF one's: about a second of flight) every step: at least its table's interval. */
+        double poll_s = MC_CANCEL_POLL_STEPS * mc->dt, poll_min = mc->base->ops->min_poll_s;
+        if (poll_s < poll_min) poll_s = poll_min;
         if (chute_sim_set_progress(wk[nsims].sim, worker_poll_cancel, sh, poll_s) != CHUTE_OK) {
             chute_sim_destroy(wk[nsims].sim);
             break;

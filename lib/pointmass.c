@@ -16,7 +16,15 @@
  * steps are cut at those instants. A stage sequence (Eq. 3D.5) runs on the 6-DOF model's
  * stage state (s->st) and fill schedule (inflation.c): time triggers and fill ends cut the
  * step, altitude triggers are events like zone boundaries, speed and dynamic-pressure
- * triggers are located inside the step that crosses them.
+ * triggers are located inside the step that crosses them; the triggers themselves and what
+ * firing a stage does are stages.c's, the same functions as the 6-DOF model's, on this
+ * model's view of its state.
+ *
+ * Calls: pointmass_ode.c (the evaluation, the Dormand-Prince step), pointmass_peaks.c,
+ * stages.c (the triggers, the firing, the sequence's checks), inflation.c (the fills),
+ * sim_events.c (the terrain's gap), sim_run.c (the watchers), sim_state.c and sim.c (a
+ * copy at the level release: the canopy's height), peaks.c. Called through its table
+ * (chute_i_model_3dof, chosen by chute_sim_set_model in sim_dispatch.c).
  */
 #include <string.h>
 #include "pointmass_internal.h"
@@ -154,114 +162,70 @@ static int setup(pm *p, chute_sim *s)
 
 /* ---------------------------------------------------------------- stages (Eq. 3D.5) */
 
-static int is_time_trigger(int trigger) { return trigger == CHUTE_TRIGGER_TIME || trigger == CHUTE_TRIGGER_AFTER_PREVIOUS; }
-static int is_z_trigger(int trigger) { return trigger == CHUTE_TRIGGER_ALTITUDE || trigger == CHUTE_TRIGGER_HEIGHT; }
+/* The triggers and the firing are stages.c's, for both models: this is the point mass's view
+ * of them (chute_i_stage_view) at (t, y), its own state vector and drag points. */
 
 /* The next stage, or NULL when none is left. */
-static const chute_i_stage *next_stage(const pm *p)
-{
-    const chute_sim *s = p->s;
-    return p->staged && s->st.next < s->nstages ? &s->stages[s->st.next] : NULL;
-}
+static const chute_i_stage *next_stage(const pm *p) { return p->staged ? chute_i_stages_next(p->s) : NULL; }
 
-/* Instant of the next stage's time trigger (stages.c's rule). */
-static double trigger_time(const pm *p, const chute_i_stage *g)
+/* The payload's air velocity from its drag point's wind; the density through its anchor. */
+static int view_air(const chute_i_stage_view *v, double va[3], double *rho)
 {
-    const chute_i_stage_state *st = &p->s->st;
-    size_t i = st->next;
-    double prev = i == 0 ? st->t_release : st->t_fired[i - 1];
-    return (g->trigger == CHUTE_TRIGGER_TIME ? st->t_release : prev) + g->value;
-}
-
-/* Altitude of the next stage's altitude or height trigger. */
-static double trigger_z(const pm *p, const chute_i_stage *g)
-{
-    return g->trigger == CHUTE_TRIGGER_HEIGHT ? p->s->ground + g->value : g->value;
-}
-
-/* g of a dynamic-pressure or speed trigger at (t, y): > 0 before it holds. */
-static int trigger_g(pm *p, const chute_i_stage *g, double t, const double *y, double *out)
-{
-    double w[3], va[3], rho;
-    CH_TRY(chute_i_pm_wind(p, 0, y, t, w));
-    v3_sub(va, y + 3, w);
-    double V = v3_norm(va);
-    if (g->trigger == CHUTE_TRIGGER_SPEED) {
-        *out = V - g->value;
-        return CHUTE_OK;
-    }
-    CH_TRY(chute_i_pm_density(p, 0, y[2], &rho));
-    *out = 0.5 * rho * V * V - g->value;
+    pm *p = v->ctx;
+    double w[3];
+    CH_TRY(chute_i_pm_wind(p, 0, v->y, v->t, w));
+    v3_sub(va, v->y + 3, w);
+    if (rho) CH_TRY(chute_i_pm_density(p, 0, v->y[2], rho));
     return CHUTE_OK;
 }
 
-/* Does the next stage's trigger hold at (t, y)? A time within 1e-9 s, an altitude met by a
- * located event (the point is put on it) hold. */
-static int trigger_holds(pm *p, const chute_i_stage *g, double t, const double *y, int *holds)
+/* Before a stage fires: the state put in the simulation's (the fill reads it: an instant
+ * fill's altitude). */
+static void view_fire_before(const chute_i_stage_view *v, size_t i, const double va[3], double V)
 {
-    if (is_time_trigger(g->trigger)) *holds = t >= trigger_time(p, g) - 1e-9;
-    else if (is_z_trigger(g->trigger)) *holds = y[2] <= trigger_z(p, g);
-    else {
-        double v;
-        CH_TRY(trigger_g(p, g, t, y, &v));
-        *holds = v <= 0.0;
-    }
-    return CHUTE_OK;
+    (void)i, (void)va, (void)V;
+    put_state(v->ctx, v->t, v->y);
 }
 
-/* Fires the next stage at (t, y): the stage state as stages.c's fire sets it (chute_i_stage_fired);
- * at line stretch the canopy's drag point, the lines' length above the payload, takes its zone. */
-static void fire(pm *p, double t, const double *y)
+/* After it: at line stretch the canopy's drag point, the lines' length above the payload,
+ * takes its zone. */
+static void view_fire_after(const chute_i_stage_view *v, size_t i)
 {
+    pm *p = v->ctx;
     chute_sim *s = p->s;
-    size_t i = s->st.next;
-    double w[3] = {0, 0, 0}, va[3];
-    if (chute_i_pm_wind(p, 0, y, t, w) != CHUTE_OK) v3_set(w, 0, 0, 0); /* it was just evaluated here */
-    v3_sub(va, y + 3, w);
-    double V = v3_norm(va);
-    put_state(p, t, y); /* the fill reads the state (an instant fill's altitude) */
-    chute_i_stage_fired(s, i, t, y[2], V);
     if (s->stages[i].kind == CHUTE_STAGE_LINE_STRETCH && p->zoned)
-        chute_i_pm_set_zone(p, 1, chute_i_wind_zone_of(s->wind, y[2] + p->h));
+        chute_i_pm_set_zone(p, 1, chute_i_wind_zone_of(s->wind, v->y[2] + p->h));
+}
+
+/* (t, y) as the triggers see it: a time within 1e-9 s, an altitude met by a located event
+ * (the point is put on it) hold. */
+static chute_i_stage_view stage_view(pm *p, double t, const double *y)
+{
+    chute_i_stage_view v = {t, y, NULL, 1e-9, 1, view_air, NULL, view_fire_before, view_fire_after, p};
+    return v;
+}
+
+/* g of the next stage's dynamic-pressure or speed trigger at (t, y): > 0 before it holds. */
+static int trigger_g(pm *p, double t, const double *y, double *g)
+{
+    chute_i_stage_view v = stage_view(p, t, y);
+    return chute_i_stage_trigger_g(p->s, p->s->st.next, &v, g, NULL);
 }
 
 /* Fires every stage in turn whose trigger holds at (t, y); k1 = f(t, y) afterwards. */
 static int fire_ready(pm *p, double t, const double *y, double *k1, int *fired)
 {
-    *fired = 0;
-    const chute_i_stage *g;
-    while ((g = next_stage(p)) != NULL) {
-        int holds;
-        CH_TRY(trigger_holds(p, g, t, y, &holds));
-        if (!holds) break;
-        fire(p, t, y);
-        *fired = 1;
-    }
+    chute_i_stage_view v = stage_view(p, t, y);
+    CH_TRY(chute_i_stages_fire_ready(p->s, &v, fired));
     return *fired ? chute_i_pm_rhs(p, t, y, k1) : CHUTE_OK;
 }
 
 /* Begins the sequence at the run's start (chute_i_stages_begin for the point mass). */
 static int stages_begin(pm *p, double t, const double *y, double *k1)
 {
-    chute_i_stage_state *st = &p->s->st;
-    memset(st, 0, sizeof *st);
-    st->started = 1;
-    st->phase = CH_PHASE_PACKED;
-    st->t_release = t;
-    st->t_full = st->z_full = NAN;
-    for (size_t i = 0; i < CH_MAX_STAGES; i++) st->t_fired[i] = st->z_fired[i] = NAN;
+    chute_i_stages_start(p->s, t);
     int fired;
     return fire_ready(p, t, y, k1, &fired);
-}
-
-/* The full area reached (the end of the last fill): its altitude, as stages.c records it. */
-static void fill_end_reached(pm *p, double t, const double *y)
-{
-    chute_sim *s = p->s;
-    chute_i_stage_state *st = &s->st;
-    if (p->staged && st->phase == CH_PHASE_OPEN && st->fills == s->nreef + 1 && t >= st->t_full &&
-        !isfinite(st->z_full))
-        st->z_full = y[2];
 }
 
 /*
@@ -312,7 +276,8 @@ static int locate_root(pm *p, pm_event_fn fn, const void *ctx, double t, const d
 
 static int trigger_event(pm *p, const void *ctx, double t, const double *y1, double *g)
 {
-    return trigger_g(p, ctx, t, y1, g);
+    (void)ctx;
+    return trigger_g(p, t, y1, g);
 }
 
 /* An event a step may end on: the landing (b = -1), drag point b (0, 1) reaching its zone's
@@ -345,8 +310,8 @@ static double predict(const pm *p, const double *y, const double *k1, double h, 
         }
     }
     const chute_i_stage *g = next_stage(p);
-    if (g && is_z_trigger(g->trigger)) {
-        double zb = trigger_z(p, g);
+    if (g && chute_i_trigger_is_z(g->trigger)) {
+        double zb = chute_i_stage_trigger_z(s, s->st.next);
         tau = chute_i_crossing_time(y[2], y[5], k1[5], zb, -1, h);
         if (tau < best) {
             best = tau;
@@ -475,15 +440,15 @@ int chute_i_pm_run(chute_sim *s, double dt, double t_max)
          * end of a fill and the predicted event. */
         double t_rec = s->rec_fn ? t0 + k_rec * rec_dt : HUGE_VAL, t_buf = s->buf ? t0 + k_buf * buf_dt : HUGE_VAL;
         const chute_i_stage *stg = next_stage(&p);
-        double t_trig = stg && is_time_trigger(stg->trigger) ? trigger_time(&p, stg) : HUGE_VAL;
+        double t_trig = stg && chute_i_trigger_is_time(stg->trigger) ? chute_i_stage_trigger_time(s, s->st.next) : HUGE_VAL;
         double t_kink = p.staged ? chute_i_fill_next_kink(s, t) : HUGE_VAL;
         double t_cut = t_max < t_rec ? t_max : t_rec;
         if (t_buf < t_cut) t_cut = t_buf;
         if (t_trig < t_cut) t_cut = t_trig;
         if (t_kink < t_cut) t_cut = t_kink;
         double g0 = 0.0;
-        int state_trigger = stg && !is_time_trigger(stg->trigger) && !is_z_trigger(stg->trigger);
-        if (state_trigger && (rc = trigger_g(&p, stg, t, y, &g0)) != CHUTE_OK) {
+        int state_trigger = stg && !chute_i_trigger_is_time(stg->trigger) && !chute_i_trigger_is_z(stg->trigger);
+        if (state_trigger && (rc = trigger_g(&p, t, y, &g0)) != CHUTE_OK) {
             put_state(&p, t, y);
             return rc;
         }
@@ -546,7 +511,7 @@ int chute_i_pm_run(chute_sim *s, double dt, double t_max)
         double hstep = hs;
         if (state_trigger) {
             double g1;
-            rc = trigger_g(&p, stg, t + hs, y1, &g1);
+            rc = trigger_g(&p, t + hs, y1, &g1);
             if (rc == CHUTE_OK && g0 > 0.0 && g1 <= 0.0) {
                 rc = locate_root(&p, trigger_event, stg, t, y, k1, hs, g0, g1, 1e-9 * (1.0 + fabs(stg->value)), 0, 60,
                                  y1, k7, &hstep);
@@ -647,14 +612,14 @@ int chute_i_pm_run(chute_sim *s, double dt, double t_max)
         size_t fired_before = s->st.next;
         if (p.staged) {
             /* A stage whose instant this is fires (and any after it that holds at once). */
-            fill_end_reached(&p, t, y);
+            chute_i_stages_fill_end(s, t, y[2]);
             int fired = 0;
             if (fire_now || (has_ev && ev.b == 2) || (cut && t >= t_trig - 1e-9)) rc = fire_ready(&p, t, y, k1, &fired);
             if (rc != CHUTE_OK) {
                 put_state(&p, t, y);
                 return rc;
             }
-            if (fired) fill_end_reached(&p, t, y);
+            if (fired) chute_i_stages_fill_end(s, t, y[2]);
         }
         if (p.staged && s->st.next != fired_before) chute_i_peaks_break(&s->pk); /* the loads jumped */
         /* The step's end, after a stage that fired there. The last evaluation was f(t, y) = k1
@@ -699,3 +664,35 @@ int chute_i_pm_set_tolerance(chute_sim *s, double rtol, double atol)
     s->pm_atol = atol;
     return CHUTE_OK;
 }
+
+/* ---------------------------------------------------------------- the model's table */
+
+/* The point mass needs the canopy's drag and added mass. */
+static int check3(chute_sim *s)
+{
+    if (!s->canopy)
+        return chute_i_fail(&s->err, CHUTE_E_INVALID_ARG,
+                            "model 3dof needs a canopy: this simulation's riser ends at a fixed anchor");
+    return CHUTE_OK;
+}
+
+static int run3(chute_sim *s, double dt, double t_max)
+{
+    CH_TRY(chute_i_sim_run_start(s));
+    return chute_i_pm_run(s, dt, t_max);
+}
+
+/* No lines, no line mode to keep stable: the auto step's analysis (half the cost of a 3-DOF
+ * Monte Carlo sample) would only set the record grid; the default sets it. */
+static int auto_step3(chute_sim *s, double *dt)
+{
+    (void)s;
+    *dt = chute_i_param_default(CHUTE_PARAM_SIM_STEP);
+    return CHUTE_OK;
+}
+
+/* Dormand-Prince sets its own steps by accuracy (dt is the grid of the record rows): no
+ * chute_sim_step, no halving. A step is about a second of flight and a fraction of a
+ * microsecond: a Monte Carlo cancel polled at the 6-DOF's interval would be polled every
+ * step (3 % of a sample); every 30 s of flight keeps a cancel within microseconds. */
+const chute_i_model_ops chute_i_model_3dof = {check3, run3, NULL, auto_step3, 0, 30.0};

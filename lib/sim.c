@@ -2,7 +2,11 @@
  * The simulation handle: construction from copies of the components, the borrowed views of
  * those copies, the setters that change them in place, the numerical settings (defaults and
  * bounds from params.c), work counters and the names of the record columns. The physics is
- * in sim_rhs.c, the integration in sim_step.c, the runs in sim_run.c (sim_internal.h).
+ * in sim_rhs.c, the integration in sim_step.c, the steps, runs and the model's choice in
+ * sim_dispatch.c (sim_internal.h).
+ *
+ * Calls: nothing of the stepping (a new simulation's model table is the 6-DOF one, taken by
+ * address). Called by the stepping where it needs a copy (peaks_opening.c, pointmass.c).
  */
 #include <stdlib.h>
 #include <string.h>
@@ -122,6 +126,7 @@ int chute_sim_create(const chute_canopy *canopy, const chute_payload *payload, c
     s->split_zones = 1;
     s->fill_kind = CHUTE_FILL_INSTANT;
     s->model = CHUTE_MODEL_6DOF;
+    s->ops = &chute_i_model_6dof; /* chute_sim_set_model (sim_dispatch.c) chooses another */
     s->pm_rtol = CH_PM_RTOL;
     s->pm_atol = CH_PM_ATOL;
     s->fill_exponent = 1.0;
@@ -406,39 +411,6 @@ int chute_sim_get_zone_splitting(const chute_sim *s, int *on)
 {
     if (!s || !on) return CHUTE_E_INVALID_ARG;
     *on = s->split_zones;
-    return CHUTE_OK;
-}
-
-/* ---------------------------------------------------------------- model (1.2) */
-
-static const char *const model_names[] = {"6dof", "3dof"};
-#define CH_MODELS ((int)(sizeof model_names / sizeof model_names[0]))
-_Static_assert(CHUTE_MODEL_3DOF + 1 == (int)(sizeof model_names / sizeof model_names[0]),
-               "model_names follows chute_model");
-
-int chute_model_count(void) { return CH_MODELS; }
-
-const char *chute_model_name(int m) { return m >= 0 && m < CH_MODELS ? model_names[m] : NULL; }
-
-int chute_model_find(const char *name, int *model) { return chute_i_find_name(model_names, CH_MODELS, name, model); }
-
-int chute_sim_set_model(chute_sim *s, int model)
-{
-    SIM_CHECK(s);
-    if (model < 0 || model >= CH_MODELS)
-        return chute_i_fail(&s->err, CHUTE_E_INVALID_ARG, "model must be 0 .. %d (chute_model), got %d",
-                            CH_MODELS - 1, model);
-    if (model == CHUTE_MODEL_3DOF && !s->canopy)
-        return chute_i_fail(&s->err, CHUTE_E_INVALID_ARG,
-                            "model 3dof needs a canopy: this simulation's riser ends at a fixed anchor");
-    s->model = model;
-    return CHUTE_OK;
-}
-
-int chute_sim_get_model(const chute_sim *s, int *model)
-{
-    if (!s || !model) return CHUTE_E_INVALID_ARG;
-    *model = s->model;
     return CHUTE_OK;
 }
 

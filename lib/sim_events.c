@@ -13,6 +13,11 @@
  * locator's Newton step, bracket and tolerances are the old landing search's, written for
  * either direction with operations that are exact for direction -1 (negations, g0 - g1 in
  * place of h0 - h1); the zone predictor is the old per-body prediction unchanged.
+ *
+ * Calls: sim_state.c (the snapshot a search restarts from); the re-integration is the
+ * caller's (an argument, or the model's advance in s->ops). Called by sim_dispatch.c (the
+ * landing), sim_step.c (zone crossings), stages.c (state triggers), pointmass.c (the
+ * terrain's gap).
  */
 #include <stdio.h>
 #include "sim_internal.h"
@@ -72,7 +77,7 @@ int chute_i_event_locate_from(chute_sim *s, const chute_i_event *ev, double g0, 
 
 int chute_i_event_locate(chute_sim *s, const chute_i_event *ev, double g0, double dt)
 {
-    return chute_i_event_locate_from(s, ev, g0, dt, &s->snap, chute_i_sim_advance);
+    return chute_i_event_locate_from(s, ev, g0, dt, &s->snap, s->ops->advance);
 }
 
 /* ---------------------------------------------------------------- landing */

@@ -1,16 +1,42 @@
 /*
  * The simulation's handle and the interfaces between its modules (internal):
- *   sim.c         construction, components, settings, counters, record-column names
- *   sim_state.c   body states, level release, state vector, diagnostics, energy
- *   sim_rhs.c     equations of motion (paper Eqs. 1-21)
- *   sim_step.c    classical RK4, step snapshots, gust-zone splitting, chute_sim_step
- *   sim_events.c  event location: landing, gust-zone crossings, stage triggers
- *   sim_run.c     chute_sim_run_to_landing: recording, progress, interrupt, the retry at half step
- *   stages.c      the stage sequence (drogue, deployment, line stretch, disreef): its settings,
- *                 its triggers, what each stage does, the line-stretch geometry
- *   inflation.c   the canopy's drag-area schedule (fill time or distance, shape exponent,
- *                 reefing) and the drogue's
- *   stable_step.c the stable RK4 step from the stiffest line mode (step auto)
+ *   sim.c           construction, components, settings, counters, record-column names
+ *   sim_dispatch.c  the public stepping calls (chute_sim_step, chute_sim_update, the runs and
+ *                   their retry), the model chosen once (chute_sim_set_model: s->ops), the
+ *                   6-DOF model's table, run loop and step choice (step control, stages, plain)
+ *   sim_state.c     body states, level release, state vector, diagnostics, energy, and the
+ *                   snapshots a step returns to
+ *   sim_rhs.c       equations of motion (paper Eqs. 1-21)
+ *   sim_step.c      classical RK4, gust-zone splitting of a step, the first stage k1
+ *   sim_events.c    event location: landing, gust-zone crossings, stage triggers
+ *   sim_run.c       what watches a run: recording, progress, interrupt, the landing's ground
+ *   stages.c        the stage sequence (drogue, deployment, line stretch, disreef): its settings,
+ *                   its triggers and firing (one set for both models, through a state view),
+ *                   the staged stepping of the 6-DOF model, the line-stretch geometry
+ *   inflation.c     the canopy's drag-area schedule (fill time or distance, shape exponent,
+ *                   reefing) and the drogue's
+ *   stable_step.c   the stable RK4 step from the stiffest line mode (step auto) and the step
+ *                   control's sub-step length
+ *   peaks.c         the peaks' sampling; peaks_opening.c: an opening integrated again
+ *   pointmass*.c    the 3-DOF model: its table, run, evaluation and peaks
+ *
+ * Who calls whom (direct calls; each file calls only files below it, so the graph has no
+ * loop). A call through s->ops (the model's table) or through a function passed as an
+ * argument (the advance of an event search or of an opening) is the caller's choice made
+ * above, not an arrow:
+ *   sim_dispatch --> pointmass (its table), peaks_opening, stages, stable_step, sim_events,
+ *                    sim_step, sim_run, sim_state, peaks
+ *   pointmass    --> pointmass_ode, pointmass_peaks, stages, sim_events, sim_run, sim_state,
+ *                    sim (a clone), peaks, inflation
+ *   peaks_opening --> sim (a clone), sim_step, sim_state, peaks, inflation
+ *   sim_run      --> stages (the stage column), inflation
+ *   stages       --> sim_events, sim_step, sim_state, stable_step, peaks, inflation
+ *   sim_step     --> sim_events, sim_rhs, peaks
+ *   sim_events   --> sim_state
+ *   sim_rhs      --> sim_state, inflation
+ *   sim_state    --> peaks
+ *   stable_step, peaks, inflation, sim: none of these (sim.c names the 6-DOF table as a new
+ *                    simulation's model: an address, no call)
  *
  * State layout (docs/api.md): payload block at 0, canopy block at 13 (if any), then the
  * confluence point (position, velocity) when it has a mass. A body block is
@@ -100,6 +126,29 @@ typedef struct chute_i_snapshot {
     double *cache_lin, *cache_ends, *tension;
 } chute_i_snapshot;
 
+/*
+ * A model's table of functions (SUNDIALS cvode_impl.h is the pattern): chute_sim_set_model
+ * sets s->ops once, and every call that used to ask which model this is asks the table. A
+ * second integrator of a model is one more table (sim_dispatch.c: chute_i_model_ops_of).
+ */
+typedef struct chute_i_model_ops {
+    /* Can this simulation use the model? A refusal names what it lacks (NULL: any can). */
+    int (*check)(chute_sim *s);
+    /* chute_sim_run_to_landing from the current state, the run's arguments checked and the
+     * release kept (the landing, the rows, the stage sequence are its own). */
+    int (*run)(chute_sim *s, double dt, double t_max);
+    /* One step of dt: chute_sim_step, each step of a run on the step grid, the landing
+     * search's re-integrations. NULL: the model sets its own steps (chute_sim_step refuses). */
+    int (*advance)(chute_sim *s, double dt);
+    /* The run's step under step auto (chute_sim_run_to_landing_retry); a failure says why. */
+    int (*auto_step)(chute_sim *s, double *dt);
+    /* Halving the step may save a run that diverged (0: the model's steps are its own). */
+    int halves;
+    /* Least simulated time between two polls of a Monte Carlo cancel, s: about one of the
+     * model's own steps (0: the run's step sets the interval). */
+    double min_poll_s;
+} chute_i_model_ops;
+
 struct chute_sim {
     chute_i_error err;
     chute_canopy *canopy; /* NULL: riser ends at the network's fixed anchor */
@@ -178,8 +227,10 @@ struct chute_sim {
     int ctl_valid;
     double ctl_dt, ctl_mass, ctl_tcrit;
     double ctl_table[CH_CTL_TABLE];
-    /* The model of a run (chute_model) and the 3-DOF integrator's tolerances (pointmass.c). */
+    /* The model of a run (chute_model), its table (never NULL) and the 3-DOF integrator's
+     * tolerances (pointmass.c). */
     int model;
+    const chute_i_model_ops *ops;
     double pm_rtol, pm_atol;
     /* The release: the state as last set, kept when a step or run first moves it, so that a
      * Monte Carlo run created from a simulation that has since flown starts its samples from
@@ -193,7 +244,7 @@ struct chute_sim {
     int rel_node_given;
 };
 
-/* peaks.c */
+/* peaks.c: the sampling */
 void chute_i_peaks_reset(chute_i_peaks *pk);
 /* The quantities jump here (a stage fired): the next sample starts a new run of samples. */
 void chute_i_peaks_break(chute_i_peaks *pk);
@@ -201,9 +252,13 @@ void chute_i_peaks_break(chute_i_peaks *pk);
 void chute_i_peaks_sample(chute_i_peaks *pk, double t, const double v[CH_NPEAKS]);
 /* The 6-DOF quantities at the last evaluation (s->k1 at s->y). */
 void chute_i_sim_peak_values(const chute_sim *s, double v[CH_NPEAKS]);
-/* After a step of the run in which a stage fired: the opening integrated again from the
- * step's start (s->snap) with error-controlled steps, its located peaks taken (peaks.c). */
-void chute_i_peaks_opening(chute_sim *s, double dt);
+/* The vertex of the parabola through (t0, v0), (t1, v1), (t2, v2), t0 < t1 < t2, v1 the
+ * largest; *tv its time. */
+double chute_i_peaks_vertex(double t0, double v0, double t1, double v1, double t2, double v2, double *tv);
+/* peaks_opening.c: after a step of the run in which a stage fired, the opening integrated
+ * again from the step's start (s->snap) with error-controlled steps of adv (the step
+ * without the step control's first cut), its located peaks taken. */
+void chute_i_peaks_opening(chute_sim *s, double dt, int (*adv)(chute_sim *, double));
 
 /* sim_state.c: what setting any part of the state invalidates. */
 void chute_i_sim_state_changed(chute_sim *s);
@@ -213,36 +268,41 @@ void chute_i_sim_keep_release(chute_sim *s);
 void chute_i_sim_back_to_release(chute_sim *s);
 /* Inertial position and velocity of a body-fixed point p (body axes) of body block b. */
 void chute_i_body_point(const double *b, const double *R, const double p[3], double pos[3], double vel[3]);
-
-/* sim_rhs.c: dy = f(t, y); updates the diagnostics (tensions, node, alpha, wind). */
-int chute_i_sim_rhs(chute_sim *s, double t, const double *y, double *dy);
-/* Locks each body in the gust zone of its current altitude. */
-void chute_i_sim_sync_zones(chute_sim *s);
-
-/* sim_step.c */
-int chute_i_sim_ensure_k1(chute_sim *s);
-/* One RK4 step of dt (no zone splitting). */
-int chute_i_sim_rk4_step(chute_sim *s, double dt);
-/* Advances by dt: cut at predicted gust-zone crossings, at stage instants (staged), and
- * into stable sub-steps at high tension (step control). */
-int chute_i_sim_advance(chute_sim *s, double dt);
-/* The same without the step control's cut (its sub-steps). */
-int chute_i_sim_advance_staged(chute_sim *s, double dt);
 /* Takes the snapshot of the step about to start into s->snap. */
 void chute_i_sim_save(chute_sim *s);
 /* The same into / from another snapshot (the sub-step of a trigger, the start of a run). */
 void chute_i_sim_save_to(chute_sim *s, chute_i_snapshot *p);
 void chute_i_sim_restore_from(chute_sim *s, const chute_i_snapshot *p, int exact);
-/* Advances by dt with zone splitting but without stage events (inside a trigger's search). */
-int chute_i_sim_advance_plain(chute_sim *s, double dt);
 /*
  * Back to s->snap. exact: everything a step changes, bit for bit (a failed step). Otherwise
  * a restart for re-integration: the solver cache is dropped instead of restored and the
  * diagnostics are left (the landing search, whose numbers depend on that, see sim_events.c).
  */
 void chute_i_sim_restore(chute_sim *s, int exact);
+
+/* sim_rhs.c: dy = f(t, y); updates the diagnostics (tensions, node, alpha, wind). */
+int chute_i_sim_rhs(chute_sim *s, double t, const double *y, double *dy);
+/* Locks each body in the gust zone of its current altitude. */
+void chute_i_sim_sync_zones(chute_sim *s);
+
+/* sim_step.c: the RK4 integrator of the 6-DOF model */
+int chute_i_sim_ensure_k1(chute_sim *s);
+/* One RK4 step of dt (no zone splitting). */
+int chute_i_sim_rk4_step(chute_sim *s, double dt);
+/* Advances by dt with zone splitting but without stage events (inside a trigger's search). */
+int chute_i_sim_advance_plain(chute_sim *s, double dt);
 /* Adds the likely cause to a divergence or solver message. */
 int chute_i_sim_step_failed(chute_sim *s, int rc, double dt);
+
+/* sim_dispatch.c: the 6-DOF model's step choice */
+/* The models' tables: the 6-DOF one (sim_dispatch.c) and the 3-DOF one (pointmass.c). */
+extern const chute_i_model_ops chute_i_model_6dof;
+extern const chute_i_model_ops chute_i_model_3dof;
+/* Advances by dt: cut at predicted gust-zone crossings, at stage instants (staged), and
+ * into stable sub-steps at high tension (step control). The 6-DOF table's advance. */
+int chute_i_sim_advance(chute_sim *s, double dt);
+/* The same without the step control's first cut (its sub-steps, an opening's steps). */
+int chute_i_sim_advance_staged(chute_sim *s, double dt);
 
 /*
  * Events (sim_events.c): a scalar function g of the simulation's state whose zero crossing
@@ -305,7 +365,8 @@ double chute_i_events_predict(const chute_sim *s, const chute_i_event *ev, size_
                               int *outcome);
 /* g went from g0 (at s->snap) to its current value: has it crossed in the event's direction? */
 int chute_i_event_crossed(const chute_i_event *ev, double g0, double g1);
-/* Puts the state where g crosses zero inside the step of length dt from s->snap (g0 there). */
+/* Puts the state where g crosses zero inside the step of length dt from s->snap (g0 there),
+ * re-integrating with the model's advance (s->ops). */
 int chute_i_event_locate(chute_sim *s, const chute_i_event *ev, double g0, double dt);
 /* The same from snapshot p, re-integrating with adv (a stage trigger inside a sub-step). */
 int chute_i_event_locate_from(chute_sim *s, const chute_i_event *ev, double g0, double dt,
@@ -318,21 +379,68 @@ extern const chute_i_event chute_i_terrain_landing_event;
  * be NULL); above the data, the terrain's highest sample stands in for h. A failure: status,
  * message in s->err. */
 int chute_i_terrain_gap(chute_sim *s, const double *y, double *g, double *rate);
-/* Stores the ground (height, slope) below the landing just recorded in s->land_pos. */
-int chute_i_sim_landing_ground(chute_sim *s);
 /* Body b (0 payload, 1 canopy) leaving the gust zone it is locked in: g is its distance to
  * the nearer boundary of that zone; the predictor's outcome is +1 (down into the next zone)
  * or -1 (up). */
 extern const chute_i_event chute_i_zone_events[2];
 
 /* stages.c */
+/*
+ * What a stage trigger reads of a model's state at one instant, and the model's part of a
+ * firing: the 6-DOF model's view reads the simulation (its last evaluation's wind), the
+ * 3-DOF model's its own state vector and drag points (pointmass.c). One set of trigger and
+ * firing functions serves both.
+ */
+typedef struct chute_i_stage_view chute_i_stage_view;
+struct chute_i_stage_view {
+    double t;          /* time, s */
+    const double *y;   /* the payload's position (0..2, m) and velocity (3..5, m/s), inertial */
+    const double *acc; /* its acceleration (m/s^2): a trigger's rate; NULL when none is asked */
+    double time_slack; /* a time trigger holds from its instant less this, s */
+    /* An altitude or height trigger holds once the payload is at or below its altitude as
+     * one number (the 3-DOF model puts the payload on it); 0: once its g is <= 0. */
+    int z_exact;
+    /* The payload's air velocity and, when rho is not NULL, the air density there. */
+    int (*air)(const chute_i_stage_view *v, double va[3], double *rho);
+    /* Brings the model's evaluation up to the current state before a trigger is read
+     * (NULL: nothing to do). */
+    int (*refresh)(const chute_i_stage_view *v);
+    /* Firing stage i: the model's part before the stage state changes (va, V: the payload's
+     * air velocity and speed) and after it (either may be NULL). */
+    void (*fire_before)(const chute_i_stage_view *v, size_t i, const double va[3], double V);
+    void (*fire_after)(const chute_i_stage_view *v, size_t i);
+    void *ctx;
+};
+/* Is the trigger kind a time (time since release, since the previous stage), an altitude
+ * (altitude, height) one? The others are state triggers found inside a step. */
+int chute_i_trigger_is_time(int trigger);
+int chute_i_trigger_is_z(int trigger);
+/* The next stage to fire, or NULL when none is left. */
+const chute_i_stage *chute_i_stages_next(const chute_sim *s);
+/* Instant of stage i's time trigger, s. */
+double chute_i_stage_trigger_time(const chute_sim *s, size_t i);
+/* Altitude of stage i's altitude or height trigger, m. */
+double chute_i_stage_trigger_z(const chute_sim *s, size_t i);
+/* g of stage i's trigger at the view: > 0 before it holds, <= 0 once it does; *rate (may
+ * be NULL) dg/dt (the density's change left out). Altitude, height, dynamic pressure, speed. */
+int chute_i_stage_trigger_g(const chute_sim *s, size_t i, const chute_i_stage_view *v, double *g, double *rate);
+/* Does stage i's trigger hold at the view? */
+int chute_i_stage_holds(const chute_sim *s, size_t i, const chute_i_stage_view *v, int *holds);
+/* Starts the stage state at the release time t: the canopy packed, nothing fired. */
+void chute_i_stages_start(chute_sim *s, double t);
+/* Fires, at the view's instant, every stage in turn whose trigger holds (*fired: any did). */
+int chute_i_stages_fire_ready(chute_sim *s, const chute_i_stage_view *v, int *fired);
+/* The end of the last fill reached at (t, z): the full inflation's altitude recorded. */
+void chute_i_stages_fill_end(chute_sim *s, double t, double z);
 /* Begins the stage sequence if it has not begun since the state was set: the release time,
- * the canopy packed on the payload, and any stage whose trigger already holds. */
+ * the canopy packed on the payload, and any stage whose trigger already holds (6-DOF). */
 int chute_i_stages_begin(chute_sim *s);
-/* Advances a staged simulation by dt: steps are cut at the instants of time triggers and at
- * the ends of fills, state triggers are located inside the sub-step that crosses them, and
- * each stage fires at its instant. */
-int chute_i_stages_advance(chute_sim *s, double dt);
+/* Advances a staged 6-DOF simulation by dt: steps are cut at the instants of time triggers
+ * and at the ends of fills, state triggers are located inside the sub-step that crosses
+ * them, and each stage fires at its instant. When a stage that fired loads the riser past
+ * the step control's tension, the rest of dt is left to the step control: *handoff is set
+ * and *rest gets it (sim_dispatch.c cuts it); else *handoff is 0 and dt was taken. */
+int chute_i_stages_advance(chute_sim *s, double dt, int *handoff, double *rest);
 /* Settings that are only checked against each other when a run starts (names the key). */
 int chute_i_stages_check(chute_sim *s, double t_max);
 /* Stages fired so far, as the recorder's CHUTE_REC_STAGE column (0 without stages). */
@@ -345,18 +453,20 @@ double chute_i_area_fraction(const chute_sim *s, double t);
 double chute_i_drogue_area(const chute_sim *s, double t);
 /* Starts the canopy's next fill at time t with the payload air speed v (line stretch, disreef). */
 void chute_i_fill_start(chute_sim *s, double t, double v_air);
-/* The stage state's part of firing stage i at time t, payload altitude z and payload air speed V,
- * for both models (stages.c): when and where it fired, the drogue, the phase, the fill. */
-void chute_i_stage_fired(chute_sim *s, size_t i, double t, double z, double V);
 /* Earliest instant after t where a drag-area schedule has a kink: the end of a fill, of the
  * drogue's fill. HUGE_VAL if none. */
 double chute_i_fill_next_kink(const chute_sim *s, double t);
 
-/* sim_run.c: what watches a run, shared with the 3-DOF run. A row of the current state to the
- * buffer and/or the recorder (each when set and asked); the progress callback; the interrupt. */
+/* sim_run.c: what watches a run, shared by both models' runs. A row of the current state to
+ * the buffer and/or the recorder (each when set and asked); the progress callback; the
+ * interrupt. */
 int chute_i_sim_record(chute_sim *s, int to_buf, int to_fn);
 int chute_i_sim_progress(chute_sim *s);
 int chute_i_sim_interrupted(chute_sim *s);
+/* The start of a run's watching: no landing, no rows yet; CHUTE_E_CANCELLED if interrupted. */
+int chute_i_sim_run_start(chute_sim *s);
+/* Stores the ground (height, slope) below the landing just recorded in s->land_pos. */
+int chute_i_sim_landing_ground(chute_sim *s);
 
 /* pointmass.c: chute_sim_run_to_landing of the 3-DOF model (the checks of the run done). */
 int chute_i_pm_run(chute_sim *s, double dt, double t_max);
@@ -375,6 +485,7 @@ int chute_i_step_control_prepare(chute_sim *s, double dt);
 /* Is a step from the current state to be cut (the load on the riser, its tension or the
  * canopy's aerodynamic force that pulls it, above tcrit)? */
 int chute_i_step_control_due(const chute_sim *s);
-/* Advances by dt in sub-steps stable at the current load (chute_i_step_control_due). */
-int chute_i_step_control_advance(chute_sim *s, double dt);
+/* The sub-steps a step of dt is cut into at the current load (chute_i_step_control_due):
+ * *m of *h each, the last one the rest of dt (sim_dispatch.c takes them). */
+int chute_i_step_control_plan(chute_sim *s, double dt, long *m, double *h);
 #endif

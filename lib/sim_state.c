@@ -1,7 +1,11 @@
 /*
  * The simulation's state: body states, the level release, the confluence point, time, the
  * canopy tilt, the raw state vector, and the diagnostics read from the last evaluation of
- * the equations of motion (tensions, angle of attack) or from the state (energy).
+ * the equations of motion (tensions, angle of attack) or from the state (energy); and the
+ * snapshots of it that a failed step, an event search or a retried run return to.
+ *
+ * Calls: peaks.c (a new release resets the peaks). Called by every stepping file above it
+ * (sim_internal.h draws the graph); chute_sim_update, which evaluates, is sim_dispatch.c's.
  */
 #include <float.h>
 #include <stdio.h>
@@ -295,14 +299,6 @@ int chute_sim_tilt_canopy(chute_sim *s, const double axis[3], double angle)
 
 /* ---------------------------------------------------------------- diagnostics */
 
-int chute_sim_update(chute_sim *s)
-{
-    SIM_CHECK(s);
-    s->k1_valid = 0;
-    CH_TRY(chute_i_stages_begin(s));
-    return chute_i_sim_ensure_k1(s);
-}
-
 int chute_sim_get_line_count(const chute_sim *s, size_t *count)
 {
     if (!s || !count) return CHUTE_E_INVALID_ARG;
@@ -384,3 +380,74 @@ int chute_sim_get_energy(const chute_sim *s, double *kin, double *grav, double *
     if (strain) *strain = E;
     return CHUTE_OK;
 }
+
+/* ---------------------------------------------------------------- snapshots */
+
+void chute_i_sim_save_to(chute_sim *s, chute_i_snapshot *p)
+{
+    size_t n = s->nlines;
+    memcpy(p->y, s->y, sizeof p->y);
+    memcpy(p->k1, s->k1, sizeof p->k1);
+    v3_copy(p->node, s->node);
+    v3_copy(p->centroid, s->ends_centroid);
+    p->t = s->t;
+    p->zone[0] = s->zone[0];
+    p->zone[1] = s->zone[1];
+    p->zones_valid = s->zones_valid;
+    p->k1_valid = s->k1_valid;
+    p->centroid_valid = s->centroid_valid;
+    p->alpha_deg = s->alpha_deg;
+    p->max_alpha_deg = s->max_alpha_deg;
+    p->max_riser = s->max_riser;
+    p->max_riser_t = s->max_riser_t;
+    p->pk = s->pk;
+    p->canopy_force2 = s->canopy_force2;
+    if (s->staged) p->st = s->st;
+    v3_copy(p->wind_payload, s->wind_payload);
+    p->cache_valid = s->cache.valid;
+    memcpy(p->cache_H, s->cache.H, sizeof p->cache_H);
+    memcpy(p->cache_LD, s->cache.LD, sizeof p->cache_LD);
+    memcpy(p->cache_lin, s->cache.lin, 5 * n * sizeof *p->cache_lin);
+    memcpy(p->cache_ends, s->cache.ends, 3 * n * sizeof *p->cache_ends);
+    memcpy(p->tension, s->tension, n * sizeof *p->tension);
+}
+
+void chute_i_sim_save(chute_sim *s) { chute_i_sim_save_to(s, &s->snap); }
+
+void chute_i_sim_restore_from(chute_sim *s, const chute_i_snapshot *p, int exact)
+{
+    size_t n = s->nlines;
+    memcpy(s->y, p->y, sizeof p->y);
+    memcpy(s->k1, p->k1, sizeof p->k1);
+    v3_copy(s->node, p->node);
+    v3_copy(s->ends_centroid, p->centroid);
+    s->t = p->t;
+    s->zone[0] = p->zone[0];
+    s->zone[1] = p->zone[1];
+    s->zones_valid = p->zones_valid;
+    s->k1_valid = p->k1_valid;
+    if (s->staged) s->st = p->st; /* where the sequence was is part of the state */
+    if (!exact) {
+        /* Restart: the solver starts from the saved node with the centroid predictor, as the
+         * landing search always has (its landings are pinned to the bit; the cached
+         * linearisation would serve as well but would change the Newton warm starts). */
+        s->cache.valid = 0;
+        return;
+    }
+    s->centroid_valid = p->centroid_valid;
+    s->alpha_deg = p->alpha_deg;
+    s->max_alpha_deg = p->max_alpha_deg;
+    s->max_riser = p->max_riser;
+    s->max_riser_t = p->max_riser_t;
+    s->pk = p->pk;
+    s->canopy_force2 = p->canopy_force2;
+    v3_copy(s->wind_payload, p->wind_payload);
+    s->cache.valid = p->cache_valid;
+    memcpy(s->cache.H, p->cache_H, sizeof p->cache_H);
+    memcpy(s->cache.LD, p->cache_LD, sizeof p->cache_LD);
+    memcpy(s->cache.lin, p->cache_lin, 5 * n * sizeof *s->cache.lin);
+    memcpy(s->cache.ends, p->cache_ends, 3 * n * sizeof *s->cache.ends);
+    memcpy(s->tension, p->tension, n * sizeof *s->tension);
+}
+
+void chute_i_sim_restore(chute_sim *s, int exact) { chute_i_sim_restore_from(s, &s->snap, exact); }

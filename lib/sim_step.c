@@ -1,6 +1,11 @@
 /*
- * Integration: the classical RK4 step, the step-start snapshot a failed step returns to,
- * the splitting of steps at gust-zone crossings, and chute_sim_step.
+ * The 6-DOF model's integrator: the classical RK4 step, the first stage k1 kept between
+ * steps, and the splitting of steps at gust-zone crossings (a step cut where a body is
+ * predicted to leave its zone). What to advance and when (step control, stages) is
+ * sim_dispatch.c's; the snapshot a failed step returns to is sim_state.c's.
+ *
+ * Calls: sim_rhs.c (the equations), sim_events.c (the zone crossings' prediction), peaks.c
+ * (a step end's sample). Called by sim_dispatch.c, stages.c, peaks_opening.c.
  */
 #include <stdio.h>
 #include <string.h>
@@ -67,77 +72,6 @@ int chute_i_sim_rk4_step(chute_sim *s, double dt)
     return CHUTE_OK;
 }
 
-/* ---------------------------------------------------------------- snapshots */
-
-void chute_i_sim_save_to(chute_sim *s, chute_i_snapshot *p)
-{
-    size_t n = s->nlines;
-    memcpy(p->y, s->y, sizeof p->y);
-    memcpy(p->k1, s->k1, sizeof p->k1);
-    v3_copy(p->node, s->node);
-    v3_copy(p->centroid, s->ends_centroid);
-    p->t = s->t;
-    p->zone[0] = s->zone[0];
-    p->zone[1] = s->zone[1];
-    p->zones_valid = s->zones_valid;
-    p->k1_valid = s->k1_valid;
-    p->centroid_valid = s->centroid_valid;
-    p->alpha_deg = s->alpha_deg;
-    p->max_alpha_deg = s->max_alpha_deg;
-    p->max_riser = s->max_riser;
-    p->max_riser_t = s->max_riser_t;
-    p->pk = s->pk;
-    p->canopy_force2 = s->canopy_force2;
-    if (s->staged) p->st = s->st;
-    v3_copy(p->wind_payload, s->wind_payload);
-    p->cache_valid = s->cache.valid;
-    memcpy(p->cache_H, s->cache.H, sizeof p->cache_H);
-    memcpy(p->cache_LD, s->cache.LD, sizeof p->cache_LD);
-    memcpy(p->cache_lin, s->cache.lin, 5 * n * sizeof *p->cache_lin);
-    memcpy(p->cache_ends, s->cache.ends, 3 * n * sizeof *p->cache_ends);
-    memcpy(p->tension, s->tension, n * sizeof *p->tension);
-}
-
-void chute_i_sim_save(chute_sim *s) { chute_i_sim_save_to(s, &s->snap); }
-
-void chute_i_sim_restore_from(chute_sim *s, const chute_i_snapshot *p, int exact)
-{
-    size_t n = s->nlines;
-    memcpy(s->y, p->y, sizeof p->y);
-    memcpy(s->k1, p->k1, sizeof p->k1);
-    v3_copy(s->node, p->node);
-    v3_copy(s->ends_centroid, p->centroid);
-    s->t = p->t;
-    s->zone[0] = p->zone[0];
-    s->zone[1] = p->zone[1];
-    s->zones_valid = p->zones_valid;
-    s->k1_valid = p->k1_valid;
-    if (s->staged) s->st = p->st; /* where the sequence was is part of the state */
-    if (!exact) {
-        /* Restart: the solver starts from the saved node with the centroid predictor, as the
-         * landing search always has (its landings are pinned to the bit; the cached
-         * linearisation would serve as well but would change the Newton warm starts). */
-        s->cache.valid = 0;
-        return;
-    }
-    s->centroid_valid = p->centroid_valid;
-    s->alpha_deg = p->alpha_deg;
-    s->max_alpha_deg = p->max_alpha_deg;
-    s->max_riser = p->max_riser;
-    s->max_riser_t = p->max_riser_t;
-    s->pk = p->pk;
-    s->canopy_force2 = p->canopy_force2;
-    v3_copy(s->wind_payload, p->wind_payload);
-    s->cache.valid = p->cache_valid;
-    memcpy(s->cache.H, p->cache_H, sizeof p->cache_H);
-    memcpy(s->cache.LD, p->cache_LD, sizeof p->cache_LD);
-    memcpy(s->cache.lin, p->cache_lin, 5 * n * sizeof *s->cache.lin);
-    memcpy(s->cache.ends, p->cache_ends, 3 * n * sizeof *s->cache.ends);
-    memcpy(s->tension, p->tension, n * sizeof *s->tension);
-}
-
-void chute_i_sim_restore(chute_sim *s, int exact) { chute_i_sim_restore_from(s, &s->snap, exact); }
-
 int chute_i_sim_step_failed(chute_sim *s, int rc, double dt)
 {
     if (rc == CHUTE_E_DIVERGED || rc == CHUTE_E_SOLVER) {
@@ -188,43 +122,4 @@ int chute_i_sim_advance_plain(chute_sim *s, double dt)
         }
     }
     return CHUTE_OK;
-}
-
-/* A staged simulation also cuts its steps at stage instants and fires the stages (stages.c). */
-int chute_i_sim_advance(chute_sim *s, double dt)
-{
-    if (s->step_control) {
-        CH_TRY(chute_i_sim_ensure_k1(s)); /* the load at this state */
-        if (chute_i_step_control_due(s)) return chute_i_step_control_advance(s, dt);
-    }
-    if (s->staged) return chute_i_stages_advance(s, dt);
-    return chute_i_sim_advance_plain(s, dt);
-}
-
-int chute_i_sim_advance_staged(chute_sim *s, double dt)
-{
-    if (s->staged) return chute_i_stages_advance(s, dt);
-    return chute_i_sim_advance_plain(s, dt);
-}
-
-int chute_sim_step(chute_sim *s, double dt)
-{
-    if (!s) return CHUTE_E_INVALID_ARG;
-    chute_i_clear(&s->err);
-    CH_TRY(chute_i_check_positive(&s->err, "dt_s", dt));
-    if (s->model == CHUTE_MODEL_3DOF)
-        return chute_i_fail(&s->err, CHUTE_E_STATE,
-                            "chute_sim_step integrates the 6-DOF model: this simulation's model is 3dof "
-                            "(chute_sim_run_to_landing runs it)");
-    chute_i_sim_keep_release(s);
-    if (s->staged) {
-        CH_TRY(chute_i_stages_check(s, HUGE_VAL));
-        int rc = chute_i_stages_begin(s);
-        if (rc) return chute_i_sim_step_failed(s, rc, dt);
-    }
-    chute_i_sim_save(s);
-    int rc = chute_i_sim_advance(s, dt);
-    if (rc == CHUTE_OK) return CHUTE_OK;
-    chute_i_sim_restore(s, 1);
-    return chute_i_sim_step_failed(s, rc, dt);
 }

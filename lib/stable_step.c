@@ -1,6 +1,10 @@
 /*
  * The stable step of classical RK4 for a simulation, from its stiffest line mode (step auto,
- * docs/model.md "Step control").
+ * docs/model.md "Step control"), and the step control's plan: into how many sub-steps a step
+ * at the current line load is cut (sim_dispatch.c takes them).
+ *
+ * Calls: nothing of the stepping (an analysis of the system and its current tensions).
+ * Called by sim_dispatch.c (auto step, the plan), stages.c (is the step control due?).
  *
  * RK4 is stable on an undamped mode of angular frequency omega when omega dt <= 2 sqrt(2)
  * (the stability region's reach along the imaginary axis). The line modes are the fast
@@ -405,7 +409,7 @@ int chute_i_step_control_due(const chute_sim *s)
     return s->tension[s->nlines - 1] > s->ctl_tcrit || s->canopy_force2 > s->ctl_tcrit * s->ctl_tcrit;
 }
 
-int chute_i_step_control_advance(chute_sim *s, double dt)
+int chute_i_step_control_plan(chute_sim *s, double dt, long *m, double *h)
 {
     double T = riser_load(s), base = s->ctl_tcrit > 1.0 ? s->ctl_tcrit : 1.0;
     /* The table entry at or above T: its stable step is one for T (it only shrinks as T grows). */
@@ -420,12 +424,7 @@ int chute_i_step_control_advance(chute_sim *s, double dt)
     double n = ceil(dt / s->ctl_table[k]);
     if (!(n >= 1.0)) n = 1.0;
     if (n > 1e6) n = 1e6;
-    long m = (long)n;
-    double h = dt / (double)m, done = 0.0;
-    for (long j = 0; j < m; j++) {
-        double hj = j + 1 == m ? dt - done : h; /* the last sub-step ends the step on its grid */
-        CH_TRY(chute_i_sim_advance_staged(s, hj));
-        done += hj;
-    }
+    *m = (long)n;
+    *h = dt / (double)*m;
     return CHUTE_OK;
 }

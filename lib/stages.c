@@ -60,7 +60,8 @@ int chute_sim_get_stage_limit(size_t *max_stages)
 
 /* ---------------------------------------------------------------- the sequence's settings */
 
-static int is_time_trigger(int trigger) { return trigger == CHUTE_TRIGGER_TIME || trigger == CHUTE_TRIGGER_AFTER_PREVIOUS; }
+int chute_i_trigger_is_time(int trigger) { return trigger == CHUTE_TRIGGER_TIME || trigger == CHUTE_TRIGGER_AFTER_PREVIOUS; }
+int chute_i_trigger_is_z(int trigger) { return trigger == CHUTE_TRIGGER_ALTITUDE || trigger == CHUTE_TRIGGER_HEIGHT; }
 
 /* A trigger value that can never be met, whatever the descent. */
 static int check_trigger_value(chute_sim *s, size_t i, int kind, int trigger, double value)
@@ -258,14 +259,11 @@ int chute_sim_get_max_riser_tension(const chute_sim *s, double *T, double *t)
     return CHUTE_OK;
 }
 
-/* ---------------------------------------------------------------- triggers */
+/* ---------------------------------------------------------------- triggers (both models) */
 
-/* Air-relative velocity of the payload at the current state (wind of the last evaluation,
- * which is at this state: the stepper evaluates at every step's end). */
-static double payload_air_speed(const chute_sim *s, double vair[3])
+const chute_i_stage *chute_i_stages_next(const chute_sim *s)
 {
-    v3_sub(vair, s->y + 3, s->wind_payload);
-    return v3_norm(vair);
+    return s->st.next < s->nstages ? &s->stages[s->st.next] : NULL;
 }
 
 /* Time of the previous stage (the release for the first). */
@@ -274,52 +272,60 @@ static double previous_time(const chute_sim *s, size_t i)
     return i == 0 ? s->st.t_release : s->st.t_fired[i - 1];
 }
 
-/* Instant of a time trigger. */
-static double trigger_time(const chute_sim *s, size_t i)
+double chute_i_stage_trigger_time(const chute_sim *s, size_t i)
 {
     const chute_i_stage *p = &s->stages[i];
     return (p->trigger == CHUTE_TRIGGER_TIME ? s->st.t_release : previous_time(s, i)) + p->value;
 }
 
-/* g of a state trigger at the current state: > 0 before it holds, <= 0 once it does. */
-static double trigger_value(const chute_sim *s, const void *ctx, double *rate)
-{
-    const chute_i_stage *p = ctx;
-    double vair[3], V, a[3] = {s->k1[3], s->k1[4], s->k1[5]};
-    switch (p->trigger) {
-    case CHUTE_TRIGGER_ALTITUDE:
-        if (rate) *rate = s->y[5];
-        return s->y[2] - p->value;
-    case CHUTE_TRIGGER_HEIGHT:
-        if (rate) *rate = s->y[5];
-        return s->y[2] - s->ground - p->value;
-    case CHUTE_TRIGGER_DYNAMIC_PRESSURE: {
-        V = payload_air_speed(s, vair);
-        double rho = 0.0;
-        chute_atmosphere_at(s->atm, s->y[2], &rho, NULL, NULL, NULL);
-        if (rate) *rate = rho * v3_dot(vair, a); /* d(rho V^2 / 2)/dt, density change left out */
-        return 0.5 * rho * V * V - p->value;
-    }
-    default: /* CHUTE_TRIGGER_SPEED */
-        V = payload_air_speed(s, vair);
-        if (rate) *rate = V > 0.0 ? v3_dot(vair, a) / V : 0.0;
-        return V - p->value;
-    }
-}
-
-/* Does stage i's trigger hold at the current state? */
-static int trigger_holds(const chute_sim *s, size_t i)
+double chute_i_stage_trigger_z(const chute_sim *s, size_t i)
 {
     const chute_i_stage *p = &s->stages[i];
-    if (is_time_trigger(p->trigger)) return s->t >= trigger_time(s, i);
-    return trigger_value(s, p, NULL) <= 0.0;
+    return p->trigger == CHUTE_TRIGGER_HEIGHT ? s->ground + p->value : p->value;
 }
 
-/* Tolerance on g of a located state trigger: 1e-9 of its unit (m, Pa, m/s), as the landing. */
-static chute_i_event trigger_event(const chute_sim *s, size_t i)
+int chute_i_stage_trigger_g(const chute_sim *s, size_t i, const chute_i_stage_view *v, double *g, double *rate)
 {
-    chute_i_event ev = {kind_names[s->stages[i].kind], -1, 1e-9, trigger_value, NULL, &s->stages[i]};
-    return ev;
+    const chute_i_stage *p = &s->stages[i];
+    const double *y = v->y;
+    double va[3], V, rho = 0.0;
+    switch (p->trigger) {
+    case CHUTE_TRIGGER_ALTITUDE:
+        if (rate) *rate = y[5];
+        *g = y[2] - p->value;
+        return CHUTE_OK;
+    case CHUTE_TRIGGER_HEIGHT:
+        if (rate) *rate = y[5];
+        *g = y[2] - s->ground - p->value;
+        return CHUTE_OK;
+    case CHUTE_TRIGGER_DYNAMIC_PRESSURE:
+        CH_TRY(v->air(v, va, &rho));
+        V = v3_norm(va);
+        if (rate) *rate = rho * v3_dot(va, v->acc); /* d(rho V^2 / 2)/dt, density change left out */
+        *g = 0.5 * rho * V * V - p->value;
+        return CHUTE_OK;
+    default: /* CHUTE_TRIGGER_SPEED */
+        CH_TRY(v->air(v, va, NULL));
+        V = v3_norm(va);
+        if (rate) *rate = V > 0.0 ? v3_dot(va, v->acc) / V : 0.0;
+        *g = V - p->value;
+        return CHUTE_OK;
+    }
+}
+
+int chute_i_stage_holds(const chute_sim *s, size_t i, const chute_i_stage_view *v, int *holds)
+{
+    int trigger = s->stages[i].trigger;
+    if (chute_i_trigger_is_time(trigger)) {
+        *holds = v->t >= chute_i_stage_trigger_time(s, i) - v->time_slack;
+    } else if (v->z_exact && chute_i_trigger_is_z(trigger)) {
+        *holds = v->y[2] <= chute_i_stage_trigger_z(s, i);
+    } else {
+        double g;
+        CH_TRY(chute_i_stage_trigger_g(s, i, v, &g, NULL));
+        *holds = g <= 0.0;
+    }
+    return CHUTE_OK;
 }
 
 /* ---------------------------------------------------------------- stage actions */
@@ -396,7 +402,7 @@ static void pack(chute_sim *s)
     s->zones_valid = 0;
 }
 
-void chute_i_stage_fired(chute_sim *s, size_t i, double t, double z, double V)
+static void stage_fired(chute_sim *s, size_t i, double t, double z, double V)
 {
     chute_i_stage_state *st = &s->st;
     st->t_fired[i] = t;
@@ -421,65 +427,148 @@ void chute_i_stage_fired(chute_sim *s, size_t i, double t, double z, double V)
     }
 }
 
-static void fire(chute_sim *s, size_t i)
+/* Fires stage i at the view's instant: the model lays out what it needs (the 6-DOF canopy
+ * body at line stretch, the 3-DOF state put in the simulation's), then the stage state
+ * changes; the model's part after it. The stage state does not read the canopy body, nor
+ * the canopy body the stage state. */
+static void stage_fire(chute_sim *s, size_t i, const chute_i_stage_view *v)
 {
-    double vair[3], V = payload_air_speed(s, vair);
-    /* The canopy body laid out first: the stage state does not read it, nor it the state. */
-    if (s->stages[i].kind == CHUTE_STAGE_LINE_STRETCH) stretch_lines(s, vair, V);
-    chute_i_stage_fired(s, i, s->t, s->y[2], V);
+    double va[3];
+    if (v->air(v, va, NULL) != CHUTE_OK) v3_copy(va, v->y + 3); /* it was just evaluated here: calm */
+    double V = v3_norm(va);
+    if (v->fire_before) v->fire_before(v, i, va, V);
+    stage_fired(s, i, v->t, v->y[2], V);
+    if (v->fire_after) v->fire_after(v, i);
+}
+
+/* Each firing may change the state; the next trigger is tested on the state it left (after
+ * the model's refresh, so that a 6-DOF speed or dynamic pressure sees the new wind). */
+int chute_i_stages_fire_ready(chute_sim *s, const chute_i_stage_view *v, int *fired)
+{
+    *fired = 0;
+    while (s->st.next < s->nstages) {
+        if (v->refresh) CH_TRY(v->refresh(v));
+        int holds;
+        CH_TRY(chute_i_stage_holds(s, s->st.next, v, &holds));
+        if (!holds) break;
+        stage_fire(s, s->st.next, v);
+        *fired = 1;
+    }
+    return CHUTE_OK;
+}
+
+void chute_i_stages_start(chute_sim *s, double t)
+{
+    chute_i_stage_state *st = &s->st;
+    memset(st, 0, sizeof *st);
+    st->started = 1;
+    st->phase = CH_PHASE_PACKED;
+    st->t_release = t;
+    st->t_full = st->z_full = NAN;
+    for (size_t i = 0; i < CH_MAX_STAGES; i++) st->t_fired[i] = st->z_fired[i] = NAN;
+}
+
+/* Reaching the end of a fill: the full area is reached at the last one. */
+void chute_i_stages_fill_end(chute_sim *s, double t, double z)
+{
+    chute_i_stage_state *st = &s->st;
+    if (st->phase == CH_PHASE_OPEN && st->fills == s->nreef + 1 && t >= st->t_full && !isfinite(st->z_full))
+        st->z_full = z;
+}
+
+/* ---------------------------------------------------------------- the 6-DOF model's view */
+
+/* The payload's air velocity at the current state (wind of the last evaluation, which is at
+ * this state: the stepper evaluates at every step's end); the density from the atmosphere. */
+static int view6_air(const chute_i_stage_view *v, double va[3], double *rho)
+{
+    const chute_sim *s = v->ctx;
+    v3_sub(va, s->y + 3, s->wind_payload);
+    if (rho) chute_atmosphere_at(s->atm, s->y[2], rho, NULL, NULL, NULL);
+    return CHUTE_OK;
+}
+
+static int view6_refresh(const chute_i_stage_view *v) { return chute_i_sim_ensure_k1(v->ctx); }
+
+static void view6_before(const chute_i_stage_view *v, size_t i, const double va[3], double V)
+{
+    chute_sim *s = v->ctx;
+    if (s->stages[i].kind == CHUTE_STAGE_LINE_STRETCH) stretch_lines(s, va, V);
+}
+
+static void view6_after(const chute_i_stage_view *v, size_t i)
+{
+    (void)i;
+    chute_sim *s = v->ctx;
     s->k1_valid = 0; /* the equations of motion changed */
     chute_i_peaks_break(&s->pk); /* the loads may jump: no parabola through the instant */
 }
 
-/* Fires, at the current instant, every stage in turn whose trigger holds. Each firing may
- * change the state; the next trigger is tested on the state it left (with its own
- * evaluation, so that a speed or dynamic pressure sees the new wind). */
+/* The simulation's current state as the triggers see it (its time, its payload, k1's
+ * acceleration). */
+static chute_i_stage_view view6(const chute_sim *s)
+{
+    chute_i_stage_view v = {s->t, s->y, s->k1 + 3, 0.0, 0, view6_air, view6_refresh, view6_before, view6_after,
+                            (void *)s};
+    return v;
+}
+
+/* g of a state trigger at the current state, as an event's value (sim_events.c). */
+static double trigger_value(const chute_sim *s, const void *ctx, double *rate)
+{
+    chute_i_stage_view v = view6(s);
+    double g = 0.0;
+    chute_i_stage_trigger_g(s, (size_t)((const chute_i_stage *)ctx - s->stages), &v, &g, rate); /* cannot fail */
+    return g;
+}
+
+/* Tolerance on g of a located state trigger: 1e-9 of its unit (m, Pa, m/s), as the landing. */
+static chute_i_event trigger_event(const chute_sim *s, size_t i)
+{
+    chute_i_event ev = {kind_names[s->stages[i].kind], -1, 1e-9, trigger_value, NULL, &s->stages[i]};
+    return ev;
+}
+
+/* Fires, at the current instant, every stage in turn whose trigger holds, each on its own
+ * evaluation of the state the last one left; k1 at the end. */
 static int fire_ready(chute_sim *s)
 {
-    while (s->st.next < s->nstages) {
-        CH_TRY(chute_i_sim_ensure_k1(s));
-        if (!trigger_holds(s, s->st.next)) break;
-        fire(s, s->st.next);
-    }
+    chute_i_stage_view v = view6(s);
+    int fired;
+    CH_TRY(chute_i_stages_fire_ready(s, &v, &fired));
     return chute_i_sim_ensure_k1(s);
+}
+
+/* One stage fired by the stepping (a located trigger) at the current instant. */
+static void fire(chute_sim *s, size_t i)
+{
+    chute_i_stage_view v = view6(s);
+    stage_fire(s, i, &v);
 }
 
 int chute_i_stages_begin(chute_sim *s)
 {
     if (!s->staged || s->st.started) return CHUTE_OK;
-    chute_i_stage_state *st = &s->st;
-    memset(st, 0, sizeof *st);
-    st->started = 1;
-    st->phase = CH_PHASE_PACKED;
-    st->t_release = s->t;
-    st->t_full = st->z_full = NAN;
-    for (size_t i = 0; i < CH_MAX_STAGES; i++) st->t_fired[i] = st->z_fired[i] = NAN;
+    chute_i_stages_start(s, s->t);
     pack(s);
     s->k1_valid = 0;
     return fire_ready(s);
 }
 
-/* ---------------------------------------------------------------- stepping */
+/* ---------------------------------------------------------------- stepping (6-DOF) */
 
-/* Reaching the end of a fill: the full area is reached at the last one. */
-static void fill_end_reached(chute_sim *s)
-{
-    chute_i_stage_state *st = &s->st;
-    if (st->phase == CH_PHASE_OPEN && st->fills == s->nreef + 1 && s->t >= st->t_full && !isfinite(st->z_full))
-        st->z_full = s->y[2];
-}
-
-int chute_i_stages_advance(chute_sim *s, double dt)
+int chute_i_stages_advance(chute_sim *s, double dt, int *handoff, double *rest)
 {
     double remaining = dt;
+    *handoff = 0;
     while (remaining > 1e-12 * dt) {
         chute_i_stage_state *st = &s->st;
         size_t nx = st->next;
         int have_next = nx < s->nstages;
-        int timed = have_next && is_time_trigger(s->stages[nx].trigger);
+        int timed = have_next && chute_i_trigger_is_time(s->stages[nx].trigger);
         int located = have_next && !timed;
         /* The next instant the step must stop at: a time trigger or a fill's end. */
-        double t_trig = timed ? trigger_time(s, nx) : HUGE_VAL, t_kink = chute_i_fill_next_kink(s, s->t);
+        double t_trig = timed ? chute_i_stage_trigger_time(s, nx) : HUGE_VAL, t_kink = chute_i_fill_next_kink(s, s->t);
         double t_ev = t_trig < t_kink ? t_trig : t_kink;
         double h = remaining;
         int cut = t_ev - s->t < remaining - 1e-9 * dt;
@@ -498,7 +587,11 @@ int chute_i_stages_advance(chute_sim *s, double dt)
             remaining -= s->t - s->sub.t;
             fire(s, nx);
             CH_TRY(fire_ready(s));
-            if (s->step_control && chute_i_step_control_due(s)) return chute_i_step_control_advance(s, remaining);
+            if (s->step_control && chute_i_step_control_due(s)) {
+                *handoff = 1; /* the step control takes the rest */
+                *rest = remaining;
+                return CHUTE_OK;
+            }
             continue;
         }
         remaining -= h;
@@ -506,13 +599,16 @@ int chute_i_stages_advance(chute_sim *s, double dt)
          * a step that ends within 1e-9 dt of a time trigger has reached it. */
         if (cut) s->t = t_ev;
         else if (t_trig - s->t <= 1e-9 * dt) s->t = s->t > t_trig ? s->t : t_trig;
-        fill_end_reached(s);
+        chute_i_stages_fill_end(s, s->t, s->y[2]);
         size_t fired = s->st.next;
         CH_TRY(fire_ready(s));
         /* A stage that just fired may load the riser at once (an instant inflation): the rest
          * of the step is cut as the step control would have cut it. */
-        if (s->st.next != fired && s->step_control && remaining > 1e-12 * dt && chute_i_step_control_due(s))
-            return chute_i_step_control_advance(s, remaining);
+        if (s->st.next != fired && s->step_control && remaining > 1e-12 * dt && chute_i_step_control_due(s)) {
+            *handoff = 1;
+            *rest = remaining;
+            return CHUTE_OK;
+        }
     }
     return CHUTE_OK;
 }
