@@ -16,6 +16,10 @@
  * A schedule is an explicit function of time, evaluated at every RK4 stage; its kinks (the
  * end of a fill) are instants where the stepper cuts the step (stages.c), so that no RK4
  * step straddles one and the integration keeps its order.
+ *
+ * Calls: nothing of the stepping (the schedules read the stage state only). Called by
+ * sim_rhs.c and pointmass_ode.c (the areas), stages.c (a fill's start, the kinks),
+ * sim_dispatch.c and pointmass.c (the kinks), sim_run.c (the area column).
  */
 #include <string.h>
 #include "sim_internal.h"

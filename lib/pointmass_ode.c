@@ -3,6 +3,9 @@
  * atmosphere: chute_i_pm_rhs in pointmass_internal.h is the common case's) and its
  * integrator's step: the Dormand-Prince 5(4) pair, and the re-integration that puts a drag
  * point on an altitude (docs/model.md, "3-DOF point-mass model"; pointmass.c runs them).
+ *
+ * Calls: inflation.c (the drag areas), the atmosphere and wind models. Called by pointmass.c
+ * and pointmass_peaks.c.
  */
 #include "pointmass_internal.h"
 

@@ -9,6 +9,9 @@
  * between the value reached by one re-integrated step and by two half steps, plus the
  * spread of the search's last bracket. The evaluations work on a copy of the integrator's
  * state: the run's steps, landing and counters do not change.
+ *
+ * Calls: pointmass_ode.c (the re-integrated steps), peaks.c (the samples). Called by
+ * pointmass.c.
  */
 #include <string.h>
 #include "pointmass_internal.h"

@@ -13,6 +13,9 @@
  * dynamics give zero eigenvalues and are left in: the quaternions' norms (|q|^2 is a first
  * integral of dq/dt = q (x) (0, omega) / 2, so its gradient is a left null vector of J) and
  * a body's spin about an axis that neither the lines nor the air resist (a neutral pair).
+ *
+ * Calls: sim.c (the copy), sim_rhs.c (the equations). Called by the public API only: no
+ * stepping file calls it.
  */
 #include <float.h>
 #include <math.h>

@@ -3,6 +3,9 @@
  * the wind at their positions, tension-only lines meeting at the confluence point (massless:
  * solved by Newton at every evaluation; or a point mass), rigid-body dynamics of both bodies.
  * This is the hot path: the order of every floating-point operation is part of the results.
+ *
+ * Calls: sim_state.c (a body point's motion), inflation.c (the drag areas), the confluence
+ * solver and the wind and atmosphere models. Called by sim_step.c (RK4) and sim_modes.c.
  */
 #include <stdio.h>
 #include "atmosphere_density.h"

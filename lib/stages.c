@@ -29,6 +29,17 @@
  * its mass centre follows from its attach point; it moves with the payload's velocity,
  * without rotation. A bridle too short to reach the line p + s u is taken at its closest
  * approach (it starts stretched).
+ *
+ * The triggers and firing serve both models through a view of the state at one instant
+ * (chute_i_stage_view: time, payload state, how the model gets the wind and density, its
+ * part of a firing): the 6-DOF view below reads the simulation, pointmass.c has its own.
+ *
+ * Calls: sim_step.c (the sub-steps between stage instants, k1), sim_events.c (a state
+ * trigger located inside a sub-step, re-integrated with sim_step.c's plain advance),
+ * sim_state.c (the sub-step's snapshot), stable_step.c (is the step control due? If so the
+ * rest of the step goes back to sim_dispatch.c, which cuts it), inflation.c (the fills),
+ * peaks.c. Called by sim_dispatch.c (the 6-DOF step), pointmass.c (the 3-DOF model's
+ * stages), sim_run.c (the stage column).
  */
 #include <stdio.h>
 #include <string.h>
