@@ -4,7 +4,9 @@
  * at their instant to 1e-9 s whatever the step, state triggers where their value is reached
  * (an altitude to 1e-6 m); before line stretch the payload flies alone with the packed
  * canopy's mass; the line stretch lays the lines out just unstretched behind the payload;
- * a drogue then main recovery lands with its stage times in the trajectory; a sequence
+ * a dynamic-pressure trigger fires at the same instant in both models (one set of trigger
+ * functions, two views of the state); a drogue then main recovery lands with its stage
+ * times in the trajectory; a sequence
  * cleared again gives the fully open system's landing to the bit.
  */
 #define CHUTE_EXPERIMENTAL
@@ -264,6 +266,90 @@ static void test_state_triggers_located(void **state)
     chute_sim_destroy(s);
 }
 
+/* The payload's dynamic pressure rho(z) |v - w|^2 / 2 in the constant wind w, from its
+ * state and the atmosphere's exact density (chute_atmosphere_at): an independent reading of
+ * what the trigger computes. */
+static double dynamic_pressure(const chute_sim *s, const double w[3])
+{
+    double r[3], v[3], rho;
+    assert_ok(chute_sim_get_payload_state(s, r, NULL, v, NULL));
+    assert_ok(chute_atmosphere_at(s->atm, r[2], &rho, NULL, NULL, NULL));
+    double a[3] = {v[0] - w[0], v[1] - w[1], v[2] - w[2]};
+    return 0.5 * rho * (a[0] * a[0] + a[1] * a[1] + a[2] * a[2]);
+}
+
+/*
+ * A dynamic-pressure trigger, in both models (one set of trigger functions, each model's
+ * view of its state): a 12 m^2 drogue at the payload's mass centre slows the 60 m/s release
+ * into a 15 m/s headwind (75 m/s through the air: q = 3.0 kPa) toward q = m g / (C_D S)
+ * ~ 0.8 kPa, and the line stretch fires where q, of the air-relative speed, falls to
+ * 1500 Pa. The state at the located instant, reached again from the start of the step that
+ * crossed it (6-DOF: a step of that length; 3-DOF: a run cut there), has that q to 2e-6 Pa (the 6-DOF search stops within 1e-9 Pa, the 3-DOF one within 1.5e-6 Pa on the
+ * crossed side, its density anchor adds 5e-12 relative: 1e-8 Pa). Until line stretch both
+ * models fly the same body: the payload alone with the canopy's mass under a drogue pulling
+ * through its mass centre (no torque: the 6-DOF payload does not turn), so the two instants
+ * agree to the integrators' error. With the 3-DOF tolerances 1e-6 of their defaults (as the
+ * convergence tests) measured 1.3e-10 s apart (RK4 at 0.01 s); asserted 1e-8 s. The 3-DOF
+ * instant converges onto the 6-DOF one as its tolerance tightens: 3.4e-6 s apart at the
+ * defaults, 8.7e-8 s at rtol = atol = 1e-6, 8e-10 s at 1e-8. (With the drogue's line 0.5 m from the mass
+ * centre the 6-DOF payload pitches, and in calm air the instants differ by 12 ms: physics,
+ * not the triggers.)
+ */
+static void test_dynamic_pressure_trigger_both_models(void **state)
+{
+    (void)state;
+    const double q_fire = 1500.0, dt = 0.01, w[3] = {-15.0, 0.0, 0.0};
+    double t_fire[2];
+    chute_wind *wind;
+    assert_ok(chute_wind_create(&wind, NULL, 0));
+    assert_ok(chute_wind_set_mean_constant(wind, w));
+    for (int model = 0; model < 2; model++) {
+        chute_sim *s = airdrop();
+        assert_ok(chute_sim_set_wind(s, wind));
+        assert_ok(chute_sim_set_model(s, model));
+        /* tight 3-DOF tolerances: its default rtol 1e-4 puts the instant 3.4 us late */
+        if (model == CHUTE_MODEL_3DOF) assert_ok(chute_i_pm_set_tolerance(s, CH_PM_RTOL * 1e-6, CH_PM_ATOL * 1e-6));
+        assert_ok(chute_sim_set_drogue(s, 12.0, 0.2, (const double[3]){0, 0, 0}));
+        assert_ok(chute_sim_add_stage(s, CHUTE_STAGE_DROGUE, CHUTE_TRIGGER_TIME, 0.0));
+        assert_ok(chute_sim_add_stage(s, CHUTE_STAGE_LINE_STRETCH, CHUTE_TRIGGER_DYNAMIC_PRESSURE, q_fire));
+        assert_true(dynamic_pressure(s, w) > q_fire + 1000.0);
+        chute_sim *c;
+        assert_ok(chute_sim_clone(s, &c, NULL, 0));
+        double q;
+        if (model == CHUTE_MODEL_6DOF) {
+            chute_sim *before = NULL;
+            size_t fired = 0;
+            double t_before = 0.0;
+            while (fired < 2) {
+                chute_sim_destroy(before);
+                assert_ok(chute_sim_clone(s, &before, NULL, 0));
+                assert_ok(chute_sim_get_time(s, &t_before));
+                assert_ok(chute_sim_step(s, dt));
+                assert_ok(chute_sim_get_stage_state(s, &fired, NULL));
+            }
+            assert_ok(chute_sim_get_stage_time(s, 1, &t_fire[model], NULL));
+            assert_true(t_fire[model] > t_before && t_fire[model] < t_before + dt);
+            assert_ok(chute_sim_step(before, t_fire[model] - t_before));
+            q = dynamic_pressure(before, w);
+            chute_sim_destroy(before);
+        } else {
+            double t, p[3], v[3];
+            assert_ok(chute_sim_run_to_landing(s, dt, 3600.0));
+            assert_ok(chute_sim_get_landing(s, &t, p, v));
+            assert_ok(chute_sim_get_stage_time(s, 1, &t_fire[model], NULL));
+            assert_status(chute_sim_run_to_landing(c, dt, t_fire[model]), CHUTE_E_TIME_LIMIT);
+            q = dynamic_pressure(c, w);
+        }
+        printf("  %s: q falls to %.0f Pa at t = %.12f s (q there %.9f Pa)\n", chute_model_name(model), q_fire,
+               t_fire[model], q);
+        assert_near(q, q_fire, 2e-6);
+        chute_sim_destroy(c);
+        chute_sim_destroy(s);
+    }
+    assert_near(t_fire[1], t_fire[0], 1e-8);
+    chute_wind_destroy(wind);
+}
+
 /* ---------------------------------------------------------------- phases */
 
 /*
@@ -453,6 +539,7 @@ int main(void)
         cmocka_unit_test(test_cleared_sequence_is_the_fully_open_system),
         cmocka_unit_test(test_time_trigger_exact),
         cmocka_unit_test(test_state_triggers_located),
+        cmocka_unit_test(test_dynamic_pressure_trigger_both_models),
         cmocka_unit_test(test_packed_flight_and_line_stretch),
         cmocka_unit_test(test_drogue_then_main),
     };
