@@ -413,8 +413,14 @@ struct chute_i_stage_view {
 };
 /* Is the trigger kind a time (time since release, since the previous stage), an altitude
  * (altitude, height) one? The others are state triggers found inside a step. */
-int chute_i_trigger_is_time(int trigger);
-int chute_i_trigger_is_z(int trigger);
+static inline int chute_i_trigger_is_time(int trigger)
+{
+    return trigger == CHUTE_TRIGGER_TIME || trigger == CHUTE_TRIGGER_AFTER_PREVIOUS;
+}
+static inline int chute_i_trigger_is_z(int trigger)
+{
+    return trigger == CHUTE_TRIGGER_ALTITUDE || trigger == CHUTE_TRIGGER_HEIGHT;
+}
 /* The next stage to fire, or NULL when none is left. */
 const chute_i_stage *chute_i_stages_next(const chute_sim *s);
 /* Instant of stage i's time trigger, s. */

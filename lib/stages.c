@@ -71,8 +71,6 @@ int chute_sim_get_stage_limit(size_t *max_stages)
 
 /* ---------------------------------------------------------------- the sequence's settings */
 
-int chute_i_trigger_is_time(int trigger) { return trigger == CHUTE_TRIGGER_TIME || trigger == CHUTE_TRIGGER_AFTER_PREVIOUS; }
-int chute_i_trigger_is_z(int trigger) { return trigger == CHUTE_TRIGGER_ALTITUDE || trigger == CHUTE_TRIGGER_HEIGHT; }
 
 /* A trigger value that can never be met, whatever the descent. */
 static int check_trigger_value(chute_sim *s, size_t i, int kind, int trigger, double value)
@@ -544,6 +542,7 @@ static chute_i_event trigger_event(const chute_sim *s, size_t i)
  * evaluation of the state the last one left; k1 at the end. */
 static int fire_ready(chute_sim *s)
 {
+    if (s->st.next >= s->nstages) return chute_i_sim_ensure_k1(s); /* all fired (every step after the last) */
     chute_i_stage_view v = view6(s);
     int fired;
     CH_TRY(chute_i_stages_fire_ready(s, &v, &fired));

@@ -214,6 +214,26 @@ static double speed(const chute_sim *s)
     return sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
 }
 
+/* Steps s by dt until stage i has fired (inside a step: asserted), and returns a copy of the
+ * state at that step's start advanced by one step to the stage's instant *t_fire. */
+static chute_sim *reached_again(chute_sim *s, double dt, size_t i, double *t_fire)
+{
+    chute_sim *before = NULL;
+    size_t fired = 0;
+    double t_before = 0.0;
+    while (fired < i + 1) {
+        chute_sim_destroy(before);
+        assert_ok(chute_sim_clone(s, &before, NULL, 0));
+        assert_ok(chute_sim_get_time(s, &t_before));
+        assert_ok(chute_sim_step(s, dt));
+        assert_ok(chute_sim_get_stage_state(s, &fired, NULL));
+    }
+    assert_ok(chute_sim_get_stage_time(s, i, t_fire, NULL));
+    assert_true(*t_fire > t_before && *t_fire < t_before + dt);
+    assert_ok(chute_sim_step(before, *t_fire - t_before));
+    return before;
+}
+
 /*
  * State triggers are located inside the step that crosses them: an altitude (above MSL) and
  * a height (above the ground) to 1e-6 m whatever the step; a speed: the state of the
@@ -246,20 +266,8 @@ static void test_state_triggers_located(void **state)
     assert_ok(chute_sim_set_drogue(s, 12.0, 0.2, (const double[3]){0, 0, 0.5}));
     assert_ok(chute_sim_add_stage(s, CHUTE_STAGE_DROGUE, CHUTE_TRIGGER_TIME, 0.0));
     assert_ok(chute_sim_add_stage(s, CHUTE_STAGE_DEPLOY, CHUTE_TRIGGER_SPEED, 45.0));
-    chute_sim *before = NULL;
-    size_t fired = 0;
-    double t_before = 0.0;
-    while (fired < 2) {
-        chute_sim_destroy(before);
-        assert_ok(chute_sim_clone(s, &before, NULL, 0));
-        assert_ok(chute_sim_get_time(s, &t_before));
-        assert_ok(chute_sim_step(s, dt));
-        assert_ok(chute_sim_get_stage_state(s, &fired, NULL));
-    }
     double t_dep;
-    assert_ok(chute_sim_get_stage_time(s, 1, &t_dep, NULL));
-    assert_true(t_dep > t_before && t_dep < t_before + dt);
-    assert_ok(chute_sim_step(before, t_dep - t_before));
+    chute_sim *before = reached_again(s, dt, 1, &t_dep);
     assert_near(speed(before), 45.0, 1e-6);
     printf("  drogue from 60 m/s: the speed falls to 45 m/s at t = %.9f s\n", t_dep);
     chute_sim_destroy(before);
@@ -317,19 +325,7 @@ static void test_dynamic_pressure_trigger_both_models(void **state)
         assert_ok(chute_sim_clone(s, &c, NULL, 0));
         double q;
         if (model == CHUTE_MODEL_6DOF) {
-            chute_sim *before = NULL;
-            size_t fired = 0;
-            double t_before = 0.0;
-            while (fired < 2) {
-                chute_sim_destroy(before);
-                assert_ok(chute_sim_clone(s, &before, NULL, 0));
-                assert_ok(chute_sim_get_time(s, &t_before));
-                assert_ok(chute_sim_step(s, dt));
-                assert_ok(chute_sim_get_stage_state(s, &fired, NULL));
-            }
-            assert_ok(chute_sim_get_stage_time(s, 1, &t_fire[model], NULL));
-            assert_true(t_fire[model] > t_before && t_fire[model] < t_before + dt);
-            assert_ok(chute_sim_step(before, t_fire[model] - t_before));
+            chute_sim *before = reached_again(s, dt, 1, &t_fire[model]);
             q = dynamic_pressure(before, w);
             chute_sim_destroy(before);
         } else {
