@@ -201,7 +201,8 @@ static void view_fire_after(const chute_i_stage_view *v, size_t i)
  * (the point is put on it) hold. */
 static chute_i_stage_view stage_view(pm *p, double t, const double *y)
 {
-    chute_i_stage_view v = {t, y, NULL, 1e-9, 1, view_air, NULL, view_fire_before, view_fire_after, p};
+    chute_i_stage_view v = {.t = t, .y = y, .acc = NULL, .time_slack = 1e-9, .z_exact = 1, .air = view_air,
+                            .refresh = NULL, .fire_before = view_fire_before, .fire_after = view_fire_after, .ctx = p};
     return v;
 }
 
@@ -440,7 +441,8 @@ int chute_i_pm_run(chute_sim *s, double dt, double t_max)
          * end of a fill and the predicted event. */
         double t_rec = s->rec_fn ? t0 + k_rec * rec_dt : HUGE_VAL, t_buf = s->buf ? t0 + k_buf * buf_dt : HUGE_VAL;
         const chute_i_stage *stg = next_stage(&p);
-        double t_trig = stg && chute_i_trigger_is_time(stg->trigger) ? chute_i_stage_trigger_time(s, s->st.next) : HUGE_VAL;
+        int timed = stg && chute_i_trigger_is_time(stg->trigger);
+        double t_trig = timed ? chute_i_stage_trigger_time(s, s->st.next) : HUGE_VAL;
         double t_kink = p.staged ? chute_i_fill_next_kink(s, t) : HUGE_VAL;
         double t_cut = t_max < t_rec ? t_max : t_rec;
         if (t_buf < t_cut) t_cut = t_buf;
@@ -695,4 +697,6 @@ static int auto_step3(chute_sim *s, double *dt)
  * chute_sim_step, no halving. A step is about a second of flight and a fraction of a
  * microsecond: a Monte Carlo cancel polled at the 6-DOF's interval would be polled every
  * step (3 % of a sample); every 30 s of flight keeps a cancel within microseconds. */
-const chute_i_model_ops chute_i_model_3dof = {check3, run3, NULL, auto_step3, 0, 30.0};
+const chute_i_model_ops chute_i_model_3dof = {
+    .check = check3, .run = run3, .advance = NULL, .auto_step = auto_step3, .halves = 0, .min_poll_s = 30.0,
+};

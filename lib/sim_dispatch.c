@@ -150,7 +150,7 @@ static int run6(chute_sim *s, double dt, double t_max)
         double g0 = s->terrain ? gt : land->value(s, land->ctx, NULL);
         chute_i_sim_save(s);
         rc = s->ops->advance(s, dt);
-        /* An opening under step auto: its peaks located beside the run (peaks.c). */
+        /* An opening under step auto: its peaks located beside the run (peaks_opening.c). */
         if (rc == CHUTE_OK && s->staged && s->step_control && s->st.next > s->snap.st.next &&
             s->st.t_fired[s->st.next - 1] > s->pk.until)
             chute_i_peaks_opening(s, dt, chute_i_sim_advance_staged);
@@ -188,12 +188,16 @@ static int run6(chute_sim *s, double dt, double t_max)
 static int auto_step6(chute_sim *s, double *dt)
 {
     int rc = chute_sim_get_auto_step(s, dt);
-    if (rc != CHUTE_OK) return chute_i_fail(&s->err, rc, "step auto: no stable step could be estimated for this system");
+    if (rc != CHUTE_OK)
+        return chute_i_fail(&s->err, rc, "step auto: no stable step could be estimated for this system");
     return CHUTE_OK;
 }
 
 /* RK4 on the step grid; a diverged run may be retried at half the step. */
-const chute_i_model_ops chute_i_model_6dof = {NULL, run6, chute_i_sim_advance, auto_step6, 1, 0.0};
+const chute_i_model_ops chute_i_model_6dof = {
+    .check = NULL, .run = run6, .advance = chute_i_sim_advance, .auto_step = auto_step6, .halves = 1,
+    .min_poll_s = 0.0,
+};
 
 /* ---------------------------------------------------------------- the model, chosen once */
 

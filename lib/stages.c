@@ -517,8 +517,9 @@ static void view6_after(const chute_i_stage_view *v, size_t i)
  * acceleration). */
 static chute_i_stage_view view6(const chute_sim *s)
 {
-    chute_i_stage_view v = {s->t, s->y, s->k1 + 3, 0.0, 0, view6_air, view6_refresh, view6_before, view6_after,
-                            (void *)s};
+    chute_i_stage_view v = {.t = s->t, .y = s->y, .acc = s->k1 + 3, .time_slack = 0.0, .z_exact = 0,
+                            .air = view6_air, .refresh = view6_refresh, .fire_before = view6_before,
+                            .fire_after = view6_after, .ctx = (void *)s};
     return v;
 }
 

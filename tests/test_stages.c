@@ -292,8 +292,9 @@ static double dynamic_pressure(const chute_sim *s, const double w[3])
  * into a 15 m/s headwind (75 m/s through the air: q = 3.0 kPa) toward q = m g / (C_D S)
  * ~ 0.8 kPa, and the line stretch fires where q, of the air-relative speed, falls to
  * 1500 Pa. The state at the located instant, reached again from the start of the step that
- * crossed it (6-DOF: a step of that length; 3-DOF: a run cut there), has that q to 2e-6 Pa (the 6-DOF search stops within 1e-9 Pa, the 3-DOF one within 1.5e-6 Pa on the
- * crossed side, its density anchor adds 5e-12 relative: 1e-8 Pa). Until line stretch both
+ * crossed it (6-DOF: a step of that length; 3-DOF: a run cut there), has that q to 2e-6 Pa
+ * (the 6-DOF search stops within 1e-9 Pa, the 3-DOF one within 1.5e-6 Pa on the crossed
+ * side, its density anchor adds 5e-12 relative: 1e-8 Pa). Until line stretch both
  * models fly the same body: the payload alone with the canopy's mass under a drogue pulling
  * through its mass centre (no torque: the 6-DOF payload does not turn), so the two instants
  * agree to the integrators' error. With the 3-DOF tolerances 1e-6 of their defaults (as the
