@@ -28,6 +28,7 @@
  *                    sim_step, sim_run, sim_state, peaks
  *   pointmass    --> pointmass_ode, pointmass_peaks, stages, sim_events, sim_run, sim_state,
  *                    sim (a clone), peaks, inflation
+ *   pointmass_peaks --> pointmass_ode, peaks;   pointmass_ode --> inflation
  *   peaks_opening --> sim (a clone), sim_step, sim_state, peaks, inflation
  *   sim_run      --> stages (the stage column), inflation
  *   stages       --> sim_events, sim_step, sim_state, stable_step, peaks, inflation
