@@ -14,6 +14,12 @@
  * for all its samples, so memory does not depend on the sample count. The calling thread
  * runs no sample: it waits on a condition variable (with a timeout when a progress
  * callback is set), reports progress and turns a non-zero callback return into a cancel.
+ * A run of one thread (threads = 1, or a range of one sample) starts no thread: the calling
+ * thread runs the samples itself, in index order, with the same clone and the same cancel
+ * poll, and reports progress between samples and from that poll. So every callback of such
+ * a run (a wind field, a terrain function, the progress) runs on the calling thread, which
+ * an FFI host whose callbacks must come back on its own thread needs; the results are the
+ * same bits, since sample i is a pure function of (seed, i) whichever thread runs it.
  *
  * Cancel: chute_mc_cancel is one atomic store, so it is async-signal-safe. Workers test the
  * flag before each sample and, through the progress callback of their simulation
@@ -290,6 +296,9 @@ typedef struct mc_shared {
     pthread_mutex_t lock;
     pthread_cond_t cond;
     int active;               /* workers still running, under lock */
+    int inline_run;           /* 1: the calling thread runs the samples (a 1-thread run) */
+    double interval;          /* inline run: seconds between progress reports */
+    double next_report;       /* inline run: when the next report is due (now_s clock) */
 } mc_shared;
 
 /* Each worker keeps its own messages (no two threads write one buffer); the run picks
@@ -309,18 +318,34 @@ static int stop_requested(const mc_shared *sh)
     return atomic_load_explicit(&sh->mc->cancel, memory_order_relaxed) != 0;
 }
 
+static double now_s(void);
+
+/* An inline run's progress report, when one is due: a non-zero return of the callback
+ * becomes a cancel, as the waiting thread of a threaded run makes it. */
+static void inline_report(mc_shared *sh)
+{
+    chute_mc *mc = sh->mc;
+    if (!mc->progress || now_s() < sh->next_report) return;
+    size_t done = atomic_load_explicit(&sh->finished, memory_order_relaxed);
+    if (mc->progress(mc->progress_user, done, sh->n) != 0) atomic_store(&mc->cancel, 1);
+    sh->next_report = now_s() + sh->interval;
+}
+
 /* Progress callback of the workers' simulations: it records nothing and only reads the
- * flag, so the results are those of a simulation without it; non-zero stops the sample. */
+ * flag (and, in an inline run, reports progress), so the results are those of a
+ * simulation without it; non-zero stops the sample. */
 static int worker_poll_cancel(void *user, double time_s, double height_m)
 {
     (void)time_s;
     (void)height_m;
-    return stop_requested(user);
+    mc_shared *sh = user;
+    if (sh->inline_run) inline_report(sh);
+    return stop_requested(sh);
 }
 
-static void *worker_main(void *arg)
+/* A worker's samples: until the range is used up, a cancel, or a fatal status. */
+static void work(mc_worker *wk)
 {
-    mc_worker *wk = arg;
     mc_shared *sh = wk->sh;
     chute_mc *mc = sh->mc;
     chute_i_error why;
@@ -346,7 +371,15 @@ static void *worker_main(void *arg)
         store(mc, k, &r);
         atomic_fetch_add_explicit(&sh->count[r.status], 1, memory_order_relaxed);
         atomic_fetch_add_explicit(&sh->finished, 1, memory_order_release);
+        if (sh->inline_run) inline_report(sh);
     }
+}
+
+static void *worker_main(void *arg)
+{
+    mc_worker *wk = arg;
+    mc_shared *sh = wk->sh;
+    work(wk);
     pthread_mutex_lock(&sh->lock);
     if (--sh->active == 0) pthread_cond_signal(&sh->cond);
     pthread_mutex_unlock(&sh->lock);
@@ -491,6 +524,36 @@ static void free_workers(mc_worker *wk, int nsims)
     free(wk);
 }
 
+/* After the workers (or the inline run) stopped: the message, the counts, the final report
+ * and the run's status; frees the workers. */
+static int finish_run(chute_mc *mc, mc_shared *sh, mc_worker *wk, int nsims, int started, int create_err)
+{
+    const size_t n = sh->n;
+    /* The message: what stopped the run, else why the lowest-index failed sample failed
+     * (the same sample whatever the thread count, for a run that was not cancelled). */
+    int fatal = atomic_load(&sh->fatal), fw = atomic_load(&sh->fatal_worker);
+    size_t lowest = SIZE_MAX;
+    for (int k = 0; k < started; k++)
+        if (wk[k].failed_sample < lowest) lowest = wk[k].failed_sample, mc->err = wk[k].failed_why;
+    if (fatal && fw >= 0) mc->err = wk[fw].fatal_why;
+    free_workers(wk, nsims);
+
+    int cancelled = atomic_load(&mc->cancel);
+    size_t finished = atomic_load(&sh->finished);
+    for (int s = 0; s < MC_NSTATUS; s++) mc->last_count[s] = atomic_load(&sh->count[s]);
+    mc->last_count[CHUTE_SAMPLE_NOT_RUN] = n - finished;
+    if (started == 0)
+        return chute_i_fail(&mc->err, CHUTE_E_THREAD, "could not start a worker thread (pthread_create: %s)",
+                            strerror(create_err));
+
+    /* The final report: always, also after a cancel (its return value no longer matters). */
+    if (mc->progress) mc->progress(mc->progress_user, finished, n);
+    if (fatal) return fatal;
+    if (finished < n && cancelled)
+        return chute_i_fail(&mc->err, CHUTE_E_CANCELLED, "run cancelled after %zu of %zu samples", finished, n);
+    return CHUTE_OK;
+}
+
 static int run_range(chute_mc *mc, size_t first, size_t count)
 {
     memset(mc->last_count, 0, sizeof mc->last_count);
@@ -535,6 +598,16 @@ static int run_range(chute_mc *mc, size_t first, size_t count)
         return chute_i_fail(&mc->err, CHUTE_E_NOMEM, "out of memory allocating %d workers", nthreads);
     }
     int nsims = make_workers(mc, &sh, wk, nthreads);
+    if (nthreads == 1 && nsims == 1) {
+        /* One thread: the calling thread runs the samples (the file's comment says why). */
+        sh.inline_run = 1;
+        sh.interval = mc->progress_interval > MC_MIN_REPORT_INTERVAL ? mc->progress_interval
+                                                                     : MC_MIN_REPORT_INTERVAL;
+        sh.next_report = now_s() + sh.interval;
+        work(&wk[0]);
+        free(tid);
+        return finish_run(mc, &sh, wk, nsims, 1, 0);
+    }
     int use_monotonic = nsims > 0 ? init_cond(&sh.cond) : -1;
     if (nsims == 0 || use_monotonic < 0 || pthread_mutex_init(&sh.lock, NULL) != 0) {
         if (use_monotonic >= 0) pthread_cond_destroy(&sh.cond);
@@ -564,32 +637,10 @@ static int run_range(chute_mc *mc, size_t first, size_t count)
         wait_workers(mc, &sh, wk, started, use_monotonic);
         for (int k = 0; k < started; k++) pthread_join(tid[k], NULL);
     }
-    /* The message: what stopped the run, else why the lowest-index failed sample failed
-     * (the same sample whatever the thread count, for a run that was not cancelled). */
-    int fatal = atomic_load(&sh.fatal), fw = atomic_load(&sh.fatal_worker);
-    size_t lowest = SIZE_MAX;
-    for (int k = 0; k < started; k++)
-        if (wk[k].failed_sample < lowest) lowest = wk[k].failed_sample, mc->err = wk[k].failed_why;
-    if (fatal && fw >= 0) mc->err = wk[fw].fatal_why;
-    free_workers(wk, nsims);
     free(tid);
     pthread_cond_destroy(&sh.cond);
     pthread_mutex_destroy(&sh.lock);
-
-    int cancelled = atomic_load(&mc->cancel);
-    size_t finished = atomic_load(&sh.finished);
-    for (int s = 0; s < MC_NSTATUS; s++) mc->last_count[s] = atomic_load(&sh.count[s]);
-    mc->last_count[CHUTE_SAMPLE_NOT_RUN] = n - finished;
-    if (started == 0)
-        return chute_i_fail(&mc->err, CHUTE_E_THREAD, "could not start a worker thread (pthread_create: %s)",
-                            strerror(create_err));
-
-    /* The final report: always, also after a cancel (its return value no longer matters). */
-    if (mc->progress) mc->progress(mc->progress_user, finished, n);
-    if (fatal) return fatal;
-    if (finished < n && cancelled)
-        return chute_i_fail(&mc->err, CHUTE_E_CANCELLED, "run cancelled after %zu of %zu samples", finished, n);
-    return CHUTE_OK;
+    return finish_run(mc, &sh, wk, nsims, started, create_err);
 }
 
 /* One run at a time per handle: the flag is taken before anything of the handle is touched

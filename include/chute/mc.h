@@ -109,7 +109,8 @@ CHUTE_API int chute_mc_column_find(const char *name, int *column);
 typedef int (*chute_mc_progress_fn)(void *user, size_t done, size_t total);
 
 /**
- * Per-sample wind hook: called for every sample on the worker thread that runs it, after
+ * Per-sample wind hook: called for every sample on the thread that runs it (a worker, or the
+ * calling thread in a run of one thread), after
  * the sample's gusts are drawn and before it starts, with that sample's own wind (which it
  * may change, e.g. chute_wind_set_mean_field to the sample's forecast member). Non-zero
  * makes the sample CHUTE_SAMPLE_CALLBACK_FAILED. Thread contract: it is called from several
@@ -139,7 +140,9 @@ CHUTE_API int chute_mc_set_samples(chute_mc *mc, size_t samples);
 CHUTE_API int chute_mc_get_samples(const chute_mc *mc, size_t *samples);
 CHUTE_API int chute_mc_set_seed(chute_mc *mc, uint64_t seed);
 CHUTE_API int chute_mc_get_seed(const chute_mc *mc, uint64_t *seed);
-/** Worker threads, >= 1; 0 = the number of online processors. */
+/** Worker threads, >= 1; 0 = the number of online processors. A run of one thread starts
+ *  none: the calling thread runs its samples, so every callback of it (wind field, terrain,
+ *  wind hook, progress) runs there (docs/api.md, Threads); the results are the same bits. */
 CHUTE_API int chute_mc_set_threads(chute_mc *mc, int threads);
 /** The setting as given (0 = online processors). */
 CHUTE_API int chute_mc_get_threads(const chute_mc *mc, int *threads);

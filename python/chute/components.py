@@ -271,8 +271,9 @@ class Wind(_Created):
     def set_mean_field(self, fn):
         """A Python mean wind field fn(x, y, z, t) -> (east, north, up).
 
-        Slow (one Python call per stage of every step) and called from Monte Carlo worker
-        threads, one at a time under the GIL; an exception stops the run (CallbackError)."""
+        Slow (one Python call per stage of every step). A Monte Carlo run of one thread calls
+        it on the thread running the run; with more threads, from the library's worker
+        threads, one at a time under the GIL. An exception stops the run (CallbackError)."""
         def c_fn(user, x, y, z, t, out):
             try:
                 v = fn(x, y, z, t)
