@@ -2,8 +2,9 @@
 # "Installing"). CHUTE_PYTHON_INSTALL_DIR, relative to the install prefix unless absolute,
 # defaults to the directory Debian's python3 searches under that prefix:
 # lib/python3.X/dist-packages (site-packages for a non-Debian interpreter). The installed
-# copy also records where libchute.so.1 was installed (chute/_paths.py), so that it loads
-# that library even before ldconfig has run; CHUTE_LIBRARY still overrides it.
+# copy also records where libchute.so.1 was installed (chute/_paths.py), relative to the
+# package's own directory (../../.. for prefix/lib), so that it loads that library even
+# before ldconfig has run, and still after the prefix is moved; CHUTE_LIBRARY overrides it.
 option(CHUTE_INSTALL_PYTHON "Install the Python package chute with cmake --install" ON)
 if(NOT CHUTE_INSTALL_PYTHON)
   return()
@@ -42,6 +43,10 @@ install(CODE "
   if(NOT IS_ABSOLUTE \"\${libdir}\")
     set(libdir \"\${CMAKE_INSTALL_PREFIX}/\${libdir}\")
   endif()
+  file(RELATIVE_PATH rel \"\${pydir}/chute\" \"\${libdir}\")
+  if(NOT rel)
+    set(rel .)
+  endif()
   file(WRITE \"\$ENV{DESTDIR}\${pydir}/chute/_paths.py\"
-    \"# Written by cmake --install: where libchute was installed with this package.\\nLIBRARY = '\${libdir}/${chute_soname}'\\n\")
+    \"# Written by cmake --install: where ${chute_soname} was installed with this package,\\n# relative to this file's directory (so that a moved prefix still finds it).\\nLIBDIR = '\${rel}'\\n\")
 ")

@@ -2,7 +2,10 @@
 
 The library is found, in this order:
   1. the path in the environment variable CHUTE_LIBRARY;
-  1b. the library installed together with this package by cmake --install (chute/_paths.py);
+  1b. the library shipped with this package: chute/_paths.py, written by cmake --install
+     and by the wheel build, holds the directory of libchute relative to this package's own
+     directory (prefix/lib/python3.X/dist-packages/chute -> prefix/lib; chute/_libs in a
+     wheel), never an absolute path, so a moved prefix or virtual environment still works;
   2. ``ctypes.util.find_library("chute")`` (ldconfig cache, LD_LIBRARY_PATH via the loader);
   3. the dynamic loader's own search for the SONAME ``libchute.so.<major>``.
 Its version (chute_version_number) must have the major version this package was written for
@@ -12,6 +15,7 @@ library was found and what is needed.
 import ctypes as C
 import ctypes.util
 import os
+from typing import Optional
 
 #: The library version this package was written against (CHUTE_VERSION_ENCODE).
 MAJOR = 1
@@ -30,6 +34,19 @@ WIND_FIELD_FN = C.CFUNCTYPE(C.c_int, vp, dbl, dbl, dbl, dbl, DP)
 MC_PROGRESS_FN = C.CFUNCTYPE(C.c_int, vp, size_t, size_t)
 
 
+def shipped_library_dir() -> Optional[str]:
+    """The directory of the libchute installed or bundled with this package (chute/_paths.py,
+    relative to this package's directory), or None when there is none or it holds no
+    libchute.so.<major> (then the loader's search is used)."""
+    try:
+        from ._paths import LIBDIR
+    except ImportError:  # a source tree, or a package installed without one (Debian's)
+        return None
+    here = os.path.dirname(os.path.abspath(__file__))
+    d = os.path.normpath(os.path.join(here, LIBDIR))
+    return d if os.path.exists(os.path.join(d, f"libchute.so.{MAJOR}")) else None
+
+
 def _load_errors(candidates):
     return "; ".join(f"{c}: {e}" for c, e in candidates)
 
@@ -39,12 +56,9 @@ def find_library():
     env = os.environ.get("CHUTE_LIBRARY")
     if env:
         return env
-    try:  # written by cmake --install next to this file: the library installed with the package
-        from ._paths import LIBRARY
-        if os.path.exists(LIBRARY):
-            return LIBRARY
-    except ImportError:
-        pass
+    shipped = shipped_library_dir()
+    if shipped is not None:
+        return os.path.join(shipped, f"libchute.so.{MAJOR}")
     found = ctypes.util.find_library("chute")
     return found or f"libchute.so.{MAJOR}"
 
