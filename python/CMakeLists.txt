@@ -18,12 +18,14 @@ if(Python3_EXECUTABLE)
   list(APPEND chute_pyi_candidates ${Python3_EXECUTABLE})
 endif()
 set(chute_py_default_dir "")
+set(chute_wheel_python "")
 foreach(cand ${chute_pyi_candidates})
   execute_process(COMMAND ${cand} -c
     "import sys, sysconfig; print('lib/python%d.%d/%s' % (sys.version_info[0], sys.version_info[1], 'dist-packages' if 'dist-packages' in sysconfig.get_path('purelib') else 'site-packages'))"
     RESULT_VARIABLE rc OUTPUT_VARIABLE out OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
   if(rc EQUAL 0 AND out)
     set(chute_py_default_dir ${out})
+    set(chute_wheel_python ${cand})
     break()
   endif()
 endforeach()
@@ -50,3 +52,13 @@ install(CODE "
   file(WRITE \"\$ENV{DESTDIR}\${pydir}/chute/_paths.py\"
     \"# Written by cmake --install: where ${chute_soname} was installed with this package,\\n# relative to this file's directory (so that a moved prefix still finds it).\\nLIBDIR = '\${rel}'\\n\")
 ")
+# cmake --build build --target chute_wheel: build/python/dist/chute-<version>-py3-none-<platform>.whl,
+# the package with libchute (and libchute_config, libchute_grib when built) in chute/_libs
+# (tools/build-wheel.py; docs/python.md, "Installing").
+if(chute_wheel_python)
+  add_custom_target(chute_wheel
+    COMMAND ${chute_wheel_python} ${PROJECT_SOURCE_DIR}/tools/build-wheel.py --cmake ${CMAKE_COMMAND}
+            --out ${PROJECT_BINARY_DIR}/python/dist ${PROJECT_BINARY_DIR}
+    COMMENT "Building the Python wheel with the libraries of this build"
+    VERBATIM)
+endif()

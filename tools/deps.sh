@@ -26,11 +26,14 @@ command -v xmllint >/dev/null 2>&1 || need+=(libxml2-utils)
 [ -f /usr/include/eccodes.h ] || [ -f /usr/include/x86_64-linux-gnu/eccodes.h ] || ls /usr/include/*/eccodes.h >/dev/null 2>&1 || need+=(libeccodes-dev)
 # The Python package's tests (tests/python, docs/python.md) use Debian's python3 with numpy,
 # pytest and matplotlib; python3-setuptools and python3-pip let `pip install
-# --no-build-isolation ./python` work offline (a test does it). CHUTE_DEPS_PYTHON=0 leaves
-# them out (the test python_pytest is then skipped).
+# --no-build-isolation ./python` work offline (a test does it); python3-venv and python3-pip
+# let the wheel test (python_wheel) install the wheel into a fresh virtual environment;
+# python3-xarray is for Results.to_xarray, python3-mypy for the typing check of the tests.
+# CHUTE_DEPS_PYTHON=0 leaves them out (the tests python_pytest and python_wheel are then
+# skipped).
 if [ "${CHUTE_DEPS_PYTHON:-1}" = 1 ]; then
     [ -x /usr/bin/python3 ] || need+=(python3)
-    for m in numpy:python3-numpy pytest:python3-pytest matplotlib:python3-matplotlib pandas:python3-pandas setuptools:python3-setuptools pip:python3-pip; do
+    for m in numpy:python3-numpy pytest:python3-pytest matplotlib:python3-matplotlib pandas:python3-pandas setuptools:python3-setuptools pip:python3-pip ensurepip:python3-venv xarray:python3-xarray mypy:python3-mypy; do
         /usr/bin/python3 -c "import ${m%%:*}" >/dev/null 2>&1 || need+=("${m#*:}")
     done
 fi

@@ -83,6 +83,13 @@ if(chute_py AND NOT chute_py_skip)
     # it shares the build directory's install_manifest.txt with the abi_*install tests
     set_tests_properties(python_install PROPERTIES TIMEOUT 120 SKIP_RETURN_CODE 77 LABELS abi
                          RESOURCE_LOCK chute_install_manifest)
+    # The wheel (tools/build-wheel.py, from a cmake --install of this build) installed alone
+    # into a fresh venv, then the docs/python.md examples run from it (wheel_check.py);
+    # skipped where python3-venv or pip is missing. About 25 s.
+    add_test(NAME python_wheel
+      COMMAND ${chute_py} ${CMAKE_CURRENT_SOURCE_DIR}/wheel_check.py ${chute_py} ${CMAKE_COMMAND} ${PROJECT_BINARY_DIR}
+              ${PROJECT_SOURCE_DIR} ${chute_inst_cfg})
+    set_tests_properties(python_wheel PROPERTIES TIMEOUT 180 SKIP_RETURN_CODE 77 RESOURCE_LOCK chute_install_manifest)
   endif()
 elseif(chute_py_skip)
   add_test(NAME python_pytest COMMAND sh -c "echo 'python_pytest skipped: ${chute_py_skip}'; exit 77")
