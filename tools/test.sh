@@ -36,8 +36,9 @@ cmake -S . -B "$root/build-tsan" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCHUTE_SANIT
 # test_mc_api: threaded runs, ranges and counts, a second run of one handle refused (CHUTE_E_STATE);
 # test_sim_control: chute_sim_interrupt from another thread, a second run_to_landing refused.
 # test_weather_mc: ensembles and wind uncertainty in threaded runs.
-cmake --build "$root/build-tsan" -j "$jobs" --target test_mc test_mc_api test_sim_control test_weather_mc
-(cd "$root/build-tsan" && TSAN_OPTIONS=halt_on_error=1 ctest --output-on-failure -R '^(test_mc|test_mc_api|test_sim_control|test_weather_mc)$')
+# test_mc_caller_thread: a 1-thread run on the calling thread, cancelled from another one.
+cmake --build "$root/build-tsan" -j "$jobs" --target test_mc test_mc_api test_mc_caller_thread test_sim_control test_weather_mc
+(cd "$root/build-tsan" && TSAN_OPTIONS=halt_on_error=1 ctest --output-on-failure -R '^(test_mc|test_mc_api|test_mc_caller_thread|test_sim_control|test_weather_mc)$')
 
 if command -v valgrind >/dev/null 2>&1; then
     echo "== valgrind (memcheck) on the quick tests =="
