@@ -20,6 +20,29 @@ from .errors import check, error_for
 from .sim import Interrupted, Sim
 
 
+def _optional(module, what, debian):
+    """Imports an optional module, or ImportError saying what needs it and how to get it."""
+    import importlib
+    try:
+        return importlib.import_module(module)
+    except ImportError as e:
+        raise ImportError(f"{what} needs {module}, which is not installed (Debian: apt-get install {debian}; "
+                          f"pip: pip install {module}): {e}") from None
+
+
+# Unit suffixes of the library's column and input names ("x_m", "impact_speed_m_s", ...),
+# longest first, as they are written (UDUNITS spellings).
+_UNITS = (("_m_s", "m/s"), ("_m2", "m^2"), ("_kg", "kg"), ("_deg", "degree"), ("_Pa", "Pa"), ("_N", "N"),
+          ("_s", "s"), ("_m", "m"), ("_K", "K"))
+
+
+def _unit_of(name):
+    for suffix, unit in _UNITS:
+        if name.endswith(suffix):
+            return unit
+    return None
+
+
 def result_dtype():
     """One float64 field per library result column (library names), then int32 "status";
     aligned, so that each field is a strided column of float64 (int32) elements."""
@@ -86,6 +109,16 @@ class Results:
         """Dict of column arrays (views of data)."""
         return {n: self.data[n] for n in self.data.dtype.names}
 
+    def _drawn_inputs(self, mc):
+        """{input name: values of the samples} of the inputs mc varies (MonteCarlo.sample_inputs)."""
+        varied = list(mc.inputs)
+        drawn = {name: np.empty(len(self.data)) for name in varied}
+        for k in range(len(self.data)):
+            v = mc.sample_inputs(self.first + k)
+            for name in varied:
+                drawn[name][k] = v[name]
+        return drawn
+
     def to_pandas(self, mc=None):
         """The results as a pandas DataFrame, one row per sample, indexed by sample number.
 
@@ -106,7 +139,7 @@ class Results:
         ImportError
             pandas is not installed.
         """
-        import pandas as pd
+        pd = _optional("pandas", "Results.to_pandas", "python3-pandas")
         index = pd.RangeIndex(self.first, self.first + len(self.data), name="sample")
         cols = {}
         names = [s.libname for s in sorted(SampleStatus, key=int)]
@@ -117,15 +150,63 @@ class Results:
             else:
                 cols[n] = np.array(self.data[n])
         if mc is not None:
-            varied = list(mc.inputs)
-            drawn = {name: np.empty(len(self.data)) for name in varied}
-            for k in range(len(self.data)):
-                v = mc.sample_inputs(self.first + k)
-                for name in varied:
-                    drawn[name][k] = v[name]
-            for name in varied:
-                cols["input." + name] = drawn[name]
+            for name, values in self._drawn_inputs(mc).items():
+                cols["input." + name] = values
         return pd.DataFrame(cols, index=index)
+
+    def to_xarray(self, mc=None):
+        """The results as an xarray Dataset along the dimension ``sample``.
+
+        Parameters
+        ----------
+        mc : MonteCarlo, optional
+            The run these results came from: each varied uncertain input becomes a variable
+            ``input.<name>`` with the value each sample drew, its distribution in the
+            variable's attributes (``distribution``, ``a``, ``b``).
+
+        Returns
+        -------
+        xarray.Dataset
+            Coordinate ``sample`` (the sample numbers, ``first`` on); one float64 variable
+            per result column (NaN where a sample did not land) with its unit in
+            ``attrs["units"]`` where the name ends in one; ``status`` as the library's status
+            names ("ok", "diverged", ...) and ``status_code`` as the SampleStatus codes with
+            the CF attributes ``flag_values`` / ``flag_meanings``; Dataset attributes
+            ``first``, ``cancelled`` (0/1) and ``library_version``. Written as it is by
+            ``to_netcdf``.
+
+        Raises
+        ------
+        ImportError
+            xarray is not installed.
+        """
+        xr = _optional("xarray", "Results.to_xarray", "python3-xarray")
+        from ._lib import lib as _f, decode as _d
+        sample = np.arange(self.first, self.first + len(self.data), dtype=np.int64)
+        statuses = sorted(SampleStatus, key=int)
+        codes = np.asarray(self.data["status"], dtype=np.int32)
+        names = np.array([s.libname for s in statuses])
+        data_vars = {}
+        for n in self.data.dtype.names:
+            if n == "status":
+                continue
+            unit = _unit_of(n)
+            data_vars[n] = ("sample", np.array(self.data[n]), {"units": unit} if unit else {})
+        data_vars["status"] = ("sample", names[codes], {"long_name": "what became of the sample"})
+        data_vars["status_code"] = ("sample", codes, {
+            "long_name": "SampleStatus code", "flag_values": np.array([int(s) for s in statuses], dtype=np.int32),
+            "flag_meanings": " ".join(s.libname for s in statuses)})
+        if mc is not None:
+            for name, values in self._drawn_inputs(mc).items():
+                dist, a, b = mc.get_input(name)
+                attrs = {"distribution": dist.name.lower(), "a": a, "b": b}
+                unit = _unit_of(name)
+                if unit:
+                    attrs["units"] = unit
+                data_vars["input." + name] = ("sample", values, attrs)
+        return xr.Dataset(data_vars, coords={"sample": sample},
+                          attrs={"first": int(self.first), "cancelled": int(bool(self.cancelled)),
+                                 "library_version": _d(_f.chute_version())})
 
     def summary(self, target=None):
         """chute.stats.summarize of the landed samples."""
