@@ -28,12 +28,12 @@ command -v xmllint >/dev/null 2>&1 || need+=(libxml2-utils)
 # pytest and matplotlib; python3-setuptools and python3-pip let `pip install
 # --no-build-isolation ./python` work offline (a test does it); python3-venv and python3-pip
 # let the wheel test (python_wheel) install the wheel into a fresh virtual environment;
-# python3-xarray is for Results.to_xarray, python3-mypy for the typing check of the tests.
+# python3-xarray is for Results.to_xarray (test_xarray).
 # CHUTE_DEPS_PYTHON=0 leaves them out (the tests python_pytest and python_wheel are then
 # skipped).
 if [ "${CHUTE_DEPS_PYTHON:-1}" = 1 ]; then
     [ -x /usr/bin/python3 ] || need+=(python3)
-    for m in numpy:python3-numpy pytest:python3-pytest matplotlib:python3-matplotlib pandas:python3-pandas setuptools:python3-setuptools pip:python3-pip ensurepip:python3-venv xarray:python3-xarray mypy:python3-mypy; do
+    for m in numpy:python3-numpy pytest:python3-pytest matplotlib:python3-matplotlib pandas:python3-pandas setuptools:python3-setuptools pip:python3-pip ensurepip:python3-venv xarray:python3-xarray; do
         /usr/bin/python3 -c "import ${m%%:*}" >/dev/null 2>&1 || need+=("${m#*:}")
     done
 fi

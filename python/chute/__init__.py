@@ -4,6 +4,8 @@ Pure Python over the installed shared library (ctypes): set CHUTE_LIBRARY to the
 libchute.so.1 to choose one, otherwise the dynamic loader finds it. docs/python.md is the
 user guide.
 """
+from __future__ import annotations
+
 from ._lib import path as library_path, version_tuple
 from ._lib import lib as _f, decode as _decode
 from .errors import *  # noqa: F401,F403  (ChuteError and one subclass per status)
@@ -42,8 +44,8 @@ __all__ = [
 library_version = _decode(_f.chute_version())
 
 
-def random_uniform(seed, stream, counter):
-    """The library's portable counter-based uniform in [0, 1)."""
+def random_uniform(seed: int, stream: int, counter: int) -> float:
+    """The library's portable counter-based uniform in [0, 1) of (seed, stream, counter)."""
     from ._handle import U64_MAX, as_int
     return _f.chute_random_uniform(*[as_int(v, k, 0, U64_MAX) for k, v in
                                      (("seed", seed), ("stream", stream), ("counter", counter))])

@@ -15,12 +15,18 @@ the last use to end destroys it. A run (MonteCarlo.run, Sim.run_to_landing) also
 pointer it runs for itself: a second run of it, or a call that changes it, raises chute.Busy
 until the run returns; cancel() and interrupt() stay allowed (that is what they are for).
 """
+from __future__ import annotations
+
 import ctypes as C
 import functools
 import math
 import operator
 import threading
 import weakref
+from typing import Any, Callable, Dict, Optional, Sequence, Tuple, TypeVar
+
+import numpy as np
+from numpy.typing import ArrayLike, NDArray
 
 from ._lib import lib, decode, errbuf
 from .errors import Busy, InvalidArgError, check, error_for
@@ -29,7 +35,7 @@ from .errors import Busy, InvalidArgError, check, error_for
 _live = {}
 
 
-def live_handles():
+def live_handles() -> Dict[str, int]:
     """Owned handles not yet destroyed, per kind ({"canopy": 2, ...}; kinds with none left out)."""
     return {k: v for k, v in _live.items() if v}
 
@@ -113,7 +119,22 @@ _UNGUARDED = {"__init__", "__new__", "__init_subclass__", "__enter__", "__exit__
               "close", "closed", "_alive", "_borrow", "_construct", "_construct_from", "_h", "_w"}
 
 
+def types_in_docs(cls: type) -> type:
+    """Prefixes the docstring of each public property of cls with its type ("float: m/s^2"),
+    as numpydoc writes an attribute, since help() shows a property's docstring but not its
+    getter's annotations."""
+    for name, v in list(vars(cls).items()):
+        if name.startswith("_") or not isinstance(v, property) or v.fget is None:
+            continue
+        ret = getattr(v.fget, "__annotations__", {}).get("return")
+        if ret is None or (v.__doc__ or "").startswith(f"{ret}: "):
+            continue
+        setattr(cls, name, property(v.fget, v.fset, v.fdel, f"{ret}: {v.__doc__ or ''}".rstrip()))
+    return cls
+
+
 def _guard_members(cls):
+    types_in_docs(cls)
     for name, v in list(vars(cls).items()):
         if name in _UNGUARDED or isinstance(v, (staticmethod, classmethod)):
             continue
@@ -154,7 +175,7 @@ class using:
         return False
 
 
-def as_int(value, name, lo, hi):
+def as_int(value: Any, name: str, lo: int, hi: int) -> int:
     """value as a Python int in [lo, hi]: an integer, or a float with no fractional part;
     anything else (2.7, -1 for a count, nan, "3") refused naming the value as given."""
     if isinstance(value, bool):
@@ -182,6 +203,9 @@ U64_MAX = 2 ** 64 - 1
 SIZE_MAX = 2 ** (8 * C.sizeof(C.c_size_t)) - 1
 
 
+_H = TypeVar("_H", bound="Handle")
+
+
 class Handle:
     _kind = None  # "canopy", "payload", ...: the chute_<kind>_* prefix
 
@@ -189,7 +213,8 @@ class Handle:
         super().__init_subclass__(**kw)
         _guard_members(cls)
 
-    def __init__(self, ptr, owner=None, writable=True, destroy=None):
+    def __init__(self, ptr: Optional[int], owner: Any = None, writable: bool = True,
+                 destroy: Optional[Callable[[Any], None]] = None) -> None:
         """Wraps a non-NULL pointer: owned when owner is None, else borrowed from owner."""
         self._ptr = C.c_void_p(ptr)
         self._owner = owner
@@ -227,7 +252,8 @@ class Handle:
             self._owner is None or getattr(self._owner, "_alive", lambda: True)())
 
     @property
-    def closed(self):
+    def closed(self) -> bool:
+        """True once the handle is closed (or, for a borrowed view, its owner is)."""
         return not self._alive()
 
     def _w(self):
@@ -271,7 +297,7 @@ class Handle:
         """A getter (const handle)."""
         self._check(getattr(lib, f"chute_{self._kind}_{name}")(self._h, *args))
 
-    def close(self):
+    def close(self) -> None:
         """Destroys an owned handle (idempotent); a borrowed one is just let go. Called while
         another thread's call uses the handle, it returns at once and the handle is destroyed
         when that call returns (no new call starts: they raise ValueError)."""
@@ -289,7 +315,7 @@ class Handle:
         return False
 
     @guarded
-    def clone(self):
+    def clone(self: _H) -> _H:
         """A deep copy the caller owns (chute_<kind>_clone)."""
         obj = type(self)._construct(getattr(lib, f"chute_{self._kind}_clone"), self._h)
         obj._keep = list(self._keep)  # a copied wind field still calls our callback
@@ -325,30 +351,34 @@ class _Run:
         return False
 
 
+def typed(fn: Callable[..., Any], returns: str, **params: str) -> Callable[..., Any]:
+    """fn (a lambda of a property) with the annotations returns and params, as a def would have."""
+    fn.__annotations__.update(params, **{"return": returns})
+    return fn
+
+
 # Property factories: getters/setters of the C API as properties.
-def dprop(name, doc=""):
+def dprop(name: str, doc: str = "") -> property:
     """A double property over chute_<kind>_get_<name>/set_<name>."""
-    def fget(self):
+    def fget(self: Handle) -> float:
         v = C.c_double()
         self._get(f"get_{name}", C.byref(v))
         return v.value
 
-    def fset(self, value):
+    def fset(self: Handle, value: float) -> None:
         self._call(f"set_{name}", float(value))
     return property(fget, fset, doc=doc)
 
 
-def vprop(name, n, shape=None, doc=""):
+def vprop(name: str, n: int, shape: Optional[Tuple[int, ...]] = None, doc: str = "") -> property:
     """A property of n doubles (a numpy array, reshaped to shape) over get_/set_<name>(h, double[n])."""
-    import numpy as np
-
-    def fget(self):
+    def fget(self: Handle) -> NDArray[np.float64]:
         a = (C.c_double * n)()
         self._get(f"get_{name}", a)
         r = np.array(a[:], dtype=float)
         return r.reshape(shape) if shape else r
 
-    def fset(self, value):
+    def fset(self: Handle, value: ArrayLike) -> None:
         v = np.ascontiguousarray(value, dtype=float).reshape(-1)
         if v.size != n:
             raise ValueError(f"{name}: expected {n} values, got {v.size}")
@@ -356,14 +386,14 @@ def vprop(name, n, shape=None, doc=""):
     return property(fget, fset, doc=doc)
 
 
-def tprop(name, n, doc=""):
+def tprop(name: str, n: int, doc: str = "") -> property:
     """A property of a tuple of n doubles over get_<name>(h, double*...)/set_<name>(h, double...)."""
-    def fget(self):
+    def fget(self: Handle) -> Tuple[float, ...]:
         vs = [C.c_double() for _ in range(n)]
         self._get(f"get_{name}", *[C.byref(v) for v in vs])
         return tuple(v.value for v in vs)
 
-    def fset(self, value):
+    def fset(self: Handle, value: Sequence[float]) -> None:
         value = tuple(value)
         if len(value) != n:
             raise ValueError(f"{name}: expected {n} values, got {len(value)}")
@@ -371,23 +401,24 @@ def tprop(name, n, doc=""):
     return property(fget, fset, doc=doc)
 
 
-def iprop(name, conv=int, doc=""):
+def iprop(name: str, conv: Callable[[int], Any] = int, doc: str = "") -> property:
     """An int property (C int) over get_/set_<name>; a bool one (conv=bool) takes 0/1 too."""
-    def fget(self):
+    def fget(self: Handle) -> Any:
         v = C.c_int()
         self._get(f"get_{name}", C.byref(v))
         return conv(v.value)
 
-    def fset(self, value):
+    def fset(self: Handle, value: int) -> None:
         self._call(f"set_{name}", as_int(value, f"{type(self).__name__}.{name}", INT_MIN, INT_MAX))
+    fget.__annotations__["return"] = "bool" if conv is bool else "int"
+    fset.__annotations__["value"] = "bool" if conv is bool else "int"
     return property(fget, fset, doc=doc)
 
 
-def table(getter, h, ncols, *extra_after):
+def table(getter: Callable[..., int], h: Any, ncols: int, *extra_after: Any) -> Tuple[int, Any]:
     """Reads an item table with the library's array rules: count first, then the rows.
 
     getter(h, capacity, col0*, ..., col{ncols-1}*, size_t *n, *extra_after)."""
-    import numpy as np
     n = C.c_size_t()
     rc = getter(h, 0, *([None] * ncols), C.byref(n), *extra_after)
     if rc != 0:
@@ -397,9 +428,8 @@ def table(getter, h, ncols, *extra_after):
     return rc, cols
 
 
-def as_array(x, name, n=None):
+def as_array(x: ArrayLike, name: str, n: Optional[int] = None) -> NDArray[np.float64]:
     """A contiguous float64 copy of x (1-D), checked against length n."""
-    import numpy as np
     a = np.ascontiguousarray(x, dtype=float).reshape(-1)
     if n is not None and a.size != n:
         raise ValueError(f"{name}: expected {n} values, got {a.size}")

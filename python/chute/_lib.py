@@ -12,6 +12,8 @@ Its version (chute_version_number) must have the major version this package was 
 and at least the minor version whose functions it declares; otherwise ImportError says which
 library was found and what is needed.
 """
+from __future__ import annotations
+
 import ctypes as C
 import ctypes.util
 import os

@@ -8,6 +8,8 @@ short slices; a KeyboardInterrupt raised there calls the library's cancel functi
 worker's call then returns CHUTE_E_CANCELLED with the finished work kept. No C code ever
 runs in a signal handler and the process's SIGINT disposition is left alone.
 """
+from __future__ import annotations
+
 import threading
 
 

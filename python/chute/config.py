@@ -8,18 +8,26 @@ from, in this order: the path in CHUTE_CONFIG_LIBRARY; the directory of the load
 loader's search for libchute_config.so.1. Without it, load_config raises
 chute.ConfigUnavailable (an ImportError) saying so.
 """
+from __future__ import annotations
+
 import ctypes as C
 import ctypes.util
 import os
+from typing import TYPE_CHECKING, Any, Dict, List, Optional, Union
 
 from ._handle import Handle
 from ._lib import MAJOR, VPP, CP, decode, errbuf, path as _chute_path, size_t, vp
 from .errors import ConfigUnavailable, check
 
+if TYPE_CHECKING:
+    from .components import Wind
+    from .mc import MonteCarlo, Results
+    from .sim import Sim
+
 _cfg = None
 
 
-def _candidates():
+def _candidates() -> List[str]:
     env = os.environ.get("CHUTE_CONFIG_LIBRARY")
     if env:
         return [env]
@@ -35,7 +43,7 @@ def _candidates():
     return out
 
 
-def _preload_siblings(cand):
+def _preload_siblings(cand: str) -> None:
     """Loads the libchute_grib.so.1 beside a libchute_config given by path, if there is one.
 
     libchute_config needs libchute_grib (and libchute, loaded already), but an installed
@@ -52,10 +60,10 @@ def _preload_siblings(cand):
             pass  # then libchute_config's own load says what is missing
 
 
-_siblings = []  # kept loaded
+_siblings: List[C.CDLL] = []  # kept loaded
 
 
-def library():
+def library() -> C.CDLL:
     """The loaded libchute_config (ctypes.CDLL); ConfigUnavailable when there is none."""
     global _cfg
     if _cfg is not None:
@@ -97,7 +105,7 @@ def library():
     return lib
 
 
-def available():
+def available() -> bool:
     """True when libchute_config can be loaded."""
     try:
         library()
@@ -106,7 +114,7 @@ def available():
         return False
 
 
-def yaml_flow(value):
+def yaml_flow(value: Any) -> str:
     """A Python value as YAML flow text for chute_config_set ("4", "[1, 2, 0]", "3d")."""
     if isinstance(value, str):
         return value
@@ -144,7 +152,7 @@ class Config(Handle):
     invalidated by set() (which rebuilds them) and close()."""
     _kind = "config"
 
-    def __init__(self, path=None, set=None):
+    def __init__(self, path: Union[str, os.PathLike[str], None] = None, set: Optional[Dict[str, Any]] = None) -> None:
         lib = library()
         out, err = C.c_void_p(), errbuf()
         check(lib.chute_config_load(os.fsencode(path) if path is not None else None, C.byref(out), err, len(err)),
@@ -159,7 +167,7 @@ class Config(Handle):
     def _last_error(self):
         return decode(self._lib.chute_config_last_error(self._ptr))
 
-    def set(self, key, value):
+    def set(self, key: str, value: Any) -> None:
         """Overrides one key as `--set key=value` does (value: YAML flow text or a Python value).
         Refused (chute.Busy) while another thread uses the config or what it lends (a run of
         cfg.mc): set() rebuilds them."""
@@ -176,7 +184,7 @@ class Config(Handle):
         return obj
 
     @property
-    def sim(self):
+    def sim(self) -> Sim:
         """The config's simulation, lent by the config (valid until cfg.set or cfg.close)."""
         from .sim import Sim, _Generation as SimGen
         s = self._lend("sim", Sim)
@@ -184,13 +192,13 @@ class Config(Handle):
         return s
 
     @property
-    def wind(self):
+    def wind(self) -> Wind:
         """The config's wind sampler (mean wind and gusts), lent by the config."""
         from .components import Wind
         return self._lend("wind", Wind)
 
     @property
-    def mc(self):
+    def mc(self) -> MonteCarlo:
         """The config's Monte Carlo run, lent by the config: cfg.mc.run() is chute mc's run."""
         from .mc import MonteCarlo
         m = self._lend("mc", MonteCarlo)
@@ -199,22 +207,22 @@ class Config(Handle):
         return m
 
     @property
-    def output_dir(self):
+    def output_dir(self) -> str:
         """The resolved outputs.dir of the config."""
         d = C.c_char_p()
         self._check(self._lib.chute_config_get_output_dir(self._h, C.byref(d)))
         return decode(d.value)
 
-    def run(self, **kw):
+    def run(self, **kw: Any) -> Results:
         """Runs the config's Monte Carlo (what `chute mc FILE` runs): self.mc.run(**kw), Results."""
         return self.mc.run(**kw)
 
-    def clone(self):
+    def clone(self) -> Config:  # type: ignore[override]
         """An independent copy of the config (its file and sets so far), for another thread."""
         raise NotImplementedError("a Config cannot be cloned: load the file again")
 
 
-def load_config(path=None, set=None):
+def load_config(path: Union[str, os.PathLike[str], None] = None, set: Optional[Dict[str, Any]] = None) -> Config:
     """Loads a chute config file (None: the built-in default, case P) with optional overrides
     {key: value} as `--set` gives them; returns a Config. ConfigUnavailable without libchute_config."""
     return Config(path, set)

@@ -11,21 +11,29 @@ the library's name.
 The small fixed enums of the headers that have no runtime names (gust mode, distribution,
 atmosphere model, mean-wind kind, fill kind) are stable C values and are defined here.
 """
+from __future__ import annotations
+
 import enum
 import re
+from typing import Any, Callable, Dict, Tuple, Type, TypeVar, Union
 
 from ._lib import lib, decode
+
+
+_E = TypeVar("_E", bound=enum.IntEnum)
 
 
 class LibEnum(enum.IntEnum):
     """An IntEnum whose members come from the library; .libname is the library's name."""
 
     @property
-    def libname(self):
+    def libname(self) -> str:
+        """The library's own name of the member ("x_m", "mc.threads", "CHUTE_E_INVALID_ARG")."""
         return type(self)._libnames_[self.value]
 
     @classmethod
-    def parse(cls, x):
+    def parse(cls: Type[_E], x: Union[_E, str, int]) -> _E:
+        """The member x names: a member, its int value, its library name or its Python name."""
         if isinstance(x, cls):
             return x
         if isinstance(x, str):
@@ -40,13 +48,13 @@ class LibEnum(enum.IntEnum):
         return cls(_whole(x, cls.__name__))
 
 
-def _whole(x, what):
+def _whole(x: Any, what: str) -> int:
     """An enumeration value given as a number: an integer (2.7 is refused, not truncated to 2)."""
     from ._handle import INT_MAX, INT_MIN, as_int
     return as_int(x, what, INT_MIN, INT_MAX)
 
 
-def _ident(name):
+def _ident(name: str) -> str:
     s = re.sub(r"[^0-9A-Za-z]+", "_", name).strip("_").upper()
     return s if s and not s[0].isdigit() else "_" + s
 
@@ -64,7 +72,7 @@ _DOCS = {
 }
 
 
-def _build(clsname, count_fn, name_fn, strip=""):
+def _build(clsname: str, count_fn: Callable[[], int], name_fn: Callable[[int], bytes], strip: str = "") -> Any:
     names = {}
     for i in range(count_fn()):
         n = decode(name_fn(i))
@@ -89,7 +97,8 @@ Param = _build("Param", lib.chute_param_count, lib.chute_param_name)
 
 class _Fixed(enum.IntEnum):
     @classmethod
-    def parse(cls, x):
+    def parse(cls: Type[_E], x: Union[_E, str, int]) -> _E:
+        """The member x names: a member, its int value or its name (case-insensitive)."""
         if isinstance(x, str):
             key = x.upper()
             key = cls._aliases_.get(key, key) if hasattr(cls, "_aliases_") else key
@@ -147,7 +156,7 @@ class FillKind(_Fixed):
     DISTANCE = 2
 
 
-def param_info(param):
+def param_info(param: Union[str, int]) -> Tuple[float, float, float, int]:
     """(default, min, max, flags) of a library setting (chute_param_get_info)."""
     import ctypes as C
     p = Param.parse(param)

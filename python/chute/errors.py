@@ -7,22 +7,26 @@ constructor or chute_X_last_error of the handle), which names the parameter and 
 Where a built-in exception means the same, the class also derives from it, so
 ``except ValueError`` catches an invalid argument and ``except OSError`` an unreadable file.
 """
+from __future__ import annotations
+
+from typing import Callable, Dict, Optional, Type
+
 from ._lib import lib, decode
 
 
 class ChuteError(Exception):
     """A libchute call failed. ``status`` is the status code, ``message`` the library's text."""
 
-    status = None
-    status_name = None
+    status: Optional[int] = None
+    status_name: Optional[str] = None
 
-    def __init__(self, message, status=None):
+    def __init__(self, message: str, status: Optional[int] = None) -> None:
         if status is not None:
             self.status = status
         self.message = message
         super().__init__(message)
 
-    def __str__(self):
+    def __str__(self) -> str:
         return f"{self.status_name}: {self.message}" if self.status_name else self.message
 
 
@@ -44,7 +48,7 @@ _RENAMES = {"CHUTE_E_NOMEM": "OutOfMemoryError", "CHUTE_E_IO": "ChuteIOError",
             "CHUTE_E_BUFFER": "BufferTooSmallError", "CHUTE_E_THREAD": "ThreadStartError"}
 
 
-def _class_name(status_name):
+def _class_name(status_name: str) -> str:
     """CHUTE_E_INVALID_ARG -> InvalidArgError, CHUTE_E_TIME_LIMIT -> TimeLimitError."""
     if status_name in _RENAMES:
         return _RENAMES[status_name]
@@ -53,7 +57,7 @@ def _class_name(status_name):
 
 
 #: status code -> exception class
-BY_STATUS = {}
+BY_STATUS: Dict[int, Type[ChuteError]] = {}
 for _s in range(1, lib.chute_status_count()):
     _name = decode(lib.chute_status_name(_s))
     _cls = type(_class_name(_name), (ChuteError,) + _EXTRA_BASES.get(_name, ()),
@@ -73,7 +77,7 @@ class Busy(globals().get("StateError", ChuteError)):
 __all__ = ["ChuteError", "ConfigUnavailable", "Busy"] + [c.__name__ for c in BY_STATUS.values()]
 
 
-def error_for(status, message):
+def error_for(status: int, message: str) -> ChuteError:
     """The exception for a failed status (ChuteError itself for a status unknown to this library)."""
     cls = BY_STATUS.get(status)
     if cls is None:
@@ -83,7 +87,7 @@ def error_for(status, message):
     return cls(message or decode(lib.chute_status_message(status)))
 
 
-def check(status, message_fn=None):
+def check(status: int, message_fn: Optional[Callable[[], str]] = None) -> None:
     """Raises the exception of a non-zero status; message_fn() gives the library's message."""
     if status != 0:
         raise error_for(status, message_fn() if message_fn else "")

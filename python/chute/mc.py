@@ -6,21 +6,33 @@ structured array, so the workers write straight into the array the caller gets. 
 bindings are removed when the run returns, so the library never holds a pointer into
 memory Python may free.
 """
+from __future__ import annotations
+
 import ctypes as C
 import sys
 import time
 
-import numpy as np
+from typing import TYPE_CHECKING, Any, Callable, Dict, List, Optional, Sequence, Tuple, Union
 
-from ._handle import SIZE_MAX, U64_MAX, Handle, as_int, dprop, iprop, using
+import numpy as np
+from numpy.typing import ArrayLike, NDArray
+
+from ._handle import SIZE_MAX, U64_MAX, Handle, as_int, dprop, iprop, typed, types_in_docs, using
 from ._lib import MC_PROGRESS_FN, decode, dptr, errbuf, lib
 from ._run import run_interruptible
 from .enums import Distribution, McColumn, McInput, SampleStatus, Status
 from .errors import check, error_for
 from .sim import Interrupted, Sim
 
+if TYPE_CHECKING:
+    import pandas
+    import xarray
+    from .components import Profile, Wind
+    from .sensitivity import SobolStudy, SrcStudy
+    from .stats import Summary
 
-def _optional(module, what, debian):
+
+def _optional(module: str, what: str, debian: str) -> Any:
     """Imports an optional module, or ImportError saying what needs it and how to get it."""
     import importlib
     try:
@@ -36,14 +48,14 @@ _UNITS = (("_m_s", "m/s"), ("_m2", "m^2"), ("_kg", "kg"), ("_deg", "degree"), ("
           ("_s", "s"), ("_m", "m"), ("_K", "K"))
 
 
-def _unit_of(name):
+def _unit_of(name: str) -> Optional[str]:
     for suffix, unit in _UNITS:
         if name.endswith(suffix):
             return unit
     return None
 
 
-def result_dtype():
+def result_dtype() -> np.dtype[Any]:
     """One float64 field per library result column (library names), then int32 "status";
     aligned, so that each field is a strided column of float64 (int32) elements."""
     fields = [(c.libname, np.float64) for c in McColumn] + [("status", np.int32)]
@@ -52,6 +64,7 @@ def result_dtype():
     return dt
 
 
+@types_in_docs
 class Results:
     """Per-sample results of a run: ``data`` is the structured array (one row per sample).
 
@@ -59,57 +72,57 @@ class Results:
     results.status the SampleStatus codes. ``cancelled`` is true when the run stopped early
     (progress callback or Ctrl-C); the samples not run have status NOT_RUN and NaNs."""
 
-    def __init__(self, data, first=0, cancelled=False, interrupted=False):
+    def __init__(self, data: NDArray[Any], first: int = 0, cancelled: bool = False, interrupted: bool = False) -> None:
         self.data = data
         self.first = first
         self.cancelled = cancelled
         self.interrupted = interrupted
 
-    def __len__(self):
+    def __len__(self) -> int:
         return len(self.data)
 
-    def __getitem__(self, name):
+    def __getitem__(self, name: str) -> NDArray[Any]:
         return self.data[name]
 
     @property
-    def columns(self):
+    def columns(self) -> List[str]:
         """The result column names, in order (every McColumn by library name, then status)."""
         return list(self.data.dtype.names)
 
     @property
-    def status(self):
+    def status(self) -> NDArray[np.int32]:
         """The SampleStatus code of each sample (int32 array)."""
         return self.data["status"]
 
     @property
-    def ok(self):
+    def ok(self) -> NDArray[np.bool_]:
         """Boolean mask of the samples that landed."""
         return self.data["status"] == SampleStatus.OK
 
     @property
-    def finished(self):
+    def finished(self) -> int:
         """How many samples ran (status other than NOT_RUN)."""
         return int(np.count_nonzero(self.data["status"] != SampleStatus.NOT_RUN))
 
     @property
-    def x(self):
+    def x(self) -> NDArray[np.float64]:
         """Landing x (east, m) of the samples that landed."""
         return self.data["x_m"][self.ok]
 
     @property
-    def y(self):
+    def y(self) -> NDArray[np.float64]:
         """Landing y (north, m) of the samples that landed."""
         return self.data["y_m"][self.ok]
 
-    def counts(self):
+    def counts(self) -> Dict[str, int]:
         """Samples per status, by the library's status names."""
         return {s.libname: int(np.count_nonzero(self.data["status"] == s)) for s in SampleStatus}
 
-    def as_dict(self):
+    def as_dict(self) -> Dict[str, NDArray[Any]]:
         """Dict of column arrays (views of data)."""
         return {n: self.data[n] for n in self.data.dtype.names}
 
-    def _drawn_inputs(self, mc):
+    def _drawn_inputs(self, mc: MonteCarlo) -> Dict[str, NDArray[np.float64]]:
         """{input name: values of the samples} of the inputs mc varies (MonteCarlo.sample_inputs)."""
         varied = list(mc.inputs)
         drawn = {name: np.empty(len(self.data)) for name in varied}
@@ -119,7 +132,7 @@ class Results:
                 drawn[name][k] = v[name]
         return drawn
 
-    def to_pandas(self, mc=None):
+    def to_pandas(self, mc: Optional[MonteCarlo] = None) -> pandas.DataFrame:
         """The results as a pandas DataFrame, one row per sample, indexed by sample number.
 
         Parameters
@@ -154,7 +167,7 @@ class Results:
                 cols["input." + name] = values
         return pd.DataFrame(cols, index=index)
 
-    def to_xarray(self, mc=None):
+    def to_xarray(self, mc: Optional[MonteCarlo] = None) -> xarray.Dataset:
         """The results as an xarray Dataset along the dimension ``sample``.
 
         Parameters
@@ -208,7 +221,7 @@ class Results:
                           attrs={"first": int(self.first), "cancelled": int(bool(self.cancelled)),
                                  "library_version": _d(_f.chute_version())})
 
-    def summary(self, target=None):
+    def summary(self, target: Optional[ArrayLike] = None) -> Summary:
         """chute.stats.summarize of the landed samples."""
         from .stats import summarize
         return summarize(self.x, self.y, target)
@@ -241,7 +254,7 @@ class MonteCarlo(Handle):
     time_limit, auto_step, retries); inputs vary by set_input; run() returns Results."""
     _kind = "mc"
 
-    def __init__(self, sim, wind=None):
+    def __init__(self, sim: Sim, wind: Optional[Wind] = None) -> None:
         out, err = C.c_void_p(), errbuf()
         with using(sim, wind) as (s, w):
             check(lib.chute_mc_create(s, w, C.byref(out), err, len(err)), lambda: decode(err.value))
@@ -250,8 +263,9 @@ class MonteCarlo(Handle):
         self._wind = wind  # for sobol(): is the wind random (a "gusts" group)?
         self.results = None
 
-    samples = property(lambda self: self._z("get_samples"),
-                       lambda self, v: self._call("set_samples", as_int(v, "MonteCarlo.samples", 0, SIZE_MAX)),
+    samples = property(typed(lambda self: self._z("get_samples"), "int"),
+                       typed(lambda self, v: self._call("set_samples", as_int(v, "MonteCarlo.samples", 0, SIZE_MAX)),
+                             "None", v="int"),
                        doc="sample count (an integer; 2.7 or -1 is refused)")
     threads = iprop("threads", doc="worker threads (0 = online processors)")
     step = dprop("step", "integration step, s")
@@ -265,34 +279,34 @@ class MonteCarlo(Handle):
         return v.value
 
     @property
-    def seed(self):
+    def seed(self) -> int:
         """The run seed: sample i is a pure function of (seed, i)."""
         v = C.c_uint64()
         self._get("get_seed", C.byref(v))
         return v.value
 
     @seed.setter
-    def seed(self, v):
+    def seed(self, v: int) -> None:
         self._call("set_seed", as_int(v, "MonteCarlo.seed", 0, U64_MAX))
 
     # --- per-group seeds (1.2; mc.h): the pick-freeze matrices of chute.sensitivity
-    def set_input_seed(self, input, seed):
+    def set_input_seed(self, input: Union[McInput, str, int], seed: int) -> None:
         """Draws input (McInput or library name) of every sample from its own seed: sample i
         then has the value of that input that sample i of a run with that seed has."""
         self._call("set_input_seed", int(McInput.parse(input)), as_int(seed, "seed", 0, U64_MAX))
 
-    def clear_input_seed(self, input=None):
+    def clear_input_seed(self, input: Union[McInput, str, int, None] = None) -> None:
         """The input (None: every input) follows the run's seed again."""
         self._call("clear_input_seed", -1 if input is None else int(McInput.parse(input)))
 
-    def get_input_seed(self, input):
+    def get_input_seed(self, input: Union[McInput, str, int]) -> Optional[int]:
         """The input's own seed, or None when it follows the run's seed."""
         own, seed = C.c_int(), C.c_uint64()
         self._get("get_input_seed", int(McInput.parse(input)), C.byref(own), C.byref(seed))
         return seed.value if own.value else None
 
     @property
-    def wind_seed(self):
+    def wind_seed(self) -> Optional[int]:
         """The wind group's own seed (gust zones, perturbation, ensemble member), or None when
         it follows the run's seed. Assign None to clear it."""
         own, seed = C.c_int(), C.c_uint64()
@@ -300,47 +314,50 @@ class MonteCarlo(Handle):
         return seed.value if own.value else None
 
     @wind_seed.setter
-    def wind_seed(self, v):
+    def wind_seed(self, v: Optional[int]) -> None:
         if v is None:
             self._call("clear_wind_seed")
         else:
             self._call("set_wind_seed", as_int(v, "MonteCarlo.wind_seed", 0, U64_MAX))
 
-    def sobol(self, outputs=("x_m", "y_m", "miss"), groups=None, target=(0.0, 0.0), samples=None, seed=None,
-              progress=False):
+    def sobol(self, outputs: Union[Sequence[str], Dict[str, Union[str, Callable[[Results], ArrayLike]]]] = ("x_m", "y_m", "miss"),
+              groups: Optional[Sequence[str]] = None, target: Tuple[float, float] = (0.0, 0.0),
+              samples: Optional[int] = None, seed: Optional[int] = None, progress: Any = False) -> SobolStudy:
         """Sobol indices of outputs by pick-freeze runs, as `chute sensitivity` computes them:
         chute.sensitivity.sobol_study (its docstring says what the arguments are)."""
         from .sensitivity import sobol_study
         return sobol_study(self, outputs=outputs, groups=groups, target=target, samples=samples, seed=seed,
                            progress=progress)
 
-    def src(self, outputs=("x_m", "y_m", "miss"), groups=None, target=(0.0, 0.0), samples=None, seed=None,
-            progress=False):
+    def src(self, outputs: Union[Sequence[str], Dict[str, Union[str, Callable[[Results], ArrayLike]]]] = ("x_m", "y_m", "miss"),
+            groups: Optional[Sequence[str]] = None, target: Tuple[float, float] = (0.0, 0.0),
+            samples: Optional[int] = None, seed: Optional[int] = None, progress: Any = False) -> SrcStudy:
         """Regression screening as `chute sensitivity --method src`: chute.sensitivity.src_study."""
         from .sensitivity import src_study
         return src_study(self, outputs=outputs, groups=groups, target=target, samples=samples, seed=seed,
                          progress=progress)
 
     @property
-    def effective_threads(self):
+    def effective_threads(self) -> int:
         """The threads a run would use now (0 resolved to the processors online)."""
         v = C.c_int()
         self._get("get_effective_threads", C.byref(v))
         return v.value
 
-    def set_input(self, input, distribution, a=0.0, b=0.0):
+    def set_input(self, input: Union[McInput, str, int], distribution: Union[Distribution, str, int], a: float = 0.0,
+                  b: float = 0.0) -> None:
         """How an uncertain input varies: input a McInput or library name ("payload_mass_kg"),
         distribution "normal" (a mean, b sd), "uniform" [a, b) or "none"."""
         self._call("set_input", int(McInput.parse(input)), int(Distribution.parse(distribution)), float(a), float(b))
 
-    def get_input(self, input):
+    def get_input(self, input: Union[McInput, str, int]) -> Tuple[Distribution, float, float]:
         """(Distribution, a, b) of an input."""
         d, a, b = C.c_int(), C.c_double(), C.c_double()
         self._get("get_input", int(McInput.parse(input)), C.byref(d), C.byref(a), C.byref(b))
         return Distribution(d.value), a.value, b.value
 
     @property
-    def inputs(self):
+    def inputs(self) -> Dict[str, Tuple[Distribution, float, float]]:
         """The varied inputs: {library name: (Distribution, a, b)}."""
         out = {}
         for i in McInput:
@@ -349,7 +366,7 @@ class MonteCarlo(Handle):
                 out[i.libname] = d
         return out
 
-    def sample_inputs(self, sample):
+    def sample_inputs(self, sample: int) -> Dict[str, float]:
         """The input values sample i uses, {library name: value}."""
         n = len(McInput)
         v = np.empty(n)
@@ -357,7 +374,7 @@ class MonteCarlo(Handle):
         self._get("sample_inputs", as_int(sample, "sample", 0, SIZE_MAX), dptr(v), n, C.byref(cnt))
         return {i.libname: float(v[int(i)]) for i in McInput}
 
-    def set_wind_ensemble(self, profiles, weights=None):
+    def set_wind_ensemble(self, profiles: Sequence[Profile], weights: Optional[ArrayLike] = None) -> None:
         """Each sample's mean wind from one of the Profiles (weights: None = equal)."""
         with using(*profiles) as ptrs:
             arr = (C.c_void_p * max(len(profiles), 1))(*[p.value for p in ptrs])
@@ -365,21 +382,21 @@ class MonteCarlo(Handle):
             self._call("set_wind_ensemble", len(profiles), arr, dptr(w))
 
     @property
-    def ensemble_size(self):
+    def ensemble_size(self) -> int:
         """Members of the wind ensemble (0: none)."""
         return self._z("get_ensemble_size")
 
-    def sample_member(self, sample):
+    def sample_member(self, sample: int) -> int:
         """The ensemble member sample i uses (a function of (seed, i))."""
         v = C.c_size_t()
         self._get("sample_member", as_int(sample, "sample", 0, SIZE_MAX), C.byref(v))
         return v.value
 
-    def cancel(self):
+    def cancel(self) -> None:
         """Asks a run in progress to stop (any thread)."""
         lib.chute_mc_cancel(self._h)
 
-    def sample_sim(self, sample):
+    def sample_sim(self, sample: int) -> Sim:
         """Sample i as a ready-to-run Sim (lands where the run said, to the bit)."""
         out, err = C.c_void_p(), errbuf()
         check(lib.chute_mc_sample_sim(self._h, as_int(sample, "sample", 0, SIZE_MAX), C.byref(out), err, len(err)),
@@ -388,7 +405,7 @@ class MonteCarlo(Handle):
         s._keep = list(self._keep)
         return s
 
-    def run_sample(self, sample):
+    def run_sample(self, sample: int) -> Tuple[Dict[str, float], SampleStatus]:
         """Runs sample i alone: (row as a dict by column name, SampleStatus)."""
         n = len(McColumn)
         row = np.empty(n)
@@ -400,7 +417,8 @@ class MonteCarlo(Handle):
             raise error_for(rc, decode(err.value))
         return {c.libname: float(row[int(c)]) for c in McColumn}, SampleStatus(st.value)
 
-    def run(self, samples=None, first=0, progress=None, progress_interval=0.2):
+    def run(self, samples: Optional[int] = None, first: int = 0,
+            progress: Union[bool, Callable[[int, int], Any], None] = None, progress_interval: float = 0.2) -> Results:
         """Runs samples first .. first+samples-1 (default: all of the samples setting).
 
         progress: fn(done, total) -> truthy to cancel; True for a text bar on stderr (also
@@ -463,7 +481,7 @@ class MonteCarlo(Handle):
         return res
 
     @property
-    def counts(self):
+    def counts(self) -> Tuple[int, int, int]:
         """(finished, ok, failed) of the last run."""
         f, o, x = C.c_size_t(), C.c_size_t(), C.c_size_t()
         self._get("get_counts", C.byref(f), C.byref(o), C.byref(x))

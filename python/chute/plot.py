@@ -6,7 +6,12 @@ against the sample count (the paper's Fig. 12); trajectory: ground track and alt
 recorded trajectory (Sim.run_to_landing(record_interval=...)); sobol: the indices of a
 MonteCarlo.sobol study.
 """
+from __future__ import annotations
+
+from typing import TYPE_CHECKING, Any, Dict, Optional, Sequence, Tuple
+
 import numpy as np
+from numpy.typing import ArrayLike, NDArray
 
 try:
     import matplotlib.pyplot as plt
@@ -16,14 +21,21 @@ except ImportError as e:  # pragma: no cover - exercised only without matplotlib
 
 from . import stats
 
+if TYPE_CHECKING:
+    from matplotlib.axes import Axes
+    from .mc import Results
+    from .sensitivity import SobolStudy
 
-def _xy(results_or_x, y=None):
+
+def _xy(results_or_x: Any, y: Optional[ArrayLike] = None) -> Tuple[NDArray[np.float64], NDArray[np.float64]]:
     if y is None:
         return np.asarray(results_or_x.x), np.asarray(results_or_x.y)
     return np.asarray(results_or_x, dtype=float), np.asarray(y, dtype=float)
 
 
-def landing_scatter(results, y=None, ax=None, probabilities=(0.5, 0.9, 0.99), target=None, **scatter_kw):
+def landing_scatter(results: Any, y: Optional[ArrayLike] = None, ax: Optional[Axes] = None,
+                    probabilities: Sequence[float] = (0.5, 0.9, 0.99), target: Optional[Sequence[float]] = None,
+                    **scatter_kw: Any) -> Axes:
     """Landing points (Results, or x and y arrays), CEP circle about the mean, ellipses of p."""
     x, y = _xy(results, y)
     if ax is None:
@@ -48,7 +60,8 @@ def landing_scatter(results, y=None, ax=None, probabilities=(0.5, 0.9, 0.99), ta
     return ax
 
 
-def convergence(results, y=None, ax=None, counts=None):
+def convergence(results: Any, y: Optional[ArrayLike] = None, ax: Optional[Axes] = None,
+                counts: Optional[ArrayLike] = None) -> Axes:
     """Running mean and std of x and y vs samples."""
     x, y = _xy(results, y)
     c = stats.convergence(x, y, counts)
@@ -64,7 +77,7 @@ def convergence(results, y=None, ax=None, counts=None):
     return ax
 
 
-def trajectory(traj, axes=None):
+def trajectory(traj: NDArray[Any], axes: Optional[Tuple[Axes, Axes]] = None) -> Tuple[Axes, Axes]:
     """Ground track (payload and canopy) and altitude vs time; returns (ax_track, ax_alt)."""
     if axes is None:
         fig, axes = plt.subplots(1, 2, figsize=(10, 4.5))
@@ -84,7 +97,7 @@ def trajectory(traj, axes=None):
     return a1, a2
 
 
-def sobol(study, output, ax=None):
+def sobol(study: SobolStudy, output: str, ax: Optional[Axes] = None) -> Axes:
     """The Sobol indices of one output of a MonteCarlo.sobol study: per group a filled bar
     (first order S) over an outlined one (total ST), each with a +-1 standard-error whisker,
     as sensitivity.svg of `chute sensitivity` draws them."""

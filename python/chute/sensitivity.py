@@ -7,16 +7,24 @@ is the run with seed S, B the run with S_B = S + 0x9E3779B97F4A7C15 (mod 2^64), 
 run with seed S and group g's seed S_B; rows where a sample of any matrix failed are left out
 of every estimate. So on the same config the indices equal those of sensitivity.json.
 """
+from __future__ import annotations
+
 import ctypes as C
 import math
 from dataclasses import dataclass
 
+from typing import TYPE_CHECKING, Any, Callable, Dict, List, Optional, Sequence, Tuple, Union
+
 import numpy as np
+from numpy.typing import ArrayLike, NDArray
 
 from ._handle import SIZE_MAX, U64_MAX, as_int
 from ._lib import decode, dptr, lib
 from .enums import Distribution, GustMode, McInput, SampleStatus, TurbulenceModel
 from .errors import ChuteError, error_for
+
+if TYPE_CHECKING:
+    from .mc import MonteCarlo, Results
 
 #: S_B - S_A of `chute sensitivity` (the 64-bit golden ratio: far from any seed a user picks).
 SEED_B_OFFSET = 0x9E3779B97F4A7C15
@@ -28,29 +36,29 @@ GUSTS = "gusts"
 class Sobol:
     """First-order (S, Saltelli 2010) and total (ST, Jansen 1999) Sobol indices with their
     delta-method standard errors: floats for one group, arrays (one per group) for several."""
-    S: object
-    S_se: object
-    ST: object
-    ST_se: object
+    S: Union[float, NDArray[np.float64]]
+    S_se: Union[float, NDArray[np.float64]]
+    ST: Union[float, NDArray[np.float64]]
+    ST_se: Union[float, NDArray[np.float64]]
 
 
 @dataclass(frozen=True)
 class Src:
     """Standardised regression coefficients (one per column of x) and R^2 of the linear fit."""
-    src: np.ndarray
+    src: NDArray[np.float64]
     r2: float
 
 
-def _vec(a):
+def _vec(a: ArrayLike) -> NDArray[np.float64]:
     return np.ascontiguousarray(a, dtype=float).reshape(-1)
 
 
-def _chk(status, what):
+def _chk(status: int, what: str) -> None:
     if status != 0:
         raise error_for(status, f"chute_sensitivity_{what}: {decode(lib.chute_status_message(status))}")
 
 
-def sobol(f_a, f_b, f_ab):
+def sobol(f_a: ArrayLike, f_b: ArrayLike, f_ab: ArrayLike) -> Sobol:
     """Sobol indices from pick-freeze rows: f_a = f(A), f_b = f(B) (n values each) and f_ab
     = f(AB) with one group taken from B: shape (n,) for one group (floats out) or (k, n) for
     k groups (arrays out). chute.InvalidArgError for n < 2, a non-finite value or a constant
@@ -72,7 +80,7 @@ def sobol(f_a, f_b, f_ab):
     return Sobol(out[0], out[1], out[2], out[3])
 
 
-def src(x, y):
+def src(x: ArrayLike, y: ArrayLike) -> Src:
     """Screening: standardised regression coefficients of y (n) on the columns of x (n, k)
     and R^2 (chute_sensitivity_src; a constant column gets 0)."""
     X = np.ascontiguousarray(x, dtype=float)
@@ -94,28 +102,28 @@ class OutputIndices:
     name: str
     mean: float
     variance: float
-    indices: object  # Sobol of arrays over SobolStudy.groups, or None
+    indices: Optional[Sobol]  # Sobol of arrays over SobolStudy.groups, or None
 
 
 @dataclass(frozen=True)
 class SobolStudy:
     """The result of sobol_study: groups in the order of `chute sensitivity` (gusts first,
     then the inputs in McInput order); a zero-spread group gets 0 exactly and costs no run."""
-    groups: tuple
-    zero_spread: tuple
-    outputs: dict      # output name -> OutputIndices
+    groups: Tuple[str, ...]
+    zero_spread: Tuple[bool, ...]
+    outputs: Dict[str, OutputIndices]
     samples: int
     rows_used: int
     descents: int
     seed_a: int
     seed_b: int
-    target: tuple
+    target: Tuple[float, ...]
 
-    def __getitem__(self, output):
+    def __getitem__(self, output: str) -> OutputIndices:
         return self.outputs[output]
 
 
-def _wind_is_random(mc):
+def _wind_is_random(mc: MonteCarlo) -> bool:
     """As cli/run_sensitivity.c: gusts with psi > 0, a perturbation sd > 0 or > 1 ensemble member."""
     w = getattr(mc, "_wind", None)
     if w is not None:
@@ -129,14 +137,14 @@ def _wind_is_random(mc):
     return mc.ensemble_size > 1
 
 
-def _zero_spread(mc, inp):
+def _zero_spread(mc: MonteCarlo, inp: Union[McInput, str]) -> bool:
     d, a, b = mc.get_input(inp)
     if d == Distribution.NONE:
         return True
     return not (b > 0) if d == Distribution.NORMAL else not (b > a)
 
 
-def _plan(mc, groups):
+def _plan(mc: MonteCarlo, groups: Optional[Sequence[str]]) -> Tuple[List[str], Tuple[bool, ...]]:
     """(group names, zero_spread flags) in the order of `chute sensitivity`."""
     if groups is None:
         names = ([GUSTS] if _wind_is_random(mc) else []) + [i.libname for i in McInput
@@ -146,9 +154,9 @@ def _plan(mc, groups):
     return names, tuple(False if g == GUSTS else _zero_spread(mc, g) for g in names)
 
 
-def _output_fns(outputs, target):
+def _output_fns(outputs: Any, target: Sequence[float]) -> List[Tuple[str, Callable[[Results], Any]]]:
     """[(name, fn(Results) -> array)] of the outputs argument."""
-    def miss(r):
+    def miss(r: Results) -> NDArray[np.float64]:
         return np.hypot(r["x_m"] - target[0], r["y_m"] - target[1])
 
     items = outputs.items() if isinstance(outputs, dict) else [(o, o) for o in outputs]
@@ -163,7 +171,7 @@ def _output_fns(outputs, target):
     return out
 
 
-def _mean_var(a, b):
+def _mean_var(a: Sequence[float], b: Sequence[float]) -> Tuple[float, float]:
     """Mean and variance of the 2n values, summed in the order of the CLI (bit-identical)."""
     m = 0.0
     for x, y in zip(a, b):
@@ -176,8 +184,9 @@ def _mean_var(a, b):
     return m, v / (cnt - 1)
 
 
-def sobol_study(mc, outputs=("x_m", "y_m", "miss"), groups=None, target=(0.0, 0.0), samples=None, seed=None,
-                progress=False):
+def sobol_study(mc: MonteCarlo, outputs: Union[Sequence[str], Dict[str, Union[str, Callable[[Results], ArrayLike]]]] = ("x_m", "y_m", "miss"),
+                groups: Optional[Sequence[str]] = None, target: Tuple[float, float] = (0.0, 0.0),
+                samples: Optional[int] = None, seed: Optional[int] = None, progress: Any = False) -> SobolStudy:
     """Sobol indices of each output for each group by (k + 2) N descents.
 
     outputs: names of result columns, "miss" (radial distance from target), or a dict
@@ -196,7 +205,7 @@ def sobol_study(mc, outputs=("x_m", "y_m", "miss"), groups=None, target=(0.0, 0.
     fns = _output_fns(outputs, target)
     saved = (mc.seed, mc.wind_seed, {i: mc.get_input_seed(i) for i in McInput})
 
-    def run(g):
+    def run(g: Optional[str]) -> Results:
         mc.seed = seed_a if g != "B" else seed_b
         if g == GUSTS:
             mc.wind_seed = seed_b
@@ -252,27 +261,28 @@ class OutputSrc:
     name: str
     mean: float
     variance: float
-    src: object
-    r2: object
+    src: Optional[NDArray[np.float64]]
+    r2: Optional[float]
 
 
 @dataclass(frozen=True)
 class SrcStudy:
     """The result of src_study (`chute sensitivity --method src`): N descents of one run."""
-    groups: tuple
-    zero_spread: tuple
-    outputs: dict
+    groups: Tuple[str, ...]
+    zero_spread: Tuple[bool, ...]
+    outputs: Dict[str, OutputSrc]
     samples: int
     rows_used: int
     seed: int
-    target: tuple
+    target: Tuple[float, ...]
 
-    def __getitem__(self, output):
+    def __getitem__(self, output: str) -> OutputSrc:
         return self.outputs[output]
 
 
-def src_study(mc, outputs=("x_m", "y_m", "miss"), groups=None, target=(0.0, 0.0), samples=None, seed=None,
-              progress=False):
+def src_study(mc: MonteCarlo, outputs: Union[Sequence[str], Dict[str, Union[str, Callable[[Results], ArrayLike]]]] = ("x_m", "y_m", "miss"),
+              groups: Optional[Sequence[str]] = None, target: Tuple[float, float] = (0.0, 0.0),
+                samples: Optional[int] = None, seed: Optional[int] = None, progress: Any = False) -> SrcStudy:
     """Screening as `chute sensitivity --method src`: one run (seed S), each output regressed
     on the drawn values of the inputs with a spread (chute_mc_sample_inputs), standardised.
     The gusts have no single value per sample: their share is inside 1 - r2. Arguments as

@@ -1,30 +1,56 @@
 """The simulation (sim.h): Sim, its landing and its recorded trajectory."""
+from __future__ import annotations
+
 import ctypes as C
-from collections import namedtuple
+import os
+from typing import TYPE_CHECKING, Any, Callable, Dict, List, NamedTuple, Optional, Sequence, Tuple, Union
 
 import numpy as np
+from numpy.typing import ArrayLike, NDArray
 
-from ._handle import INT_MAX, INT_MIN, U64_MAX, Handle, as_array, as_int, dprop, iprop, using
+from ._handle import INT_MAX, INT_MIN, U64_MAX, Handle, as_array, as_int, dprop, iprop, typed, using
 from ._lib import RECORD_FN, SIM_PROGRESS_FN, decode, dptr, errbuf, lib
 from ._run import run_interruptible
 from .components import Atmosphere, Canopy, Network, Payload, Wind
 from .enums import Counter, FillKind, RecordColumn, StageKind, TriggerKind
 from .errors import check, error_for
 
-Landing = namedtuple("Landing", "time position velocity")
-BodyState = namedtuple("BodyState", "position quaternion velocity omega")
-Stage = namedtuple("Stage", "kind trigger value")
+if TYPE_CHECKING:
+    from .terrain import Terrain
+
+class Landing(NamedTuple):
+    """Where and when a run reached the ground: time s, payload position and velocity (east,
+    north, up), m and m/s."""
+    time: float
+    position: NDArray[np.float64]
+    velocity: NDArray[np.float64]
+
+
+class BodyState(NamedTuple):
+    """The state of one body: position m, attitude quaternion (w, x, y, z), velocity m/s and
+    angular velocity rad/s (body axes)."""
+    position: NDArray[np.float64]
+    quaternion: NDArray[np.float64]
+    velocity: NDArray[np.float64]
+    omega: NDArray[np.float64]
+
+
+class Stage(NamedTuple):
+    """One stage of a deployment sequence: what happens, what fires it, and at which value."""
+    kind: StageKind
+    trigger: TriggerKind
+    value: float
 
 
 class Interrupted(KeyboardInterrupt):
     """Ctrl-C stopped a run cleanly; ``result`` holds what it finished (MonteCarlo: Results)."""
 
-    def __init__(self, message, result=None):
+    def __init__(self, message: str, result: Any = None) -> None:
         super().__init__(message)
         self.result = result
 
 
-def record_dtype():
+def record_dtype() -> np.dtype[Any]:
     """Structured dtype of a trajectory row: one float64 field per library record column."""
     return np.dtype([(c.libname, np.float64) for c in RecordColumn])
 
@@ -53,7 +79,8 @@ class Sim(Handle):
     """
     _kind = "sim"
 
-    def __init__(self, canopy, payload, network, atmosphere=None, wind=None):
+    def __init__(self, canopy: Optional[Canopy], payload: Payload, network: Network,
+                 atmosphere: Optional[Atmosphere] = None, wind: Optional[Wind] = None) -> None:
         own_atm = atmosphere is None
         if own_atm:
             atmosphere = Atmosphere()
@@ -83,18 +110,22 @@ class Sim(Handle):
             return None
         return cls.__new__(cls)._borrow(p.value, owner or self)
 
-    canopy = property(lambda self: self._view("canopy", Canopy), doc="read-only view of the sim's canopy")
-    payload = property(lambda self: self._view("payload", Payload), doc="read-only view of the sim's payload")
-    network = property(lambda self: self._view("network", Network), doc="read-only view of the sim's network")
-    atmosphere = property(lambda self: self._view("atmosphere", Atmosphere), doc="read-only view")
+    canopy = property(typed(lambda self: self._view("canopy", Canopy), "Optional[Canopy]"),
+                      doc="read-only view of the sim's canopy (None for case S)")
+    payload = property(typed(lambda self: self._view("payload", Payload), "Payload"),
+                       doc="read-only view of the sim's payload")
+    network = property(typed(lambda self: self._view("network", Network), "Network"),
+                       doc="read-only view of the sim's network")
+    atmosphere = property(typed(lambda self: self._view("atmosphere", Atmosphere), "Atmosphere"),
+                          doc="read-only view of the sim's atmosphere")
 
     @property
-    def wind(self):
+    def wind(self) -> Optional[Wind]:
         """Read-only view of the sim's wind (None for calm); invalid after the wind is replaced."""
         return self._view("wind", Wind, self._wind_gen)
 
     @wind.setter
-    def wind(self, wind):
+    def wind(self, wind: Optional[Wind]) -> None:
         self._exclusive("wind")  # the views of the old wind die with it
         with using(wind) as (w,):
             self._call("set_wind", w)
@@ -102,15 +133,15 @@ class Sim(Handle):
         self._wind_gen = _Generation(self)
         self._keep = self._keep + (list(wind._keep) if wind is not None else [])
 
-    def draw_wind(self, seed, stream=0):
+    def draw_wind(self, seed: int, stream: int = 0) -> None:
         """Draws the gust zones of the simulation's wind from (seed, stream), as Wind.draw."""
         self._call("draw_wind", as_int(seed, "seed", 0, U64_MAX), as_int(stream, "stream", 0, U64_MAX))
 
-    def set_payload_mass(self, mass_kg):
+    def set_payload_mass(self, mass_kg: float) -> None:
         """Sets the payload mass of the simulation's own copy, kg."""
         self._call("set_payload_mass", float(mass_kg))
 
-    def set_canopy_coefficient_scales(self, c_t_scale, c_n_scale):
+    def set_canopy_coefficient_scales(self, c_t_scale: float, c_n_scale: float) -> None:
         """Scales the C_T and C_N of the simulation's canopy copy."""
         self._call("set_canopy_coefficient_scales", float(c_t_scale), float(c_n_scale))
 
@@ -122,30 +153,30 @@ class Sim(Handle):
     zone_splitting = iprop("zone_splitting", bool, "split steps at gust-zone boundaries")
 
     @property
-    def solver(self):
+    def solver(self) -> Tuple[float, int]:
         """(force tolerance N, max iterations) of the confluence Newton solver."""
         t, n = C.c_double(), C.c_int()
         self._get("get_solver", C.byref(t), C.byref(n))
         return t.value, n.value
 
     @solver.setter
-    def solver(self, value):
+    def solver(self, value: Tuple[float, int]) -> None:
         tol, it = value
         self._call("set_solver", float(tol), as_int(it, "Sim.solver iterations", INT_MIN, INT_MAX))
 
     @property
-    def max_steps(self):
+    def max_steps(self) -> int:
         """The most steps one run may take (sim.max_steps)."""
         v = C.c_uint64()
         self._get("get_max_steps", C.byref(v))
         return v.value
 
     @max_steps.setter
-    def max_steps(self, v):
+    def max_steps(self, v: int) -> None:
         self._call("set_max_steps", as_int(v, "Sim.max_steps", 0, U64_MAX))
 
     # --- state
-    def set_level_release(self, payload_position_m, velocity_m_s):
+    def set_level_release(self, payload_position_m: ArrayLike, velocity_m_s: ArrayLike) -> None:
         """The level release: the payload at payload_position_m, the confluence point above it where the tightest bridle is just unstretched, the canopy above that; both bodies at velocity_m_s."""
         self._call("set_level_release", (C.c_double * 3)(*as_array(payload_position_m, "position", 3)),
                    (C.c_double * 3)(*as_array(velocity_m_s, "velocity", 3)))
@@ -161,29 +192,31 @@ class Sim(Handle):
                  (omega, "omega", 3))]
         self._call(f"set_{which}_state", *arrs)
 
-    canopy_state = property(lambda self: self._state("canopy"),
-                            lambda self, s: self._set_state("canopy", *s), doc="BodyState of the canopy")
-    payload_state = property(lambda self: self._state("payload"),
-                             lambda self, s: self._set_state("payload", *s), doc="BodyState of the payload")
+    canopy_state = property(typed(lambda self: self._state("canopy"), "BodyState"),
+                            typed(lambda self, s: self._set_state("canopy", *s), "None", s="Sequence[ArrayLike]"),
+                            doc="BodyState of the canopy")
+    payload_state = property(typed(lambda self: self._state("payload"), "BodyState"),
+                             typed(lambda self, s: self._set_state("payload", *s), "None", s="Sequence[ArrayLike]"),
+                             doc="BodyState of the payload")
 
     @property
-    def confluence_state(self):
+    def confluence_state(self) -> Tuple[NDArray[np.float64], NDArray[np.float64]]:
         """The confluence point (position m, velocity m/s) at the current state."""
         p, v = (C.c_double * 3)(), (C.c_double * 3)()
         self._get("get_confluence_state", p, v)
         return np.array(p[:]), np.array(v[:])
 
-    def set_confluence_state(self, position_m, velocity_m_s=None):
+    def set_confluence_state(self, position_m: ArrayLike, velocity_m_s: Optional[ArrayLike] = None) -> None:
         """Places the confluence point (a massive node, or a warm start for the massless Newton solve)."""
         v = (C.c_double * 3)(*as_array(velocity_m_s, "velocity", 3)) if velocity_m_s is not None else None
         self._call("set_confluence_state", (C.c_double * 3)(*as_array(position_m, "position", 3)), v)
 
-    def tilt_canopy(self, axis, angle_rad):
+    def tilt_canopy(self, axis: ArrayLike, angle_rad: float) -> None:
         """Turns the canopy by angle_rad about axis through its riser attach point."""
         self._call("tilt_canopy", (C.c_double * 3)(*as_array(axis, "axis", 3)), float(angle_rad))
 
     @property
-    def state_vector(self):
+    def state_vector(self) -> NDArray[np.float64]:
         """The whole state vector (numpy array); assignable, with the state length checked."""
         n = C.c_size_t()
         self._get("get_state_vector", None, 0, C.byref(n))
@@ -192,17 +225,17 @@ class Sim(Handle):
         return s
 
     @state_vector.setter
-    def state_vector(self, s):
+    def state_vector(self, s: ArrayLike) -> None:
         a = as_array(s, "state")
         self._call("set_state_vector", dptr(a), a.size)
 
     # --- diagnostics
-    def update(self):
+    def update(self) -> None:
         """Re-evaluates the equations of motion at the current state, so that the diagnostics (tensions, alpha, confluence) describe it."""
         self._call("update")
 
     @property
-    def line_tensions(self):
+    def line_tensions(self) -> Tuple[NDArray[np.float64], NDArray[np.bool_]]:
         """(tensions N, slack flags) of every line: bridles, then the riser."""
         n = C.c_size_t()
         self._get("get_line_count", C.byref(n))
@@ -215,13 +248,16 @@ class Sim(Handle):
         self._get(name, C.byref(v))
         return v.value
 
-    canopy_alpha = property(lambda self: self._d("get_canopy_alpha"), doc="degrees, last evaluation")
-    max_alpha = property(lambda self: self._d("get_max_alpha"), doc="largest alpha at step ends, degrees")
-    stable_step = property(lambda self: self._d("estimate_stable_step"), doc="RK4 stable step estimate, s")
-    auto_step = property(lambda self: self._d("get_auto_step"), doc="the step `auto` means, s")
+    canopy_alpha = property(typed(lambda self: self._d("get_canopy_alpha"), "float"),
+                            doc="degrees, last evaluation")
+    max_alpha = property(typed(lambda self: self._d("get_max_alpha"), "float"),
+                         doc="largest alpha at step ends, degrees")
+    stable_step = property(typed(lambda self: self._d("estimate_stable_step"), "float"),
+                           doc="RK4 stable step estimate, s")
+    auto_step = property(typed(lambda self: self._d("get_auto_step"), "float"), doc="the step `auto` means, s")
 
     # --- the opening shock (1.3; chute_sim_get_peak)
-    def peak(self, which):
+    def peak(self, which: Union[str, int]) -> Tuple[float, float, float]:
         """(value, time s, estimated error) of a peak of the last run: "riser_tension_N", "g_load"
         (the payload's specific force over g), "dynamic_pressure_Pa" (at the payload) or
         "alpha_deg", or its index (chute_peak)."""
@@ -235,19 +271,19 @@ class Sim(Handle):
         return v.value, t.value, e.value
 
     @property
-    def peaks(self):
+    def peaks(self) -> Dict[str, Tuple[float, float, float]]:
         """{name: (value, time s, estimated error)} of every peak of the last run."""
         return {decode(lib.chute_peak_name(i)): self.peak(i) for i in range(lib.chute_peak_count())}
 
     @property
-    def energy(self):
+    def energy(self) -> Tuple[float, float, float]:
         """(kinetic, gravitational, strain), J."""
         k, g, s = C.c_double(), C.c_double(), C.c_double()
         self._get("get_energy", C.byref(k), C.byref(g), C.byref(s))
         return k.value, g.value, s.value
 
     @property
-    def counters(self):
+    def counters(self) -> Dict[str, int]:
         """Work counters by library name ({"steps": ..., ...})."""
         out = {}
         v = C.c_uint64()
@@ -256,21 +292,21 @@ class Sim(Handle):
             out[c.libname] = v.value
         return out
 
-    def reset_counters(self):
+    def reset_counters(self) -> None:
         """Sets the work counters (steps, evaluations, Newton iterations) back to 0."""
         self._call("reset_counters")
 
     # --- stages (1.1)
-    def add_stage(self, kind, trigger, value):
+    def add_stage(self, kind: Union[StageKind, str, int], trigger: Union[TriggerKind, str, int], value: float) -> None:
         """Appends a stage: kind "drogue"/"deploy"/"line_stretch"/"disreef", trigger e.g. "height_m"."""
         self._call("add_stage", int(StageKind.parse(kind)), int(TriggerKind.parse(trigger)), float(value))
 
-    def clear_stages(self):
+    def clear_stages(self) -> None:
         """Removes the stage sequence: the canopy is fully open from the release."""
         self._call("clear_stages")
 
     @property
-    def stages(self):
+    def stages(self) -> List[Stage]:
         """The stage sequence as a list of (StageKind, TriggerKind, value)."""
         n = C.c_size_t()
         self._get("get_stage_count", C.byref(n))
@@ -282,38 +318,39 @@ class Sim(Handle):
         return out
 
     @property
-    def inflation(self):
+    def inflation(self) -> Tuple[FillKind, float, float]:
         """(FillKind, value, exponent)."""
         k, v, e = C.c_int(), C.c_double(), C.c_double()
         self._get("get_inflation", C.byref(k), C.byref(v), C.byref(e))
         return FillKind(k.value), v.value, e.value
 
     @inflation.setter
-    def inflation(self, value):
+    def inflation(self, value: Tuple[Union[FillKind, str, int], float, float]) -> None:
         kind, v, e = value
         self._call("set_inflation", int(FillKind.parse(kind)), float(v), float(e))
 
-    def set_reefing(self, fractions, fill_times_s):
+    def set_reefing(self, fractions: ArrayLike, fill_times_s: ArrayLike) -> None:
         """Reefing: the drag-area fractions of the reefed stages and the fill time of each."""
         f, t = as_array(fractions, "fraction"), as_array(fill_times_s, "fill_time_s")
         self._call("set_reefing", f.size, dptr(f), dptr(t))
 
-    def set_drogue(self, cd_area_m2, fill_time_s=0.0, attach_m=(0, 0, 0)):
+    def set_drogue(self, cd_area_m2: float, fill_time_s: float = 0.0, attach_m: ArrayLike = (0, 0, 0)) -> None:
         """A drogue of drag area cd_area_m2 filling over fill_time_s, pulling at attach_m of the payload."""
         self._call("set_drogue", float(cd_area_m2), float(fill_time_s),
                    (C.c_double * 3)(*as_array(attach_m, "attach_m", 3)))
 
     # --- running
-    def step(self, dt_s):
+    def step(self, dt_s: float) -> None:
         """Advances the 6-DOF model by one step of dt_s seconds (RK4, split at gust-zone crossings and stage instants)."""
         self._call("step", float(dt_s))
 
-    def interrupt(self):
+    def interrupt(self) -> None:
         """Asks a run in progress to stop (safe from any thread)."""
         lib.chute_sim_interrupt(self._h)
 
-    def run_to_landing(self, dt=0.01, t_max=3600.0, record_interval=None, retries=None, progress=None,
-                       progress_interval=1.0):
+    def run_to_landing(self, dt: float = 0.01, t_max: float = 3600.0, record_interval: Optional[float] = None,
+                       retries: Optional[int] = None, progress: Optional[Callable[[float, float], Any]] = None,
+                       progress_interval: float = 1.0) -> Landing:
         """Runs to the ground; returns a Landing(time, position, velocity).
 
         record_interval (s): also records the trajectory into self.trajectory (a numpy
@@ -374,11 +411,11 @@ class Sim(Handle):
         return Landing(t.value, np.array(p[:]), np.array(v[:]))
 
     @property
-    def landing(self):
+    def landing(self) -> Landing:
         """The landing of the last run: a Landing (time, position, velocity), or StateError before one."""
         return self._landing_of(self._h)
 
-    def set_terrain(self, terrain):
+    def set_terrain(self, terrain: Optional[Terrain]) -> None:
         """Lands on a chute.Terrain (library 1.3; shared: it can no longer change), or on the
         constant ground_altitude again (None)."""
         self._call("set_terrain", terrain._h if terrain is not None else None)
@@ -386,7 +423,7 @@ class Sim(Handle):
             self._keep = self._keep + list(terrain._keep)  # a function terrain's callback
 
     @property
-    def landing_ground(self):
+    def landing_ground(self) -> Tuple[float, Tuple[float, float], float]:
         """(height m, (dh/dx, dh/dy), slope deg) of the ground at the last landing (library 1.3)."""
         z, g, s = C.c_double(), (C.c_double * 2)(), C.c_double()
         self._get("get_landing_ground", C.byref(z), g, C.byref(s))

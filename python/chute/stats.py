@@ -1,8 +1,13 @@
 """Statistics of landing points (stats.h) with numpy arrays in and dataclasses out."""
+from __future__ import annotations
+
 import ctypes as C
 from dataclasses import dataclass
 
+from typing import Any, Dict, Optional, Sequence, Tuple
+
 import numpy as np
+from numpy.typing import ArrayLike, NDArray
 
 from ._lib import DP, cdll, decode, dptr, lib
 from .errors import error_for
@@ -25,16 +30,16 @@ _summarize.argtypes = [C.c_size_t, DP, DP, DP, C.POINTER(_CSummary)]
 class Summary:
     """chute_stats_summarize of a point set: means, spread, CEPs and their standard errors."""
     n: int
-    mean: np.ndarray       # (x, y)
-    std: np.ndarray        # sample standard deviations
-    cov: np.ndarray        # 2x2 sample covariance
-    se_mean: np.ndarray
-    se_std: np.ndarray
+    mean: NDArray[np.float64]       # (x, y)
+    std: NDArray[np.float64]        # sample standard deviations
+    cov: NDArray[np.float64]        # 2x2 sample covariance
+    se_mean: NDArray[np.float64]
+    se_std: NDArray[np.float64]
     cep_mean: float        # median radial distance about the mean
     cep_target: float      # ... about the target
     se_cep_mean: float
     se_cep_target: float
-    target: np.ndarray
+    target: NDArray[np.float64]
 
 
 @dataclass(frozen=True)
@@ -46,7 +51,7 @@ class Ellipse:
     angle: float
 
 
-def _xy(x, y):
+def _xy(x: ArrayLike, y: ArrayLike) -> Tuple[NDArray[np.float64], NDArray[np.float64]]:
     x = np.ascontiguousarray(x, dtype=float).reshape(-1)
     y = np.ascontiguousarray(y, dtype=float).reshape(-1)
     if x.size != y.size:
@@ -54,13 +59,15 @@ def _xy(x, y):
     return x, y
 
 
-def _chk(status, what):
+def _chk(status: int, what: str) -> None:
     """stats.h has no message buffer: the error is the status's own description."""
     if status != 0:
         raise error_for(status, f"chute_stats_{what}: {decode(lib.chute_status_message(status))}")
 
 
-def summarize(x, y, target=None):
+def summarize(x: ArrayLike, y: ArrayLike, target: Optional[Sequence[float]] = None) -> Summary:
+    """Summary of the points (x, y): means, spread, the CEPs about the mean and about the target
+    (x, y) when one is given, with their standard errors (chute_stats_summarize)."""
     x, y = _xy(x, y)
     s = _CSummary()
     s.struct_size = C.sizeof(_CSummary)
@@ -72,7 +79,7 @@ def summarize(x, y, target=None):
                    s.se_cep_target, np.array(s.target[:]))
 
 
-def mean_cov(x, y):
+def mean_cov(x: ArrayLike, y: ArrayLike) -> Tuple[NDArray[np.float64], NDArray[np.float64]]:
     """(mean (2,), covariance (2, 2))."""
     x, y = _xy(x, y)
     m, c = (C.c_double * 2)(), (C.c_double * 3)()
@@ -80,7 +87,7 @@ def mean_cov(x, y):
     return np.array(m[:]), np.array([[c[0], c[1]], [c[1], c[2]]])
 
 
-def cep(x, y, center=(0.0, 0.0)):
+def cep(x: ArrayLike, y: ArrayLike, center: Sequence[float] = (0.0, 0.0)) -> Tuple[float, float]:
     """(median radius about center, its standard error)."""
     x, y = _xy(x, y)
     r, se = C.c_double(), C.c_double()
@@ -89,7 +96,9 @@ def cep(x, y, center=(0.0, 0.0)):
     return r.value, se.value
 
 
-def ellipse(cov, p=0.95):
+def ellipse(cov: ArrayLike, p: float = 0.95) -> Ellipse:
+    """The confidence ellipse of probability p of a bivariate normal of covariance cov (2x2, or
+    its three entries xx, xy, yy), chute_stats_ellipse."""
     cv = np.asarray(cov, dtype=float)
     c3 = (C.c_double * 3)(cv[0, 0], cv[0, 1], cv[1, 1]) if cv.shape == (2, 2) else (C.c_double * 3)(*cv)
     a, b, th = C.c_double(), C.c_double(), C.c_double()
@@ -97,7 +106,7 @@ def ellipse(cov, p=0.95):
     return Ellipse(float(p), a.value, b.value, th.value)
 
 
-def convergence(x, y, counts=None):
+def convergence(x: ArrayLike, y: ArrayLike, counts: Optional[ArrayLike] = None) -> Dict[str, NDArray[Any]]:
     """Running mean and std after counts[k] points (default: ~50 log-spaced counts)."""
     x, y = _xy(x, y)
     if counts is None:
@@ -109,7 +118,7 @@ def convergence(x, y, counts=None):
     return {"count": cnt.astype(np.int64), "mean_x": outs[0], "mean_y": outs[1], "std_x": outs[2], "std_y": outs[3]}
 
 
-def fraction_in_circle(x, y, center, radius):
+def fraction_in_circle(x: ArrayLike, y: ArrayLike, center: Sequence[float], radius: float) -> Tuple[float, float, float]:
     """(fraction inside, 95 % Wilson lo, hi)."""
     x, y = _xy(x, y)
     f, lo, hi = C.c_double(), C.c_double(), C.c_double()
@@ -119,7 +128,8 @@ def fraction_in_circle(x, y, center, radius):
     return f.value, lo.value, hi.value
 
 
-def fraction_in_polygon(x, y, vertices):
+def fraction_in_polygon(x: ArrayLike, y: ArrayLike, vertices: ArrayLike) -> Tuple[float, float, float]:
+    """(fraction of the points inside the polygon (nv, 2), 95 % Wilson lo, hi); even-odd rule."""
     x, y = _xy(x, y)
     v = np.asarray(vertices, dtype=float)
     vx, vy = np.ascontiguousarray(v[:, 0]), np.ascontiguousarray(v[:, 1])
@@ -130,7 +140,7 @@ def fraction_in_polygon(x, y, vertices):
 
 
 # --- 1.2: proportion intervals and polygons (stats.h)
-def proportion_interval(k, n, confidence=0.95):
+def proportion_interval(k: int, n: int, confidence: float = 0.95) -> Tuple[float, float]:
     """Wilson score interval (lo, hi) of the proportion k / n at a two-sided confidence
     (docs/model.md, Eq. 40)."""
     from ._handle import SIZE_MAX, as_int
@@ -141,14 +151,14 @@ def proportion_interval(k, n, confidence=0.95):
     return lo.value, hi.value
 
 
-def _polygon(vertices):
+def _polygon(vertices: ArrayLike) -> Tuple[NDArray[np.float64], NDArray[np.float64]]:
     v = np.asarray(vertices, dtype=float)
     if v.ndim != 2 or v.shape[1] != 2:
         raise ValueError(f"vertices must be an (nv, 2) array of (x, y), got shape {v.shape}")
     return np.ascontiguousarray(v[:, 0]), np.ascontiguousarray(v[:, 1])
 
 
-def count_in_polygon(x, y, vertices, shift=(0.0, 0.0)):
+def count_in_polygon(x: ArrayLike, y: ArrayLike, vertices: ArrayLike, shift: Sequence[float] = (0.0, 0.0)) -> int:
     """Number of points (x + dx, y + dy) inside the polygon (even-odd rule, as
     fraction_in_polygon); shift moves the point set without copying it."""
     x, y = _xy(x, y)
@@ -159,7 +169,7 @@ def count_in_polygon(x, y, vertices, shift=(0.0, 0.0)):
     return cnt.value
 
 
-def polygon_area(vertices):
+def polygon_area(vertices: ArrayLike) -> float:
     """Signed area (positive counter-clockwise, x east, y north)."""
     vx, vy = _polygon(vertices)
     a = C.c_double()
@@ -167,7 +177,7 @@ def polygon_area(vertices):
     return a.value
 
 
-def polygon_centroid(vertices):
+def polygon_centroid(vertices: ArrayLike) -> NDArray[np.float64]:
     """Centroid (2,) of a polygon of nonzero area (chute.InvalidArgError for zero area)."""
     vx, vy = _polygon(vertices)
     c = (C.c_double * 2)()

@@ -5,9 +5,15 @@ without one it lands on ``sim.ground_altitude`` as before. The simulation shares
 (the C side counts references), so it can no longer change once set: its setters then raise
 StateError. docs/model.md, "Terrain"; docs/api.md.
 """
+from __future__ import annotations
+
 import ctypes as C
 
+import os
+from typing import Any, Callable, Tuple, Union
+
 import numpy as np
+from numpy.typing import ArrayLike
 
 from ._handle import Handle
 from ._lib import DP, decode, dptr, errbuf, lib
@@ -22,7 +28,7 @@ class Terrain(Handle):
 
     _kind = "terrain"
 
-    def __init__(self):
+    def __init__(self) -> None:
         """An empty terrain: then set_origin + add_hgt, or set_grid, or set_function."""
         out, err = C.c_void_p(), errbuf()
         rc = lib.chute_terrain_create(C.byref(out), err, len(err))
@@ -31,36 +37,37 @@ class Terrain(Handle):
             raise error_for(rc, decode(err.value))
         Handle.__init__(self, out.value)
 
-    def set_origin(self, latitude_deg, longitude_deg, x0_m=0.0, y0_m=0.0, height_m=0.0):
+    def set_origin(self, latitude_deg: float, longitude_deg: float, x0_m: float = 0.0, y0_m: float = 0.0,
+                   height_m: float = 0.0) -> None:
         """Where the simulation point (x0, y0) is (WGS84), for .hgt tiles; height_m is added to the radii."""
         self._call("set_origin", float(latitude_deg), float(longitude_deg), float(x0_m), float(y0_m),
                    float(height_m))
 
-    def set_void_rule(self, rule):
+    def set_void_rule(self, rule: Union[str, int]) -> None:
         """"refuse" (the default) or "fill", for the tiles added after it."""
         self._call("set_void_rule", _VOID[rule] if isinstance(rule, str) else int(rule))
 
-    def add_hgt(self, path):
+    def add_hgt(self, path: Union[str, os.PathLike[str]]) -> None:
         """Adds one SRTM/NASADEM .hgt tile (named after its south-west corner: N46E007.hgt)."""
         self._call("add_hgt", str(path).encode())
 
     @property
-    def tile_count(self):
+    def tile_count(self) -> int:
         """Number of .hgt tiles loaded."""
         n = C.c_size_t()
         self._get("tile_count", C.byref(n))
         return n.value
 
-    def set_grid(self, z, x0_m, y0_m, dx_m, dy_m):
+    def set_grid(self, z: ArrayLike, x0_m: float, y0_m: float, dx_m: float, dy_m: float) -> None:
         """A regular grid: z[j, i] is the height at (x0 + i dx, y0 + j dy) (shape (ny, nx))."""
         a = np.ascontiguousarray(z, dtype=float)
         if a.ndim != 2:
             raise ValueError(f"set_grid: z must be 2-D (ny, nx), got shape {a.shape}")
         self._call("set_grid", a.shape[1], a.shape[0], float(x0_m), float(y0_m), float(dx_m), float(dy_m), dptr(a))
 
-    def set_function(self, fn):
+    def set_function(self, fn: Callable[[float, float], Tuple[float, Tuple[float, float]]]) -> None:
         """A Python height field fn(x, y) -> (h, (dh/dx, dh/dy)); an exception stops the run."""
-        def c_fn(user, x, y, z, grad):
+        def c_fn(user: object, x: float, y: float, z: Any, grad: Any) -> int:
             try:
                 h, g = fn(x, y)
                 z[0], grad[0], grad[1] = float(h), float(g[0]), float(g[1])
@@ -71,14 +78,14 @@ class Terrain(Handle):
         self._call("set_function", cb, None)
         self._keep = [cb]  # a Sim using this terrain keeps it too
 
-    def height(self, x_m, y_m):
+    def height(self, x_m: float, y_m: float) -> Tuple[float, Tuple[float, float]]:
         """(h, (dh/dx, dh/dy)) at (x, y)."""
         z, g = C.c_double(), (C.c_double * 2)()
         self._call("height", float(x_m), float(y_m), C.byref(z), g)
         return z.value, (g[0], g[1])
 
     @property
-    def max_height(self):
+    def max_height(self) -> float:
         """The terrain's highest height, m (the landing search starts below it)."""
         z = C.c_double()
         self._get("get_max_height", C.byref(z))
