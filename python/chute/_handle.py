@@ -23,10 +23,11 @@ import math
 import operator
 import threading
 import weakref
-from typing import Any, Callable, Dict, Optional, Sequence, Tuple, TypeVar
+from typing import TYPE_CHECKING, Any, Callable, Dict, Optional, Sequence, Tuple, TypeVar
 
 import numpy as np
-from numpy.typing import ArrayLike, NDArray
+if TYPE_CHECKING:  # annotations only (postponed): numpy < 1.21 has no numpy.typing
+    from numpy.typing import ArrayLike, NDArray
 
 from ._lib import lib, decode, errbuf
 from .errors import Busy, InvalidArgError, check, error_for

@@ -10,10 +10,11 @@ from __future__ import annotations
 import ctypes as C
 import os
 
-from typing import Any, Callable, Dict, List, Optional, Sequence, Tuple, Union
+from typing import TYPE_CHECKING, Any, Callable, Dict, List, Optional, Sequence, Tuple, Union
 
 import numpy as np
-from numpy.typing import ArrayLike, NDArray
+if TYPE_CHECKING:  # annotations only (postponed): numpy < 1.21 has no numpy.typing
+    from numpy.typing import ArrayLike, NDArray
 
 from ._handle import INT_MAX, INT_MIN, SIZE_MAX, U64_MAX, Handle, as_array, as_int, dprop, table, tprop, vprop, using
 from ._lib import WIND_FIELD_FN, decode, dptr, errbuf, lib

@@ -8,10 +8,11 @@ from __future__ import annotations
 
 import ctypes as C
 
-from typing import Optional, Union
+from typing import TYPE_CHECKING, Optional, Union
 
 import numpy as np
-from numpy.typing import NDArray
+if TYPE_CHECKING:  # annotations only (postponed): numpy < 1.21 has no numpy.typing
+    from numpy.typing import NDArray
 
 from ._handle import INT_MAX, INT_MIN, as_int, using
 from ._lib import lib

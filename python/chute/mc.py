@@ -15,7 +15,8 @@ import time
 from typing import TYPE_CHECKING, Any, Callable, Dict, List, Optional, Sequence, Tuple, Union
 
 import numpy as np
-from numpy.typing import ArrayLike, NDArray
+if TYPE_CHECKING:  # annotations only (postponed): numpy < 1.21 has no numpy.typing
+    from numpy.typing import ArrayLike, NDArray
 
 from ._handle import SIZE_MAX, U64_MAX, Handle, as_int, dprop, iprop, typed, types_in_docs, using
 from ._lib import MC_PROGRESS_FN, decode, dptr, errbuf, lib

@@ -8,10 +8,11 @@ MonteCarlo.sobol study.
 """
 from __future__ import annotations
 
-from typing import TYPE_CHECKING, Any, Dict, Optional, Sequence, Tuple
+from typing import TYPE_CHECKING, Any, Optional, Sequence, Tuple
 
 import numpy as np
-from numpy.typing import ArrayLike, NDArray
+if TYPE_CHECKING:  # annotations only (postponed): numpy < 1.21 has no numpy.typing
+    from numpy.typing import ArrayLike, NDArray
 
 try:
     import matplotlib.pyplot as plt
@@ -23,7 +24,6 @@ from . import stats
 
 if TYPE_CHECKING:
     from matplotlib.axes import Axes
-    from .mc import Results
     from .sensitivity import SobolStudy
 
 

@@ -16,7 +16,8 @@ from dataclasses import dataclass
 from typing import TYPE_CHECKING, Any, Callable, Dict, List, Optional, Sequence, Tuple, Union
 
 import numpy as np
-from numpy.typing import ArrayLike, NDArray
+if TYPE_CHECKING:  # annotations only (postponed): numpy < 1.21 has no numpy.typing
+    from numpy.typing import ArrayLike, NDArray
 
 from ._handle import SIZE_MAX, U64_MAX, as_int
 from ._lib import decode, dptr, lib

@@ -4,10 +4,11 @@ from __future__ import annotations
 import ctypes as C
 from dataclasses import dataclass
 
-from typing import Any, Dict, Optional, Sequence, Tuple
+from typing import TYPE_CHECKING, Any, Dict, Optional, Sequence, Tuple
 
 import numpy as np
-from numpy.typing import ArrayLike, NDArray
+if TYPE_CHECKING:  # annotations only (postponed): numpy < 1.21 has no numpy.typing
+    from numpy.typing import ArrayLike, NDArray
 
 from ._lib import DP, cdll, decode, dptr, lib
 from .errors import error_for

@@ -10,10 +10,11 @@ from __future__ import annotations
 import ctypes as C
 
 import os
-from typing import Any, Callable, Tuple, Union
+from typing import TYPE_CHECKING, Any, Callable, Tuple, Union
 
 import numpy as np
-from numpy.typing import ArrayLike
+if TYPE_CHECKING:  # annotations only (postponed): numpy < 1.21 has no numpy.typing
+    from numpy.typing import ArrayLike
 
 from ._handle import Handle
 from ._lib import DP, decode, dptr, errbuf, lib
