@@ -146,7 +146,8 @@ CHUTE_API int chute_mc_get_seed(const chute_mc *mc, uint64_t *seed);
 CHUTE_API int chute_mc_set_threads(chute_mc *mc, int threads);
 /** The setting as given (0 = online processors). */
 CHUTE_API int chute_mc_get_threads(const chute_mc *mc, int *threads);
-/** Threads a run will start: the setting, or the online processors for 0. */
+/** Threads a run will use: the setting, or the online processors for 0 (a run of 1 uses the
+ *  calling thread and starts none). */
 CHUTE_API int chute_mc_get_effective_threads(const chute_mc *mc, int *threads);
 CHUTE_API int chute_mc_set_step(chute_mc *mc, double dt_s);
 CHUTE_API int chute_mc_get_step(const chute_mc *mc, double *dt_s);
