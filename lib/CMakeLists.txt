@@ -15,6 +15,8 @@ set(CHUTE_SOURCES
   sim_state.c
   sim_rhs.c
   sim_modes.c
+  sim_rosenbrock.c
+  sim_jacobian.c
   sim_step.c
   sim_events.c
   sim_run.c

@@ -124,6 +124,7 @@ int chute_sim_create(const chute_canopy *canopy, const chute_payload *payload, c
     s->model = CHUTE_MODEL_6DOF;
     s->pm_rtol = CH_PM_RTOL;
     s->pm_atol = CH_PM_ATOL;
+    chute_i_ros_defaults(s);
     s->fill_exponent = 1.0;
     s->massive_node = s->net->confluence_mass > 0.0;
     s->oc = CH_BODY;
@@ -455,5 +456,6 @@ int chute_sim_reset_counters(chute_sim *s)
 {
     SIM_CHECK(s);
     memset(s->counter, 0, sizeof s->counter);
+    s->ros_rejected = s->ros_jacobians = 0;
     return CHUTE_OK;
 }

@@ -191,6 +191,14 @@ struct chute_sim {
     char retry_msg[CH_ERRMSG_SIZE];
     double rel_y[CH_MAX_STATE], rel_node[3], rel_t;
     int rel_node_given;
+    /* The 6-DOF integrator (chute_integrator) and the Rosenbrock-W method's settings and
+     * state (sim_rosenbrock.c): tolerances, step limits, the error control's next step. */
+    int integrator;
+    double ros_rtol, ros_atol[4], ros_hmin, ros_hmax, ros_h;
+    uint64_t ros_rejected, ros_jacobians;
+    /* the diagnostics (node, tensions) belong to the state ros_diag_y at ros_diag_t */
+    int ros_diag_ok;
+    double ros_diag_t, ros_diag_y[CH_MAX_STATE];
 };
 
 /* peaks.c */
@@ -364,6 +372,23 @@ int chute_i_pm_run(chute_sim *s, double dt, double t_max);
 #define CH_PM_RTOL 1e-4
 #define CH_PM_ATOL 1e-3
 int chute_i_pm_set_tolerance(chute_sim *s, double rtol, double atol);
+
+/* sim_rosenbrock.c: the default settings; advances by dt in error-controlled ROS34PW2 steps
+ * (no zone splitting: chute_i_sim_advance_plain's place of chute_i_sim_rk4_step). */
+void chute_i_ros_defaults(chute_sim *s);
+int chute_i_ros_advance(chute_sim *s, double dt);
+/* The same base step of either integrator. */
+static inline int chute_i_sim_base_step(chute_sim *s, double dt)
+{
+    return s->integrator == CHUTE_INTEGRATOR_ROSENBROCK ? chute_i_ros_advance(s, dt) : chute_i_sim_rk4_step(s, dt);
+}
+/* sim_jacobian.c: J = d(dy/dt)/dy (ny x ny, row-major) at the simulation's state, from the
+ * diagnostics of an evaluation there (node, tensions): kinematics, gyroscopic terms and the
+ * condensed line stiffness analytic, the aerodynamic forces by differences of the force
+ * laws alone (docs/model.md, "Rosenbrock-W integrator"). */
+int chute_i_sim_jacobian(chute_sim *s, double t, double *J);
+/* sim_modes.c: the same by central differences of the whole equations of motion (on s). */
+int chute_i_sim_fd_jacobian(chute_sim *s, double *J);
 
 /* stable_step.c: 2 sqrt(2) / omega_max of the stiffest line mode (all lines taut). */
 int chute_i_stable_step(const chute_sim *s, double *dt);

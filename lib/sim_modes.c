@@ -58,6 +58,8 @@ static int jacobian(chute_sim *s, size_t n, double *J)
     return CHUTE_OK;
 }
 
+int chute_i_sim_fd_jacobian(chute_sim *s, double *J) { return jacobian(s, s->ny, J); }
+
 /* Balancing by powers of 2 (a similarity, exact in floating point): rows and columns of
  * comparable norms, so that the QR iteration's round-off is relative to the balanced norm. */
 static void balance(size_t n, double *a)

@@ -347,6 +347,7 @@ static int run_retry(chute_sim *s, double dt, double t_max, int max_retries, dou
     if (max_retries < 0 || max_retries > 30)
         return chute_i_fail(&s->err, CHUTE_E_INVALID_ARG, "max_retries must be in 0 .. 30, got %d", max_retries);
     int autostep = dt == CHUTE_STEP_AUTO;
+    int control = autostep && s->integrator == CHUTE_INTEGRATOR_RK4; /* Rosenbrock controls its own steps */
     if (autostep && s->model == CHUTE_MODEL_3DOF) {
         /* No lines, no line mode to keep stable: the auto step's analysis (half the cost of a
          * 3-DOF Monte Carlo sample) would only set the record grid; the default sets it. */
@@ -372,12 +373,12 @@ static int run_retry(chute_sim *s, double dt, double t_max, int max_retries, dou
     int rc, k = 0;
     for (;; k++) {
         /* Step auto also cuts the steps of high tension (an opening) into stable sub-steps. */
-        rc = autostep ? chute_i_step_control_prepare(s, dt) : CHUTE_OK;
+        rc = control ? chute_i_step_control_prepare(s, dt) : CHUTE_OK;
         if (rc != CHUTE_OK) {
             chute_i_fail(&s->err, rc, "step auto: no stable step could be estimated for this system");
             break;
         }
-        s->step_control = autostep;
+        s->step_control = control;
         rc = run_to_landing(s, dt, t_max);
         s->step_control = 0;
         if (dt_used) *dt_used = dt;

@@ -163,7 +163,7 @@ int chute_i_sim_step_failed(chute_sim *s, int rc, double dt)
  */
 int chute_i_sim_advance_plain(chute_sim *s, double dt)
 {
-    if (!s->split_zones || !s->wind || !chute_i_wind_has_zones(s->wind)) return chute_i_sim_rk4_step(s, dt);
+    if (!s->split_zones || !s->wind || !chute_i_wind_has_zones(s->wind)) return chute_i_sim_base_step(s, dt);
     size_t nbodies = s->canopy ? 2 : 1;
     double remaining = dt;
     while (remaining > 0.0) {
@@ -173,7 +173,7 @@ int chute_i_sim_advance_plain(chute_sim *s, double dt)
         double h = remaining, tau = chute_i_events_predict(s, chute_i_zone_events, nbodies, h, &body, &dir);
         int cross = tau < remaining - 1e-9 * dt;
         if (cross) h = tau;
-        CH_TRY(chute_i_sim_rk4_step(s, h));
+        CH_TRY(chute_i_sim_base_step(s, h));
         remaining -= h;
         if (cross) {
             s->zone[body] = dir > 0 ? s->zone[body] + 1 : s->zone[body] - 1;

@@ -505,6 +505,48 @@ CHUTE_API int chute_model_find(const char *name, int *model);
 CHUTE_API int chute_sim_set_model(chute_sim *sim, int model);
 CHUTE_API int chute_sim_get_model(const chute_sim *sim, int *model);
 
+
+/* ================================================================ 1.3: the 6-DOF integrator
+ *
+ * The 6-DOF equations are integrated by classical RK4 at the run's step (the default, the
+ * reference: every pinned result is RK4's), or by ROS34PW2 (Rang and Angermann 2005), an
+ * L-stable Rosenbrock-W method of order 3 with an embedded order-2 estimate, whose internal
+ * steps are set by accuracy (docs/model.md, "Rosenbrock-W integrator"). With rosenbrock the
+ * run's dt is the grid (records, progress, landing check; steps never cross a grid point, so
+ * it also caps the internal step) as the 3-DOF model's; step auto gives it a grid of
+ * CHUTE_ROSENBROCK_AUTO_GRID_S. chute_sim_step(sim, dt) advances by dt either way.
+ */
+typedef enum chute_integrator {
+    CHUTE_INTEGRATOR_RK4 = 0,     /**< classical RK4 at the run's step (default) */
+    CHUTE_INTEGRATOR_ROSENBROCK   /**< ROS34PW2 with error control and an analytic Jacobian */
+} chute_integrator;
+#define CHUTE_ROSENBROCK_AUTO_GRID_S 0.05
+CHUTE_API int chute_integrator_count(void);
+/** "rk4", "rosenbrock"; NULL for an invalid value. */
+CHUTE_API const char *chute_integrator_name(int integrator);
+CHUTE_API int chute_integrator_find(const char *name, int *integrator);
+/** Selects the 6-DOF integrator (chute_integrator). The 3-DOF model keeps its own. */
+CHUTE_API int chute_sim_set_integrator(chute_sim *sim, int integrator);
+CHUTE_API int chute_sim_get_integrator(const chute_sim *sim, int *integrator);
+/**
+ * The Rosenbrock integrator's error tolerances: an internal step is accepted when the RMS over
+ * the state of e_i / (atol_b + rtol |y_i|) is at most 1, with atol per block b of
+ * atol[0] positions (m; no relative part: a position is a coordinate, not a size), atol[1]
+ * velocities (m/s), atol[2] quaternion components, atol[3] angular rates (rad/s). rtol in
+ * (0, 0.1], each atol > 0 and finite. Defaults: rtol 1e-4, atol {1e-4, 1e-3, 1e-5, 1e-3}.
+ */
+CHUTE_API int chute_sim_set_rosenbrock_tolerance(chute_sim *sim, double rtol, const double atol[4]);
+CHUTE_API int chute_sim_get_rosenbrock_tolerance(const chute_sim *sim, double *rtol, double atol[4]);
+/**
+ * Smallest and largest internal step, s (0 < min < max; defaults 1e-7 and 1): a step the error
+ * control would cut below min fails with CHUTE_E_DIVERGED. The run's dt caps the step as well.
+ */
+CHUTE_API int chute_sim_set_rosenbrock_step_limits(chute_sim *sim, double min_s, double max_s);
+CHUTE_API int chute_sim_get_rosenbrock_step_limits(const chute_sim *sim, double *min_s, double *max_s);
+/** Rosenbrock steps rejected by the error control and Jacobians built since the simulation
+ * was created or its counters reset (chute_sim_reset_counters); either output may be NULL. */
+CHUTE_API int chute_sim_get_rosenbrock_stats(const chute_sim *sim, uint64_t *rejected, uint64_t *jacobians);
+
 #ifdef __cplusplus
 }
 #endif
