@@ -316,6 +316,7 @@ static int set_sim_settings(const cli_config *cfg, chute_sim *sim)
     CHECK(chute_sim_set_max_stretch(sim, cfg->network.max_stretch), "network.max_stretch", chute_sim_last_error, sim);
     CHECK(chute_sim_set_max_steps(sim, cfg->max_steps), "max_steps", chute_sim_last_error, sim);
     CHECK(chute_sim_set_model(sim, cfg->model), "model", chute_sim_last_error, sim);
+    CHECK(chute_sim_set_integrator(sim, cfg->integrator), "integrator", chute_sim_last_error, sim);
     return 0;
 }
 

@@ -150,6 +150,7 @@ typedef struct cli_config {
 
     double gravity_m_s2, step_s, time_limit_s;
     int model;                /* chute_model: 6dof (0, the default) or 3dof */
+    int integrator;           /* chute_integrator of the 6-DOF model: rk4 (0, the default) or rosenbrock */
     uint64_t max_steps;
     size_t samples;
     uint64_t seed;

@@ -301,6 +301,8 @@ void config_write_json(json_w *w, const char *key, const cli_config *cfg)
     deploy_write_json(w, cfg);
 
     json_string(w, "model", chute_model_name(cfg->model));
+    if (cfg->integrator != CHUTE_INTEGRATOR_RK4) /* only when chosen: older dumps stay as they were */
+        json_string(w, "integrator", chute_integrator_name(cfg->integrator));
     json_number(w, "gravity_m_s2", cfg->gravity_m_s2);
     /* as the file gave it: the step a run took is in summary.json's "run" */
     if (cfg->deploy.step_auto) json_string(w, "step_s", "auto");

@@ -46,6 +46,8 @@ static const cfg_choice heading_refs[] = {{"true", 0}, {"magnetic", 1}, {NULL, 0
 static const cfg_choice plausibility[] = {{"earth", CHUTE_PLAUSIBILITY_EARTH}, {"off", CHUTE_PLAUSIBILITY_OFF},
                                            {NULL, 0}};
 static const cfg_choice sim_models[] = {{"6dof", CHUTE_MODEL_6DOF}, {"3dof", CHUTE_MODEL_3DOF}, {NULL, 0}};
+static const cfg_choice sim_integrators[] = {
+    {"rk4", CHUTE_INTEGRATOR_RK4}, {"rosenbrock", CHUTE_INTEGRATOR_ROSENBROCK}, {NULL, 0}};
 
 static const cfg_key rows[] = {
     {.path = "", .type = CFG_TABLE, .check = rule_check_file, .doc = "the whole file"},
@@ -356,6 +358,9 @@ static const cfg_key rows[] = {
     {.path = "gravity_m_s2", .type = CFG_NUMBER, LIB("sim.gravity_m_s2"), AT(gravity_m_s2), .doc = "gravity"},
     {.path = "model", .type = CFG_ENUM, .choices = sim_models, AT(model), .def = "6dof",
      .doc = "6dof: two rigid bodies and the lines; 3dof: one point mass, adaptive step (docs/model.md)"},
+    {.path = "integrator", .type = CFG_ENUM, .choices = sim_integrators, AT(integrator), .def = "rk4",
+     .doc = "6dof only. rk4: classical RK4 at step_s; rosenbrock: L-stable ROS34PW2 with error control, "
+            "step_s its grid (docs/model.md, Rosenbrock-W integrator)"},
     {.path = "step_s", .type = CFG_NUMBER, LIB("sim.step_s"), AT(step_s), .apply = rule_step, .def = "auto",
      .doc = "RK4 step, s, or auto: the stable step of the stiffest line mode, capped at the library's default "
             "(docs/model.md, Step control)"},

@@ -57,6 +57,9 @@ void stability_check(const cli_config *cfg, const cli_model *m, cli_stability *s
     chute_sim_get_model(m->sim, &model);
     if (model != CHUTE_MODEL_6DOF) return; /* a point mass has no attitude */
     st->done = 1;
+    int integrator = CHUTE_INTEGRATOR_RK4;
+    chute_sim_get_integrator(m->sim, &integrator);
+    st->lstable = integrator == CHUTE_INTEGRATOR_ROSENBROCK;
     st->retries = cfg->deploy.retries;
     st->step_s = cfg->step_s;
     if (cfg->deploy.step_auto && chute_sim_get_auto_step(m->sim, &st->step_s) != CHUTE_OK) st->step_s = cfg->step_s;
@@ -108,7 +111,7 @@ static size_t worst_at(const cli_stability *st, double h, double *rate)
     size_t k = 0;
     for (size_t i = 0; i < st->n; i++) {
         if (!(fabs(st->im[i]) >= STABILITY_MIN_OMEGA)) continue;
-        double r = rk4_rate(st->re[i], st->im[i], h);
+        double r = st->lstable ? st->re[i] : rk4_rate(st->re[i], st->im[i], h);
         if (r > best) best = r, k = i;
     }
     *rate = best;
@@ -138,11 +141,12 @@ int stability_report(const char *cmd, const cli_stability *st, double h)
     fprintf(stderr,
             "chute %s: warning: the canopy's attitude is linearly unstable in this configuration: the settled "
             "descent (t = %.1f s, %.0f m) has a mode at %.1f rad/s (%.2f Hz) growing at %.3g /s in the equations "
-            "and at %.3g /s as RK4 integrates it at step %g s (e-folding in %.1f s: a factor %.3g in the %.0f s of "
+            "and at %.3g /s as %s integrates it at step %g s (e-folding in %.1f s: a factor %.3g in the %.0f s of "
             "descent left): once a disturbance (a gust) sets it off, the canopy's attitude and what follows from it "
             "depend on the step's numerical damping (a larger step damps the mode, a smaller one does not); see "
             "docs/validation.md, \"A light pure-drag canopy\"\n",
-            cmd, st->t_s, st->altitude_m, w, w / (2.0 * 3.14159265358979323846), st->re[k], r, h, 1.0 / r,
+            cmd, st->t_s, st->altitude_m, w, w / (2.0 * 3.14159265358979323846), st->re[k], r,
+            st->lstable ? "the Rosenbrock method (error-controlled)" : "RK4", h, 1.0 / r,
             exp(r * st->remaining_s), st->remaining_s);
     return 1;
 }

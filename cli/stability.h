@@ -27,6 +27,7 @@ typedef struct cli_stability {
     double re[32], im[32];
     double step_s;             /* the run's first step (auto: the auto step) */
     int retries;               /* step_retries: the halvings a diverging run may take */
+    int lstable;               /* integrator rosenbrock: L-stable, a mode grows at the equations' rate */
 } cli_stability;
 
 /* Runs the check for cfg's nominal model (nothing for 3-DOF). Never fails the command. */

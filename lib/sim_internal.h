@@ -194,7 +194,7 @@ struct chute_sim {
     /* The 6-DOF integrator (chute_integrator) and the Rosenbrock-W method's settings and
      * state (sim_rosenbrock.c): tolerances, step limits, the error control's next step. */
     int integrator;
-    double ros_rtol, ros_atol[4], ros_hmin, ros_hmax, ros_h;
+    double ros_rtol, ros_atol[4], ros_hmin, ros_hmax, ros_h, ros_errprev;
     uint64_t ros_rejected, ros_jacobians;
     /* the diagnostics (node, tensions) belong to the state ros_diag_y at ros_diag_t */
     int ros_diag_ok;

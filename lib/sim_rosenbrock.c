@@ -34,6 +34,9 @@
 /* ---------------------------------------------------------------- coefficients */
 
 #define ROS_S 4
+#ifndef ROS_PI
+#define ROS_PI 1
+#endif
 /* Rang and Angermann (2005), Table 4 (ROS34PW2): gamma, alpha_ij, gamma_ij, b_i, b^_i. */
 static const double ros_gamma = 4.3586652150845900e-01;
 static const double ros_alpha[ROS_S][ROS_S] = {
@@ -138,6 +141,7 @@ void chute_i_ros_defaults(chute_sim *s)
     s->ros_hmin = ROS_HMIN;
     s->ros_hmax = ROS_HMAX;
     s->ros_h = 0.0;
+    s->ros_errprev = 1.0;
     s->ros_diag_ok = 0;
 }
 
@@ -481,6 +485,8 @@ int chute_i_ros_advance(chute_sim *s, double dt)
         if (h > 1e-3) h = 1e-3;
         if (h < s->ros_hmin) h = s->ros_hmin;
     }
+    const int zoned = s->split_zones && s->wind && chute_i_wind_has_zones(s->wind);
+    const size_t nbodies = s->canopy ? 2 : 1;
     double J[CH_MAX_STATE * CH_MAX_STATE];
     ros_system S;
     layout(s, &S);
@@ -495,6 +501,19 @@ int chute_i_ros_advance(chute_sim *s, double dt)
             last = 1;
         } else if (h > 0.5 * rem) {
             h = 0.5 * rem; /* two even steps instead of a long and a sliver */
+        }
+        /* A gust-zone crossing inside the step: the step ends there (predicted from the state
+         * and its rate over this step, exact to third order in it), the body moves to the
+         * next zone and the step's last evaluation sees that zone's wind. */
+        size_t zbody = 0;
+        int zdir = 0, cross = 0;
+        if (zoned) {
+            double tau = chute_i_events_predict(s, chute_i_zone_events, nbodies, h, &zbody, &zdir);
+            if (tau < h - 1e-9 * h) {
+                h = tau;
+                cross = 1;
+                last = 0;
+            }
         }
         if (!have_j) {
             CH_TRY(chute_i_sim_jacobian(s, s->t, J));
@@ -549,16 +568,22 @@ int chute_i_ros_advance(chute_sim *s, double dt)
         if (accept) {
             if (quat_normalize(yt + 6) != 0 || (s->canopy && quat_normalize(yt + s->oc + 6) != 0)) accept = 0;
         }
+        size_t zone_was = s->zone[zbody];
         if (accept) {
+            if (cross) s->zone[zbody] = zdir > 0 ? s->zone[zbody] + 1 : s->zone[zbody] - 1;
             rc = chute_i_sim_rhs(s, last ? t_end : t0 + h, yt, fy);
+            if (rc != CHUTE_OK) s->zone[zbody] = zone_was;
             if (rc != CHUTE_OK && rc != CHUTE_E_DIVERGED && rc != CHUTE_E_SOLVER) return rc;
             if (rc != CHUTE_OK) accept = 0, err = HUGE_VAL;
         }
-        double fac = err > 0.0 ? 0.9 * pow(err, -1.0 / 3.0) : 4.0;
+        /* accepted: the PI controller (Gustafsson; Hairer and Wanner, Sec. IV.8, k = 3), which
+         * follows a smooth error without the grow-reject cycle; rejected: the plain one */
+        double ep = s->ros_errprev > 1e-4 ? s->ros_errprev : 1e-4;
+        double fac = !(err > 0.0) ? 4.0
+                     : (accept && ROS_PI ? 0.9 * pow(err, -0.7 / 3.0) * pow(ep, 0.4 / 3.0) : 0.9 * pow(err, -1.0 / 3.0));
         if (fac > 4.0) fac = 4.0;
         if (fac < 0.2) fac = 0.2;
         if (!accept) {
-            s->ros_rejected++;
             if (h <= s->ros_hmin * (1.0 + 1e-12)) {
                 s->ros_diag_ok = 0;
                 if (rc != CHUTE_OK) return rc;
@@ -571,18 +596,35 @@ int chute_i_ros_advance(chute_sim *s, double dt)
             if (h < s->ros_hmin) h = s->ros_hmin;
             continue;
         }
+        s->ros_errprev = err;
         memcpy(s->y, yt, n * sizeof *yt);
         memcpy(s->k1, fy, n * sizeof *fy);
         s->t = last ? t_end : t0 + h;
         diag_mark(s);
         s->counter[CHUTE_COUNTER_STEPS]++;
         sample_peaks(s);
+        if (zoned) {
+            /* a crossing the prediction missed (by more than 1e-4 of a zone): lock again */
+            int missed = 0;
+            for (size_t b = 0; b < nbodies; b++) {
+                double z = s->y[b ? s->oc + 2 : 2], below, above, slack = 1e-4 * s->wind->d_l;
+                chute_i_wind_zone_bounds(s->wind, s->zone[b], &below, &above);
+                if (z < below - slack || z > above + slack) missed = 1;
+            }
+            if (missed) {
+                chute_i_sim_sync_zones(s);
+                CH_TRY(chute_i_sim_rhs(s, s->t, s->y, s->k1));
+                diag_mark(s);
+            }
+        }
         have_j = 0;
         /* the step the control wants next; a last step cut to the grid does not shrink it */
         double hn = h * fac;
-        s->ros_h = last && hw > hn ? hw : hn;
+        /* a last step cut to a sliver of what the control asked for says little about the
+         * next one: the request stands */
+        s->ros_h = (last || cross) && h < 0.5 * hw ? hw : hn;
         if (last) break;
-        h = hn;
+        h = cross && h < 0.5 * hw ? hw : hn;
     }
     return CHUTE_OK;
 }

@@ -163,7 +163,7 @@ int chute_i_sim_step_failed(chute_sim *s, int rc, double dt)
  */
 int chute_i_sim_advance_plain(chute_sim *s, double dt)
 {
-    if (!s->split_zones || !s->wind || !chute_i_wind_has_zones(s->wind)) return chute_i_sim_base_step(s, dt);
+    if (!s->split_zones || !s->wind || !chute_i_wind_has_zones(s->wind) || s->integrator) return chute_i_sim_base_step(s, dt);
     size_t nbodies = s->canopy ? 2 : 1;
     double remaining = dt;
     while (remaining > 0.0) {
