@@ -9,7 +9,7 @@ from ._lib import lib as _f, decode as _decode
 from .errors import *  # noqa: F401,F403  (ChuteError and one subclass per status)
 from .errors import Busy, ChuteError, ConfigUnavailable, BY_STATUS as _BY_STATUS
 from .errors import __all__ as _errors_all
-from .enums import (AtmosphereModel, Counter, Distribution, FillKind, GustMode, McColumn, McInput, MeanWindKind,
+from .enums import (AtmosphereModel, Counter, Distribution, FillKind, GustMode, Integrator, McColumn, McInput, MeanWindKind,
                     Param, RecordColumn, SampleStatus, StageKind, Status, TriggerKind, TurbulenceModel, param_info)
 from .components import Atmosphere, Canopy, Network, Payload, Profile, Wind
 from .sim import BodyState, Interrupted, Landing, Sim, record_dtype
@@ -31,7 +31,7 @@ __all__ = [
     # configs read by the tool's own reader (libchute_config)
     "Config", "load_config",
     # enumerations and settings
-    "AtmosphereModel", "Counter", "Distribution", "FillKind", "GustMode", "McColumn", "McInput", "MeanWindKind",
+    "AtmosphereModel", "Counter", "Distribution", "FillKind", "GustMode", "Integrator", "McColumn", "McInput", "MeanWindKind",
     "Param", "RecordColumn", "SampleStatus", "StageKind", "Status", "TriggerKind", "TurbulenceModel", "param_info",
     # errors (one subclass of ChuteError per status, and these)
     "ChuteError", "ConfigUnavailable", "Busy",

@@ -118,6 +118,12 @@ class TurbulenceModel(_Fixed):
     VON_KARMAN = 2
 
 
+class Integrator(_Fixed):
+    """chute_integrator (sim.h, 1.3): the 6-DOF integrator. Strings "rk4", "rosenbrock" are accepted."""
+    RK4 = 0
+    ROSENBROCK = 1
+
+
 class Distribution(_Fixed):
     """chute_distribution (mc.h): NORMAL(a = mean, b = sd), UNIFORM on [a, b)."""
     NONE = 0

@@ -8,7 +8,7 @@ from ._handle import INT_MAX, INT_MIN, U64_MAX, Handle, as_array, as_int, dprop,
 from ._lib import RECORD_FN, SIM_PROGRESS_FN, decode, dptr, errbuf, lib
 from ._run import run_interruptible
 from .components import Atmosphere, Canopy, Network, Payload, Wind
-from .enums import Counter, FillKind, RecordColumn, StageKind, TriggerKind
+from .enums import Counter, FillKind, Integrator, RecordColumn, StageKind, TriggerKind
 from .errors import check, error_for
 
 Landing = namedtuple("Landing", "time position velocity")
@@ -132,6 +132,48 @@ class Sim(Handle):
     def solver(self, value):
         tol, it = value
         self._call("set_solver", float(tol), as_int(it, "Sim.solver iterations", INT_MIN, INT_MAX))
+
+    @property
+    def integrator(self):
+        """The 6-DOF integrator: Integrator.RK4 (default) or Integrator.ROSENBROCK (or "rk4", "rosenbrock")."""
+        v = C.c_int()
+        self._get("get_integrator", C.byref(v))
+        return Integrator(v.value)
+
+    @integrator.setter
+    def integrator(self, value):
+        self._call("set_integrator", int(Integrator.parse(value)))
+
+    @property
+    def rosenbrock_tolerance(self):
+        """(rtol, (atol position m, velocity m/s, quaternion, rate rad/s)) of the Rosenbrock integrator."""
+        r, a = C.c_double(), (C.c_double * 4)()
+        self._get("get_rosenbrock_tolerance", C.byref(r), a)
+        return r.value, tuple(a)
+
+    @rosenbrock_tolerance.setter
+    def rosenbrock_tolerance(self, value):
+        rtol, atol = value
+        self._call("set_rosenbrock_tolerance", float(rtol), (C.c_double * 4)(*as_array(atol, "atol", 4)))
+
+    @property
+    def rosenbrock_step_limits(self):
+        """(smallest, largest) internal step of the Rosenbrock integrator, s."""
+        a, b = C.c_double(), C.c_double()
+        self._get("get_rosenbrock_step_limits", C.byref(a), C.byref(b))
+        return a.value, b.value
+
+    @rosenbrock_step_limits.setter
+    def rosenbrock_step_limits(self, value):
+        lo, hi = value
+        self._call("set_rosenbrock_step_limits", float(lo), float(hi))
+
+    @property
+    def rosenbrock_stats(self):
+        """(rejected steps, Jacobians built) of the Rosenbrock integrator since creation or reset_counters()."""
+        a, b = C.c_uint64(), C.c_uint64()
+        self._get("get_rosenbrock_stats", C.byref(a), C.byref(b))
+        return a.value, b.value
 
     @property
     def max_steps(self):
