@@ -124,13 +124,16 @@ void chute_i_ros_coefficients(double *gamma, double alpha[16], double gam[16], d
 #define SIM_CHECK(s) do { if (!(s)) return CHUTE_E_INVALID_ARG; chute_i_clear(&(s)->err); } while (0)
 
 /*
- * Defaults, argued in docs/model.md: the landing is wanted within 1 cm of converged after
- * ~50 s and a few hundred accepted steps, so a position error of 0.1 mm per step
- * is the budget; velocities (of 5-30 m/s) to 1 mm/s, rates to 1 mrad/s and the attitude to
- * 1e-5 (2 mrad) keep the trim angle well inside 0.05 deg.
+ * Defaults, measured on case P (docs/validation.md): a landing within 1 cm of converged RK4
+ * after ~50 s needs positions to 1e-5 m and velocities to 1e-4 m/s (+ 1e-5 relative) per
+ * step in 2-D gusts, where the canopy's plane swing takes its angle of attack through 0 (a
+ * kink of the coefficient tables in |alpha|) twice a period. The attitude (1e-3) and the
+ * rates (0.1 rad/s) are held loosely: their error is dominated by the canopy's pitch ring on
+ * the riser (~180 rad/s), which the L-stable method damps and which does not move the
+ * landing; held to 1e-3 rad/s it would resolve that ring and keep the step at RK4's.
  */
-#define ROS_RTOL 1e-4
-static const double ros_atol_default[4] = {1e-4, 1e-3, 1e-5, 1e-3};
+#define ROS_RTOL 1e-5
+static const double ros_atol_default[4] = {1e-5, 1e-4, 1e-3, 1e-1};
 #define ROS_HMIN 1e-7
 #define ROS_HMAX 1.0
 

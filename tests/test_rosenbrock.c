@@ -5,7 +5,7 @@
  *   - the observed order on a smooth problem (a hanging payload's bounce and swing) is 3;
  *   - the analytic Jacobian (sim_jacobian.c) against central differences of the whole
  *     equations of motion, block by block, on case P in gusts;
- *   - case P lands within 1 cm of converged RK4, calm and in 3-D gusts;
+ *   - case P lands within 1 cm of converged RK4, calm and in 2-D and 3-D gusts;
  *   - the settings: defaults, bounds, errors naming the parameter; RK4 stays the default.
  */
 #include <math.h>
@@ -164,7 +164,7 @@ static chute_sim *case_p(int gust, int integrator)
     chute_wind *w = NULL;
     chute_sim *s = NULL;
     char err[256];
-    if (gust) assert_ok(chute_case_p_wind_create(CHUTE_GUST_3D, 8.0, &w, err, sizeof err));
+    if (gust) assert_ok(chute_case_p_wind_create(gust == 2 ? CHUTE_GUST_2D : CHUTE_GUST_3D, 8.0, &w, err, sizeof err));
     assert_ok(chute_case_p_create(1, w, &s, err, sizeof err));
     if (w) assert_ok(chute_sim_draw_wind(s, 1, 0));
     chute_wind_destroy(w);
@@ -231,20 +231,21 @@ static void land(int gust, int integrator, double dt, double out[4])
 static void test_case_p_landings(void **state)
 {
     (void)state;
-    for (int gust = 0; gust < 2; gust++) {
+    /* calm, 2-D gusts (the plane swing takes alpha through 0: the hardest for the error
+     * control) and 3-D gusts, seed 1 */
+    for (int gust = 0; gust <= 3; gust += 1 + (gust == 0)) {
         double ref[4], ros[4];
         /* RK4 at 1 ms: its landings at 10, 2 and 1 ms agree to 4 mm (docs/validation.md) */
         land(gust, CHUTE_INTEGRATOR_RK4, 0.001, ref);
         land(gust, CHUTE_INTEGRATOR_ROSENBROCK, CHUTE_ROSENBROCK_AUTO_GRID_S, ros);
         double d = hypot(ros[0] - ref[0], ros[1] - ref[1]);
         printf("case P T1 %s: landing %.2f mm from RK4 at 1 ms, t %+.2e s, peak riser %+.2f %%\n",
-               gust ? "3-D gusts" : "calm", 1e3 * d, ros[2] - ref[2], 100.0 * (ros[3] / ref[3] - 1.0));
+               gust == 3 ? "3-D gusts" : gust == 2 ? "2-D gusts" : "calm", 1e3 * d, ros[2] - ref[2], 100.0 * (ros[3] / ref[3] - 1.0));
         assert_true(d < 0.01);                  /* 1 cm: the aim */
         assert_true(fabs(ros[2] - ref[2]) < 2e-3); /* 1 cm of height at ~5 m/s */
         /* The peak, sampled at the internal steps' ends (a parabola through the last three,
-     * peaks.c): measured 0.53 % low in both, against the 0.5 % aimed at (docs/validation.md);
-     * 1 % holds it from getting worse. */
-        assert_true(fabs(ros[3] / ref[3] - 1.0) < 0.01);
+     * peaks.c): measured 0.16-0.17 % low; 0.5 % is the aim. */
+        assert_true(fabs(ros[3] / ref[3] - 1.0) < 0.005);
     }
 }
 
@@ -268,9 +269,11 @@ static void test_settings(void **state)
     assert_contains(chute_sim_last_error(s), "integrator");
     double rtol, atol[4];
     assert_ok(chute_sim_get_rosenbrock_tolerance(s, &rtol, atol));
-    assert_near(rtol, 1e-4, 0.0);
-    const double bad[4] = {1e-4, -1.0, 1e-5, 1e-3};
-    assert_status(chute_sim_set_rosenbrock_tolerance(s, 1e-4, bad), CHUTE_E_INVALID_ARG);
+    assert_near(rtol, 1e-5, 0.0);
+    assert_near(atol[0], 1e-5, 0.0);
+    assert_near(atol[3], 0.1, 0.0);
+    const double bad[4] = {1e-5, -1.0, 1e-3, 0.1};
+    assert_status(chute_sim_set_rosenbrock_tolerance(s, 1e-5, bad), CHUTE_E_INVALID_ARG);
     assert_contains(chute_sim_last_error(s), "atol velocity_m_s");
     assert_status(chute_sim_set_rosenbrock_tolerance(s, 0.5, atol), CHUTE_E_INVALID_ARG);
     assert_contains(chute_sim_last_error(s), "rtol");

@@ -533,7 +533,8 @@ CHUTE_API int chute_sim_get_integrator(const chute_sim *sim, int *integrator);
  * the state of e_i / (atol_b + rtol |y_i|) is at most 1, with atol per block b of
  * atol[0] positions (m; no relative part: a position is a coordinate, not a size), atol[1]
  * velocities (m/s), atol[2] quaternion components, atol[3] angular rates (rad/s). rtol in
- * (0, 0.1], each atol > 0 and finite. Defaults: rtol 1e-4, atol {1e-4, 1e-3, 1e-5, 1e-3}.
+ * (0, 0.1], each atol > 0 and finite. Defaults: rtol 1e-5, atol {1e-5, 1e-4, 1e-3, 0.1}
+ * (docs/model.md, "Rosenbrock-W integrator").
  */
 CHUTE_API int chute_sim_set_rosenbrock_tolerance(chute_sim *sim, double rtol, const double atol[4]);
 CHUTE_API int chute_sim_get_rosenbrock_tolerance(const chute_sim *sim, double *rtol, double atol[4]);

@@ -14,7 +14,7 @@ def test_default_is_rk4_and_settings_round_trip():
     sim.integrator = "rosenbrock"
     assert sim.integrator == chute.Integrator.ROSENBROCK
     rtol, atol = sim.rosenbrock_tolerance
-    assert rtol == 1e-4 and atol == (1e-4, 1e-3, 1e-5, 1e-3)
+    assert rtol == 1e-5 and atol == (1e-5, 1e-4, 1e-3, 0.1)
     sim.rosenbrock_tolerance = (2e-4, (1e-3, 1e-2, 1e-4, 1e-2))
     assert sim.rosenbrock_tolerance == (2e-4, (1e-3, 1e-2, 1e-4, 1e-2))
     sim.rosenbrock_step_limits = (1e-6, 0.5)
@@ -26,9 +26,9 @@ def test_bad_values_name_the_parameter():
     with pytest.raises(ValueError, match="Integrator"):
         sim.integrator = 7
     with pytest.raises(chute.ChuteError, match="rtol"):
-        sim.rosenbrock_tolerance = (0.0, (1e-4, 1e-3, 1e-5, 1e-3))
+        sim.rosenbrock_tolerance = (0.0, (1e-5, 1e-4, 1e-3, 0.1))
     with pytest.raises(chute.ChuteError, match="atol velocity"):
-        sim.rosenbrock_tolerance = (1e-4, (1e-4, float("nan"), 1e-5, 1e-3))
+        sim.rosenbrock_tolerance = (1e-5, (1e-5, float("nan"), 1e-3, 0.1))
     with pytest.raises(chute.ChuteError, match="min_step"):
         sim.rosenbrock_step_limits = (1.0, 0.5)
 
