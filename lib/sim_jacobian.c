@@ -103,25 +103,26 @@ static void aero_eval(const aero_body *a, const double v[3], const double q[4], 
     v3_cross(M, zb, F);
 }
 
-/* dF (3 x 7) and dM (3 x 7) in (v, q) by central differences. */
-static void aero_jac(const aero_body *a, const double v[3], const double q[4], double dF[21], double dM[21])
+/* dF (3 x 7) and dM (3 x 7) in (v, q) by forward differences from F0, M0 at (v, q): the
+ * W-method needs the Jacobian to a few digits, and a relative step of 1e-7 (the velocity;
+ * 1e-8 the unit quaternion) gives about 7 against eps / h + h |f''| / 2. */
+static void aero_jac(const aero_body *a, const double v[3], const double q[4], const double F0[3], const double M0[3],
+                     double dF[21], double dM[21])
 {
-    double vv[3], qq[4], Fp[3], Fm[3], Mp[3], Mm[3];
+    double vv[3], qq[4], Fp[3], Mp[3];
     double V = v3_norm(v);
+    v3_copy(vv, v);
+    memcpy(qq, q, sizeof qq);
     for (int j = 0; j < 7; j++) {
-        double h = j < 3 ? 1e-6 * (V > 1.0 ? V : 1.0) : 1e-7;
-        v3_copy(vv, v);
-        memcpy(qq, q, sizeof qq);
+        double h = j < 3 ? 1e-7 * (V > 1.0 ? V : 1.0) : 1e-8;
         double *x = j < 3 ? vv + j : qq + (j - 3), x0 = *x;
         *x = x0 + h;
         aero_eval(a, vv, qq, Fp, Mp);
         double hp = *x - x0;
-        *x = x0 - h;
-        aero_eval(a, vv, qq, Fm, Mm);
-        double hm = x0 - *x;
+        *x = x0;
         for (int i = 0; i < 3; i++) {
-            dF[i * 7 + j] = (Fp[i] - Fm[i]) / (hp + hm);
-            dM[i * 7 + j] = (Mp[i] - Mm[i]) / (hp + hm);
+            dF[i * 7 + j] = (Fp[i] - F0[i]) / hp;
+            dM[i * 7 + j] = (Mp[i] - M0[i]) / hp;
         }
     }
 }
@@ -173,6 +174,21 @@ int chute_i_sim_jacobian(chute_sim *s, double t, double *J)
     if (s->massive_node)
         for (int i = 0; i < 3; i++) J[(s->on + i) * n + s->on + 3 + i] = 1.0;
 
+    /* The columns a force or moment can depend on: the bodies' positions and attitudes (the
+     * lines), their velocities (the air), a massive confluence point's position; the loops
+     * below run over these only (the rest of each row is zero). */
+    size_t lc[CH_MAX_STATE], nlc = 0, fc[CH_MAX_STATE], nfc = 0;
+    for (size_t b = 0; b < nb; b++) {
+        for (size_t k = 0; k < 3; k++) lc[nlc++] = off[b] + k;
+        for (size_t k = 6; k < 10; k++) lc[nlc++] = off[b] + k;
+    }
+    if (s->massive_node)
+        for (size_t k = 0; k < 3; k++) lc[nlc++] = s->on + k;
+    memcpy(fc, lc, nlc * sizeof *lc);
+    nfc = nlc;
+    for (size_t b = 0; b < nb; b++)
+        for (size_t k = 3; k < 6; k++) fc[nfc++] = off[b] + k;
+
     /* Force and moment derivatives of each body (3 x n each), then into the rows. */
     double dF[2][3 * CH_MAX_STATE], dM[2][3 * CH_MAX_STATE], Mtot[2][3] = {{0}};
     memset(dF, 0, sizeof dF);
@@ -185,8 +201,9 @@ int chute_i_sim_jacobian(chute_sim *s, double t, double *J)
     {
         aero_body a = {pl->coef.n ? &pl->coef : NULL, 1.0, 1.0, pl->area, s->rho_payload, pl->c_d, 0.0, {0, 0, 0}};
         v3_copy(a.w, s->wind_payload);
-        double aF[21], aM[21];
-        aero_jac(&a, y + 3, y + 6, aF, aM);
+        double aF[21], aM[21], F0[3], M0[3];
+        aero_eval(&a, y + 3, y + 6, F0, M0);
+        aero_jac(&a, y + 3, y + 6, F0, M0, aF, aM);
         for (int i = 0; i < 3; i++)
             for (int j = 0; j < 7; j++) dF[0][i * n + (j < 3 ? 3 + j : 6 + (j - 3))] += aF[i * 7 + j];
     }
@@ -265,14 +282,16 @@ int chute_i_sim_jacobian(chute_sim *s, double t, double *J)
                     KE[j][r * n + o + 6 + c] = v;
                 }
             }
-            for (int r = 0; r < 3 * (int)n; r++) sumKE[r] += KE[j][r];
+            for (int r = 0; r < 3; r++)
+                for (size_t k = 0; k < nlc; k++) sumKE[r * n + lc[k]] += KE[j][r * n + lc[k]];
         }
         /* dx/dy = H^-1 sum_j K_j da_j/dy (massless) */
         double dX[3 * CH_MAX_STATE];
         memset(dX, 0, sizeof dX);
         if (coupled)
             for (int r = 0; r < 3; r++)
-                for (size_t c = 0; c < n; c++) {
+                for (size_t kc = 0; kc < nlc; kc++) {
+                    size_t c = lc[kc];
                     double v = 0.0;
                     for (int k = 0; k < 3; k++) v += Hi[r * 3 + k] * sumKE[k * n + c];
                     dX[r * n + c] = v;
@@ -283,13 +302,15 @@ int chute_i_sim_jacobian(chute_sim *s, double t, double *J)
             /* df_i/dy = -K_i (da_i/dy - dx/dy) */
             double dfi[3 * CH_MAX_STATE];
             for (int r = 0; r < 3; r++)
-                for (size_t c = 0; c < n; c++) {
+                for (size_t kc = 0; kc < nlc; kc++) {
+                    size_t c = lc[kc];
                     double v = -KE[i][r * n + c];
                     for (int k = 0; k < 3; k++) v += K[i][r * 3 + k] * dX[k * n + c];
                     dfi[r * n + c] = v;
                 }
             if (s->massive_node)
-                for (int r = 0; r < 3 * (int)n; r++) dFn[r] -= dfi[r];
+                for (int r = 0; r < 3; r++)
+                    for (size_t kc = 0; kc < nlc; kc++) dFn[r * n + lc[kc]] -= dfi[r * n + lc[kc]];
             int b = body[i];
             if (b < 0) continue;
             double X[9];
@@ -298,7 +319,8 @@ int chute_i_sim_jacobian(chute_sim *s, double t, double *J)
             v3_cross(m, rho_[i], f[i]);
             v3_add(Mtot[b], Mtot[b], m);
             for (int r = 0; r < 3; r++)
-                for (size_t c = 0; c < n; c++) {
+                for (size_t kc = 0; kc < nlc; kc++) {
+                    size_t c = lc[kc];
                     dF[b][r * n + c] += dfi[r * n + c];
                     double v = 0.0;
                     for (int k = 0; k < 3; k++) v += X[r * 3 + k] * dfi[k * n + c];
@@ -334,8 +356,8 @@ int chute_i_sim_jacobian(chute_sim *s, double t, double *J)
         aero_body a = {&cp->coef, cp->ct_scale, cp->cn_scale, fr * cp->S0, rc, 0.0, cp->l_p, {0, 0, 0}};
         v3_copy(a.w, wc);
         double aF[21], aM[21], F0[3], M0[3];
-        aero_jac(&a, C + 3, C + 6, aF, aM);
         aero_eval(&a, C + 3, C + 6, F0, M0);
+        aero_jac(&a, C + 3, C + 6, F0, M0, aF, aM);
         v3_add(Mtot[1], Mtot[1], M0);
         for (int i = 0; i < 3; i++)
             for (int j = 0; j < 7; j++) {
@@ -354,7 +376,8 @@ int chute_i_sim_jacobian(chute_sim *s, double t, double *J)
         size_t o = off[b];
         const double *Rb = R[b], *Ji = b ? s->canopy->Jinv : pl->Jinv;
         /* velocity rows: payload F / m; canopy R Dm R^T F */
-        for (size_t c = 0; c < n; c++) {
+        for (size_t kc = 0; kc < nfc; kc++) {
+            size_t c = fc[kc];
             double g[3] = {dF[b][c], dF[b][n + c], dF[b][2 * n + c]}, a[3];
             if (b == 0) {
                 v3_scale(a, g, 1.0 / pl->mass);
@@ -369,7 +392,8 @@ int chute_i_sim_jacobian(chute_sim *s, double t, double *J)
         /* rate rows: J^-1 (R^T dM + d(R^T M)/dq) */
         double DT[12];
         rot_dq(DT, y + o + 6, Mtot[b], -1.0);
-        for (size_t c = 0; c < n; c++) {
+        for (size_t kc = 0; kc < nfc; kc++) {
+            size_t c = fc[kc];
             double g[3] = {dM[b][c], dM[b][n + c], dM[b][2 * n + c]}, gb[3], a[3];
             m3_tmul_v(gb, Rb, g);
             if (c >= o + 6 && c < o + 10)
@@ -381,7 +405,7 @@ int chute_i_sim_jacobian(chute_sim *s, double t, double *J)
     if (s->massive_node) {
         double m = net->confluence_mass;
         for (int i = 0; i < 3; i++)
-            for (size_t c = 0; c < n; c++) J[(s->on + 3 + i) * n + c] = dFn[i * n + c] / m;
+            for (size_t kc = 0; kc < nlc; kc++) J[(s->on + 3 + i) * n + lc[kc]] = dFn[i * n + lc[kc]] / m;
     }
     return CHUTE_OK;
 }
