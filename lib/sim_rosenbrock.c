@@ -20,11 +20,12 @@
  * point) are solved by LU with partial pivoting.
  *
  * Step control: the error e = y1 - y1^ in the weighted RMS norm of the tolerances
- * (chute_sim_set_rosenbrock_tolerance); a step with norm <= 1 is accepted, and the next step is
- * h * min(4, max(0.2, 0.9 err^(-1/3))) (the embedded order 2: Hairer and Wanner, Sec. IV.8),
- * not grown after a rejection. Steps end on the caller's grid: chute_i_ros_advance(s, dt)
- * reaches t + dt exactly, the last step shortened, and the step the control wanted is kept
- * for the next call.
+ * (chute_sim_set_rosenbrock_tolerance); a step with norm <= 1 is accepted and the next one is
+ * h * 0.9 err^(-0.7/3) err_prev^(0.4/3) (the PI controller; embedded order 2: Hairer and
+ * Wanner, Sec. IV.8), a rejected one is cut by max(0.2, 0.9 err^(-1/3)) <= 0.5; growth at
+ * most 4x. Steps end on the caller's grid: chute_i_ros_advance(s, dt) reaches t + dt
+ * exactly, the last step shortened, and the step the control wanted is kept for the next
+ * call. Gust-zone crossings are predicted inside each step, which then ends there.
  */
 #include <stdio.h>
 #include <string.h>
@@ -34,8 +35,10 @@
 /* ---------------------------------------------------------------- coefficients */
 
 #define ROS_S 4
-#ifndef ROS_PI
-#define ROS_PI 1
+/* Accepted steps a Jacobian is held for (a W-method keeps its order with an old one): 3
+ * saved 17 % of the instructions of case P in gusts against 1, at the same landings. */
+#ifndef ROS_JKEEP
+#define ROS_JKEEP 3
 #endif
 /* Rang and Angermann (2005), Table 4 (ROS34PW2): gamma, alpha_ij, gamma_ij, b_i, b^_i. */
 static const double ros_gamma = 4.3586652150845900e-01;
@@ -91,21 +94,6 @@ static void method_init(ros_method *M)
         for (int k = 0; k < i; k++) al += ros_alpha[i][k];
         M->alpha[i] = al;
     }
-}
-
-static const ros_method *method(void)
-{
-    /* Computed on first use; the computation is deterministic, so two threads racing to it
-     * write the same bits (and the flag after them). */
-    static ros_method M;
-    static _Atomic int ready;
-    if (!atomic_load_explicit(&ready, memory_order_acquire)) {
-        ros_method tmp;
-        method_init(&tmp);
-        M = tmp;
-        atomic_store_explicit(&ready, 1, memory_order_release);
-    }
-    return &M;
 }
 
 /* Exposed to the tests: the published coefficients (order conditions). */
@@ -464,7 +452,11 @@ static void diag_mark(chute_sim *s)
 
 int chute_i_ros_advance(chute_sim *s, double dt)
 {
-    const ros_method *M = method();
+    /* The transformed coefficients, computed here (a few hundred operations per grid step)
+     * rather than cached in a static that threads would race to fill. */
+    ros_method Mc;
+    method_init(&Mc);
+    const ros_method *M = &Mc;
     const size_t n = s->ny;
     if (!s->zones_valid || !s->k1_valid || !diag_current(s)) {
         if (!s->zones_valid) chute_i_sim_sync_zones(s);
@@ -493,7 +485,8 @@ int chute_i_ros_advance(chute_sim *s, double dt)
     double J[CH_MAX_STATE * CH_MAX_STATE];
     ros_system S;
     layout(s, &S);
-    int have_j = 0;
+    int have_j = 0, jage = 0; /* the Jacobian is held for up to ROS_JKEEP accepted steps */
+    double h_fact = 0.0;      /* the step the matrix was last factored for */
     while (s->t < t_end) {
         double rem = t_end - s->t;
         int last = 0;
@@ -522,10 +515,13 @@ int chute_i_ros_advance(chute_sim *s, double dt)
             CH_TRY(chute_i_sim_jacobian(s, s->t, J));
             s->ros_jacobians++;
             have_j = 1;
+            jage = 0;
+            h_fact = 0.0;
         }
-        if (factor(&S, J, 1.0 / (h * ros_gamma)) != 0)
+        if (h != h_fact && factor(&S, J, 1.0 / (h * ros_gamma)) != 0)
             return chute_i_fail(&s->err, CHUTE_E_DIVERGED,
                                 "the Rosenbrock step's matrix is singular at t = %.6g s (h = %g s)", s->t, h);
+        h_fact = h;
         double u[ROS_S][CH_MAX_STATE], yt[CH_MAX_STATE] = {0}, rhs[CH_MAX_STATE], f[CH_MAX_STATE];
         const double t0 = s->t;
         int rc = CHUTE_OK;
@@ -583,7 +579,7 @@ int chute_i_ros_advance(chute_sim *s, double dt)
          * follows a smooth error without the grow-reject cycle; rejected: the plain one */
         double ep = s->ros_errprev > 1e-4 ? s->ros_errprev : 1e-4;
         double fac = !(err > 0.0) ? 4.0
-                     : (accept && ROS_PI ? 0.9 * pow(err, -0.7 / 3.0) * pow(ep, 0.4 / 3.0) : 0.9 * pow(err, -1.0 / 3.0));
+                     : (accept ? 0.9 * pow(err, -0.7 / 3.0) * pow(ep, 0.4 / 3.0) : 0.9 * pow(err, -1.0 / 3.0));
         if (fac > 4.0) fac = 4.0;
         if (fac < 0.2) fac = 0.2;
         if (!accept) {
@@ -595,6 +591,7 @@ int chute_i_ros_advance(chute_sim *s, double dt)
                                     "tolerance)", s->ros_hmin, t0, err);
             }
             chute_i_clear(&s->err);
+            if (jage > 0) have_j = 0; /* a held Jacobian: rebuilt here before the step is cut */
             h *= fac > 0.5 ? 0.5 : fac;
             if (h < s->ros_hmin) h = s->ros_hmin;
             continue;
@@ -620,9 +617,11 @@ int chute_i_ros_advance(chute_sim *s, double dt)
                 diag_mark(s);
             }
         }
-        have_j = 0;
-        /* the step the control wants next; a last step cut to the grid does not shrink it */
+        if (++jage >= ROS_JKEEP) have_j = 0;
+        /* the step the control wants next; a last step cut to the grid does not shrink it.
+         * With the Jacobian held, a growth below 20 % keeps the step and its factors. */
         double hn = h * fac;
+        if (have_j && fac > 1.0 && fac < 1.2) hn = h;
         /* a last step cut to a sliver of what the control asked for says little about the
          * next one: the request stands */
         s->ros_h = (last || cross) && h < 0.5 * hw ? hw : hn;

@@ -45,5 +45,5 @@ def test_calm_case_p_lands_with_converged_rk4():
     assert abs(land.time - t_ref) < 2e-4
     rejected, jacobians = sim.rosenbrock_stats
     steps = sim.counters["steps"]
-    assert jacobians == steps  # one Jacobian per accepted step, kept through rejections
+    assert steps / 3 <= jacobians <= steps + rejected  # held for up to 3 accepted steps, rebuilt at a rejection
     assert steps < 0.5 * t_ref / 0.01  # far fewer steps than RK4's 0.01 s
