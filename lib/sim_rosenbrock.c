@@ -240,6 +240,10 @@ typedef struct ros_system {
     double QW[2][12];                /* (c I - J_qq)^-1 J_qw per body (4 x 3) */
     double LU[CH_MAX_STATE * CH_MAX_STATE];
     int piv[CH_MAX_STATE];
+    /* the eliminated unknowns' part of each reduced row's right-hand side: row k takes
+     * G[k] . (b_r of the position rows, Qm b_q of the quaternion rows) (J / c and J) */
+    size_t ng;
+    double G[CH_MAX_STATE * CH_MAX_STATE];
 } ros_system;
 
 static void layout(const chute_sim *s, ros_system *S)
@@ -359,31 +363,36 @@ static int factor(ros_system *S, const double *J, double c)
             }
         }
     }
+    S->ng = S->npos + 4 * S->nb;
+    for (size_t k = 0; k < m; k++) {
+        size_t row = S->dyn[k];
+        double *g = S->G + k * S->ng;
+        for (size_t p = 0; p < S->npos; p++) g[p] = J[row * n + S->posrow[p]] / c;
+        for (size_t b = 0; b < S->nb; b++)
+            for (int i = 0; i < 4; i++) g[S->npos + 4 * b + (size_t)i] = J[row * n + S->qrow[b] + (size_t)i];
+    }
     return lu_factor(m, S->LU, S->piv);
 }
 
-/* Solves (c I - J) x = rhs (length ny) into x. */
-static void solve(const ros_system *S, const double *J, const double *rhs, double *x)
+/* Solves (c I - J) x = rhs (length ny) into x, with the matrix factor() prepared. */
+static void solve(const ros_system *S, const double *rhs, double *x)
 {
-    const size_t n = S->ny, m = S->m;
+    const size_t m = S->m, ng = S->ng;
     const double c = S->c;
-    double qb[2][4]; /* Qm b_q per body */
+    double w[CH_MAX_STATE]; /* b_r of the position rows, then Qm b_q per body */
+    for (size_t p = 0; p < S->npos; p++) w[p] = rhs[S->posrow[p]];
+    double *qb = w + S->npos;
     for (size_t b = 0; b < S->nb; b++)
         for (int i = 0; i < 4; i++) {
             double v = 0.0;
             for (int k = 0; k < 4; k++) v += S->Qm[b][i * 4 + k] * rhs[S->qrow[b] + k];
-            qb[b][i] = v;
+            qb[4 * b + (size_t)i] = v;
         }
     double z[CH_MAX_STATE];
     for (size_t k = 0; k < m; k++) {
-        size_t row = S->dyn[k];
-        double v = rhs[row];
-        for (size_t p = 0; p < S->npos; p++) {
-            size_t r = S->posrow[p];
-            v += J[row * n + r] * rhs[r] / c;
-        }
-        for (size_t b = 0; b < S->nb; b++)
-            for (int i = 0; i < 4; i++) v += J[row * n + S->qrow[b] + i] * qb[b][i];
+        const double *g = S->G + k * ng;
+        double v = rhs[S->dyn[k]];
+        for (size_t j = 0; j < ng; j++) v += g[j] * w[j];
         z[k] = v;
     }
     lu_solve(m, S->LU, S->piv, z);
@@ -393,10 +402,10 @@ static void solve(const ros_system *S, const double *J, const double *rhs, doubl
         x[r] = (rhs[r] + x[VEL_OF(r)]) / c;
     }
     for (size_t b = 0; b < S->nb; b++) {
-        size_t q = S->qrow[b], w = S->wrow[b];
+        size_t q = S->qrow[b], wr = S->wrow[b];
         for (int i = 0; i < 4; i++) {
-            double v = qb[b][i];
-            for (int j = 0; j < 3; j++) v += S->QW[b][i * 3 + j] * x[w + j];
+            double v = qb[4 * b + (size_t)i];
+            for (int j = 0; j < 3; j++) v += S->QW[b][i * 3 + j] * x[wr + j];
             x[q + i] = v;
         }
     }
@@ -542,7 +551,7 @@ int chute_i_ros_advance(chute_sim *s, double dt)
                 for (int j = 0; j < i; j++) v += (M->c[i][j] / h) * u[j][k];
                 rhs[k] = v;
             }
-            solve(&S, J, rhs, u[i]);
+            solve(&S, rhs, u[i]);
         }
         double err = HUGE_VAL;
         if (rc == CHUTE_OK) {
