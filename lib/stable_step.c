@@ -344,7 +344,7 @@ int chute_sim_estimate_stable_step(const chute_sim *s, double *dt)
 int chute_sim_get_auto_step(const chute_sim *s, double *dt)
 {
     if (!s || !dt) return CHUTE_E_INVALID_ARG;
-    if (s->integrator == CHUTE_INTEGRATOR_ROSENBROCK) return *dt = CHUTE_ROSENBROCK_AUTO_GRID_S, CHUTE_OK;
+    if (s->integrator == CHUTE_INTEGRATOR_ROSENBROCK && s->model == CHUTE_MODEL_6DOF) return *dt = CHUTE_ROSENBROCK_AUTO_GRID_S, CHUTE_OK;
     double stable;
     CH_TRY(stable_step_at(s, reference_tension(s), &stable));
     /* The default step is the accuracy the project measured (docs/performance.md: case P lands
