@@ -1,4 +1,4 @@
-/* The release window from one landing cloud: see carp.h. */
+/* The release window from one landing cloud: see carp.h; the search is the library's chute_carp_window_compute. */
 #include "carp.h"
 #include <math.h>
 #include <stdio.h>
@@ -18,44 +18,32 @@ int carp_curve_compute(const cli_config *cfg, size_t zone, size_t n, const doubl
                        const double u[2], double half, double step, double threshold, carp_curve *c)
 {
     memset(c, 0, sizeof *c);
-    /* A symmetric grid with 0 on it: k = -m .. m, s = k step. */
-    double mf = floor(half / step);
-    if (!(mf >= 1) || mf > 1e6) {
-        fprintf(stderr, "chute carp: carp.half_length_m / carp.step_m = %g grid points each side: need 1 .. 1e6\n", mf);
+    size_t np;
+    if (chute_carp_grid_points(half, step, &np) != CHUTE_OK) {
+        fprintf(stderr, "chute carp: carp.half_length_m / carp.step_m = %g grid points each side: need 1 .. 1e6\n",
+                floor(half / step));
         return -1;
     }
-    size_t m = (size_t)mf;
-    c->n = 2 * m + 1;
-    c->s = malloc(c->n * sizeof *c->s);
-    c->p = malloc(c->n * sizeof *c->p);
+    c->s = malloc(np * sizeof *c->s);
+    c->p = malloc(np * sizeof *c->p);
     if (!c->s || !c->p) {
         fprintf(stderr, "chute carp: out of memory\n");
         carp_curve_free(c);
         return -1;
     }
-    for (size_t j = 0; j < c->n; j++) {
-        c->s[j] = ((double)j - (double)m) * step;
-        /* Eq. 41: the cloud released at CARP + s u is the cloud at the CARP moved by s u. */
-        if (zone_probability(cfg, zone, n, x, y, c->s[j] * u[0], c->s[j] * u[1], &c->p[j]) != 0) {
-            carp_curve_free(c);
-            return -1;
-        }
+    const cfg_zone *z = &cfg->plan.zones[zone];
+    const chute_zone lz = {z->n, z->x, z->y};
+    chute_carp_window w = CHUTE_CARP_WINDOW_INIT;
+    if (chute_carp_window_compute(&lz, n, x, y, u, half, step, threshold, ZONE_CONFIDENCE, np, c->s, c->p, &w) !=
+        CHUTE_OK) {
+        fprintf(stderr, "chute: zone %zu: the landing points or vertices are not finite\n", zone);
+        carp_curve_free(c);
+        return -1;
     }
-    /* The best offset: the highest P; on a plateau of equal values, its middle (nearest 0 on a tie). */
-    size_t first = 0;
-    for (size_t j = 1; j < c->n; j++)
-        if (c->p[j].k > c->p[first].k) first = j;
-    size_t last = first;
-    while (last + 1 < c->n && c->p[last + 1].k == c->p[first].k) last++;
-    c->best = (first + last) / 2;
-    if (first <= m && m <= last) c->best = m; /* the CARP itself is on the plateau: keep it */
-    /* Eq. 42: the window, grown from the best point while P >= threshold. */
-    c->have_window = c->p[c->best].p >= threshold;
-    if (c->have_window) {
-        c->lo = c->hi = c->best;
-        while (c->lo > 0 && c->p[c->lo - 1].p >= threshold) c->lo--;
-        while (c->hi + 1 < c->n && c->p[c->hi + 1].p >= threshold) c->hi++;
-        c->clipped = c->lo == 0 || c->hi == c->n - 1;
-    }
+    c->n = w.npoints;
+    c->best = w.best;
+    c->have_window = w.have_window;
+    c->lo = w.lo, c->hi = w.hi;
+    c->clipped = w.clipped;
     return 0;
 }

@@ -1,5 +1,6 @@
 /*
- * The release window of `chute carp` from one landing cloud (docs/model.md, Eqs. 41-42).
+ * The release window of `chute carp` from one landing cloud (docs/model.md, Eqs. 41-42), by
+ * the library (chute_carp_window_compute, include/chute/plan.h).
  *
  * With a wind that depends only on altitude (no GRIB 3-D field) nothing in the model depends
  * on the horizontal position, so releasing at p + s u (u the unit vector of the track) moves

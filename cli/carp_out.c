@@ -145,7 +145,7 @@ void carp_write_csv(FILE *f, const carp_solution *s)
         const zone_p *q = &s->curve.p[j];
         double o = off(s, j);
         double x = s->carp[0] + o * s->u[0], y = s->carp[1] + o * s->u[1];
-        fprintf(f, "%.17g,%.17g,%.17g,%.17g,%zu,%zu,%.17g,%.17g,%.17g\n", o, time_of(s, o), x, y, q->k, q->n, q->p,
+        fprintf(f, "%.17g,%.17g,%.17g,%.17g,%zu,%zu,%.17g,%.17g,%.17g\n", o, time_of(s, o), x, y, q->inside, q->n, q->p,
                 q->lo, q->hi);
     }
 }

@@ -279,7 +279,7 @@ void geofile_kml_zones(FILE *f, const cli_config *cfg, const geo_origin *g, cons
         zone_p q;
         if (r && r->have_stats && zone_of_results(cfg, r, i, &q) == 0)
             snprintf(desc, sizeof desc, "drop zone, %.0f m^2; P(in zone) %.1f %% (%zu of %zu landings; 95 %% Wilson "
-                     "interval %.1f - %.1f %%)", z->area_m2, 100 * q.p, q.k, q.n, 100 * q.lo, 100 * q.hi);
+                     "interval %.1f - %.1f %%)", z->area_m2, 100 * q.p, q.inside, q.n, 100 * q.lo, 100 * q.hi);
         else
             snprintf(desc, sizeof desc, "drop zone, %.0f m^2", z->area_m2);
         fputs("<Placemark><name>", f);

@@ -75,8 +75,7 @@ static int setup(cli_config *cfg, carp_solution *s)
     if (isnan(s->speed_m_s)) s->speed_m_s = vh; /* 0 is allowed: a hovering release, no times */
     s->heading_deg = fmod(s->heading_deg, 360.0);
     if (s->heading_deg < 0) s->heading_deg += 360.0;
-    s->u[0] = sin(s->heading_deg * DEG);
-    s->u[1] = cos(s->heading_deg * DEG);
+    chute_carp_track(s->heading_deg, s->u); /* finite: a valid heading, reduced to [0, 360) */
     v[0] = s->speed_m_s * s->u[0];
     v[1] = s->speed_m_s * s->u[1];
 
@@ -222,18 +221,14 @@ int cmd_carp(int argc, char **argv)
             s.converged = it->residual_m <= cfg.plan.carp.tolerance_m;
             break;
         }
-        if (k + 1 < max_runs) {
-            p[0] += s.aim[0] - it->mean[0];
-            p[1] += s.aim[1] - it->mean[1];
-        }
+        if (k + 1 < max_runs) chute_carp_next_release(p, it->mean, s.aim, p);
     }
     const carp_iter *fin = &s.iter[s.niter - 1];
     s.carp_mean[0] = fin->release[0], s.carp_mean[1] = fin->release[1];
     s.drift[0] = fin->mean[0] - fin->release[0], s.drift[1] = fin->mean[1] - fin->release[1];
     if (!s.converged) {
         /* The best estimate then is the next step of the iteration. */
-        s.carp_mean[0] += s.aim[0] - fin->mean[0];
-        s.carp_mean[1] += s.aim[1] - fin->mean[1];
+        chute_carp_next_release(s.carp_mean, fin->mean, s.aim, s.carp_mean);
     }
     s.cloud = last;
     s.carp[0] = s.carp_mean[0], s.carp[1] = s.carp_mean[1];

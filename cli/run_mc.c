@@ -209,6 +209,7 @@ int cmd_mc(int argc, char **argv)
     until_outcome until_out;
     cli_config cfg;
     if (args_load_config(&o, &cfg) != 0 || (o.until && until_bind(&until, &cfg) != 0)) {
+        if (o.until) until_free(&until);
         config_free(&cfg);
         return EXIT_USAGE;
     }
@@ -273,6 +274,7 @@ done_model:
     results_free(&r);
     model_free(&m);
 done_cfg:
+    if (o.until) until_free(&until);
     config_free(&cfg);
     return exit_code;
 }

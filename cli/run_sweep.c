@@ -249,7 +249,7 @@ static void write_csv(FILE *f, const sweep_axis *ax, size_t nax, const sweep_poi
 
 static void json_zone_p(json_w *w, const zone_p *q)
 {
-    json_uint(w, "inside", q->k);
+    json_uint(w, "inside", q->inside);
     json_uint(w, "n", q->n);
     json_number(w, "p", q->p);
     json_number(w, "lo", q->lo);

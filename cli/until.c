@@ -1,20 +1,8 @@
 /*
- * Convergence-controlled Monte Carlo runs (until.h; docs/cli.md, "--until").
- *
- * Blocks: the first has 100 samples; each next one max(100, N / 10) for the N run so far,
- * so the final N is at most ~10 % beyond the first check that meets the target, and a run of
- * N samples makes O(log N) checks. The schedule depends only on the results, which depend
- * only on (seed, i): the same config gives the same final N on any thread count.
- *
- * Standard errors, on the landed samples of 0 .. N-1 (chute_stats_summarize):
- *   mean  s / sqrt(n) per axis ("mean": the larger of x and y);
- *   std   normal theory, s / sqrt(2 (n - 1)) (an underestimate for heavy tails);
- *   cep   from the order-statistic (binomial) 95 % interval of the median radial distance:
- *         half its width / 1.96 (about the mean: cep; about the target: cep_target).
- *   p_zone  P(in zone) of the landed samples (zone.c, as summary.json's): the binomial
- *         sqrt(p (1 - p) / n); none (never met) while all or none of them are inside.
- *         p_zone is the config's first zone, p_zone[NAME] the zone NAME (or index), p_any
- *         their union.
+ * `chute mc --until`: the command's glue to the library's stop-on-convergence run
+ * (include/chute/plan.h, lib/plan_until.c, where the statistics and their standard errors
+ * are described): the zone named by p_zone[NAME] found in the config, the result arrays
+ * bound, the progress bar and Ctrl-C, summary.json's "until" entry and the printed line.
  */
 #include "until.h"
 #include <ctype.h>
@@ -27,150 +15,31 @@
 #include "progress.h"
 #include "zone.h"
 
-#define UNTIL_FIRST_BLOCK 100
-
-typedef struct until_ctx {
-    const chute_stats_summary *s;
-    const cli_config *cfg;
-    size_t n;                 /* landed samples, at okx, oky */
-    const double *okx, *oky;
-    int zone;                 /* the bound zone (-1: any) */
-} until_ctx;
-
-typedef int (*until_eval)(const until_ctx *c, int arg, double *value, double *se);
-
-static int eval_mean(const until_ctx *c, int axis, double *v, double *se)
-{
-    if (axis < 0) axis = c->s->se_mean[1] > c->s->se_mean[0];
-    *v = c->s->mean[axis], *se = c->s->se_mean[axis];
-    return 0;
-}
-static int eval_std(const until_ctx *c, int axis, double *v, double *se)
-{
-    if (axis < 0) axis = c->s->se_std[1] > c->s->se_std[0];
-    *v = c->s->std[axis], *se = c->s->se_std[axis];
-    return 0;
-}
-static int eval_cep(const until_ctx *c, int about_target, double *v, double *se)
-{
-    *v = about_target ? c->s->cep_target : c->s->cep_mean;
-    *se = about_target ? c->s->se_cep_target : c->s->se_cep_mean;
-    return 0;
-}
-
-static int eval_zone(const until_ctx *c, int arg, double *v, double *se)
-{
-    (void)arg;
-    zone_p q;
-    int rc = c->zone < 0 ? zone_probability_any(c->cfg, c->n, c->okx, c->oky, &q)
-                         : zone_probability(c->cfg, (size_t)c->zone, c->n, c->okx, c->oky, 0, 0, &q);
-    if (rc != 0 || q.n == 0) return -1;
-    *v = q.p;
-    /* The binomial standard error of a proportion. It is 0 when every sample so far is in
-     * (or none is), which says nothing about the next ones: no se then (NaN, never met). */
-    *se = q.k == 0 || q.k == q.n ? NAN : sqrt(q.p * (1 - q.p) / (double)q.n);
-    return 0;
-}
-
-static const struct until_stat {
-    const char *name, *unit, *what;
-    until_eval eval;  /* NULL: not available in this build (the message is `what`) */
-    int arg;
-} stats[] = {
-    {"mean", "m", "mean landing point (the axis with the larger se)", eval_mean, -1},
-    {"mean_x", "m", "mean landing x", eval_mean, 0},
-    {"mean_y", "m", "mean landing y", eval_mean, 1},
-    {"std", "m", "standard deviation (the axis with the larger se)", eval_std, -1},
-    {"std_x", "m", "standard deviation of x", eval_std, 0},
-    {"std_y", "m", "standard deviation of y", eval_std, 1},
-    {"cep", "m", "CEP about the mean", eval_cep, 0},
-    {"cep_target", "m", "CEP about the target", eval_cep, 1},
-    {"p_zone", "", "P(in the first zone; p_zone[NAME]: the zone NAME)", eval_zone, 0},
-    {"p_any", "", "P(in any zone)", eval_zone, -1},
-};
-enum { STAT_P_ZONE = 8, STAT_P_ANY = 9 };
-enum { NSTATS = sizeof stats / sizeof stats[0] };
-
-static const char *skip_space(const char *p)
-{
-    while (*p && isspace((unsigned char)*p)) p++;
-    return p;
-}
-
 int until_parse(const char *text, until_target *t, char *err, size_t size)
 {
-    char names[160] = "";
-    for (int k = 0; k < NSTATS; k++)
-        if (stats[k].eval) snprintf(names + strlen(names), sizeof names - strlen(names), "%s%s", k ? ", " : "", stats[k].name);
-    const char *p = skip_space(text);
-    if (strncmp(p, "se", 2) != 0 || *(p = skip_space(p + 2)) != '(') {
-        snprintf(err, size, "expected se(STAT) < VALUE [m] with STAT one of %s, got '%s'", names, text);
+    memset(t, 0, sizeof *t);
+    if (chute_until_create(&t->u, err, size) != CHUTE_OK) return -1;
+    if (chute_until_parse(t->u, text) != CHUTE_OK) {
+        snprintf(err, size, "%s", chute_until_last_error(t->u));
+        until_free(t);
         return -1;
     }
-    p = skip_space(p + 1);
-    size_t len = 0;
-    while (isalnum((unsigned char)p[len]) || p[len] == '_') len++;
-    int k = 0;
-    while (k < NSTATS && !(strlen(stats[k].name) == len && strncmp(stats[k].name, p, len) == 0)) k++;
-    if (k == NSTATS) {
-        snprintf(err, size, "unknown statistic '%.*s' in '%s' (one of %s)", (int)len, p, text, names);
-        return -1;
-    }
-    if (!stats[k].eval) {
-        snprintf(err, size, "se(%s): %s", stats[k].name, stats[k].what);
-        return -1;
-    }
-    p = skip_space(p + len);
-    t->zone_name[0] = '\0';
-    if (k == STAT_P_ZONE && *p == '[') {
-        const char *close = strchr(p, ']');
-        size_t nl = close ? (size_t)(close - p - 1) : 0;
-        if (!close || nl == 0 || nl >= sizeof t->zone_name) {
-            snprintf(err, size, "expected p_zone[NAME] (a zone's name or index, closed by ']') in '%s'", text);
-            return -1;
-        }
-        memcpy(t->zone_name, p + 1, nl);
-        t->zone_name[nl] = '\0';
-        p = skip_space(close + 1);
-    }
-    if (*p != ')') {
-        snprintf(err, size, "expected ')' after se(%s in '%s'", stats[k].name, text);
-        return -1;
-    }
-    p = skip_space(p + 1);
-    int inclusive = 0;
-    if (p[0] == '<' && p[1] == '=') inclusive = 1, p += 2;
-    else if (p[0] == '<') p++;
-    else {
-        snprintf(err, size, "expected '<' or '<=' after se(%s) in '%s' (a standard error is brought below a target)",
-                 stats[k].name, text);
-        return -1;
-    }
-    p = skip_space(p);
-    char *end = NULL;
-    double v = (isdigit((unsigned char)p[0]) || p[0] == '.') ? strtod(p, &end) : NAN;
-    if (!end || end == p || !(v > 0) || !isfinite(v)) {
-        snprintf(err, size, "expected a target > 0 after '<' in '%s'", text);
-        return -1;
-    }
-    p = skip_space(end);
-    if (*p) {
-        size_t ul = strlen(p);
-        while (ul > 0 && isspace((unsigned char)p[ul - 1])) ul--;
-        if (!(stats[k].unit[0] && strlen(stats[k].unit) == ul && strncmp(p, stats[k].unit, ul) == 0)) {
-            snprintf(err, size, "unexpected '%s' after the target in '%s' (%s%s%s)", p, text,
-                     stats[k].unit[0] ? "the unit of se(" : "se(", stats[k].name,
-                     stats[k].unit[0] ? ") is m, and may be left out" : ") has no unit");
-            return -1;
-        }
-    }
-    t->stat = k, t->target = v, t->inclusive = inclusive;
-    t->zone = 0, t->bound = 0;
+    double target;
+    int inclusive;
+    chute_until_get_criterion(t->u, &t->stat, &target, &inclusive);
+    chute_until_get_zone_name(t->u, t->zone_name, sizeof t->zone_name);
     return 0;
 }
 
-const char *until_stat_name(const until_target *t) { return stats[t->stat].name; }
-int until_is_zone(const until_target *t) { return stats[t->stat].eval == eval_zone; }
+void until_free(until_target *t)
+{
+    chute_until_destroy(t->u);
+    t->u = NULL;
+}
+
+const char *until_stat_name(const until_target *t) { return chute_until_statistic_name(t->stat); }
+int until_is_zone(const until_target *t) { return t->stat == CHUTE_UNTIL_P_ZONE || t->stat == CHUTE_UNTIL_P_ANY; }
+static const char *unit_of(const until_target *t) { return until_is_zone(t) ? "" : "m"; }
 
 int until_bind(until_target *t, const cli_config *cfg)
 {
@@ -183,7 +52,7 @@ int until_bind(until_target *t, const cli_config *cfg)
         fprintf(stderr, "chute mc: --until: %s: the config has no drop zone (give one under zones:)\n", d);
         return -1;
     }
-    if (t->stat == STAT_P_ANY) {
+    if (t->stat == CHUTE_UNTIL_P_ANY) {
         t->zone = -1;
         snprintf(t->zone_label, sizeof t->zone_label, "any");
         return 0;
@@ -206,32 +75,10 @@ int until_bind(until_target *t, const cli_config *cfg)
     return -1;
 }
 
-void until_describe(const until_target *t, char *buf, size_t size)
-{
-    char zn[100] = "";
-    if (t->zone_name[0]) snprintf(zn, sizeof zn, "[%s]", t->zone_name);
-    snprintf(buf, size, "se(%s%s) %s %g%s%s", stats[t->stat].name, zn, t->inclusive ? "<=" : "<", t->target,
-             stats[t->stat].unit[0] ? " " : "", stats[t->stat].unit);
-}
+void until_describe(const until_target *t, char *buf, size_t size) { chute_until_describe(t->u, buf, size); }
 
-/* The statistic of the landed samples among the first n; -1 with fewer than 2 (or a failure). */
-static int evaluate(const mc_results *r, size_t n, const cli_config *cfg, const until_target *t, double *okx,
-                    double *oky, double *v, double *se)
-{
-    size_t m = 0;
-    for (size_t i = 0; i < n; i++)
-        if (r->status[i] == CHUTE_SAMPLE_OK) okx[m] = r->x[i], oky[m] = r->y[i], m++;
-    *v = NAN, *se = NAN;
-    if (m < 2) return -1;
-    chute_stats_summary s = CHUTE_STATS_SUMMARY_INIT;
-    const double target[2] = {cfg->target.x_m, cfg->target.y_m};
-    if (chute_stats_summarize(m, okx, oky, target, &s) != CHUTE_OK) return -1;
-    until_ctx c = {&s, cfg, m, okx, oky, t->zone};
-    return stats[t->stat].eval(&c, stats[t->stat].arg, v, se);
-}
-
-/* Every column of r bound from sample `first` on (index k of the range = sample first + k). */
-static int bind_from(mc_results *r, chute_mc *mc, size_t first)
+/* Every column of r bound (sample i to index i). */
+static int bind_all(mc_results *r, chute_mc *mc)
 {
     struct { int column; double *buffer; } cols[] = {
         {CHUTE_MC_LAND_X, r->x}, {CHUTE_MC_LAND_Y, r->y}, {CHUTE_MC_LAND_TIME, r->t},
@@ -240,23 +87,9 @@ static int bind_from(mc_results *r, chute_mc *mc, size_t first)
         {CHUTE_MC_T_LINE_STRETCH, r->t_ls}, {CHUTE_MC_T_FULL_OPEN, r->t_full}, {CHUTE_MC_MAX_RISER_TENSION, r->riser},
         {CHUTE_MC_LAND_Z, r->land_z}, {CHUTE_MC_LAND_SLOPE, r->land_slope},
     };
-    const size_t cap = r->n - first;
     for (size_t i = 0; i < sizeof cols / sizeof cols[0]; i++)
-        if (chute_mc_bind_column(mc, cols[i].column, cols[i].buffer + first, cap, 1) != CHUTE_OK) return -1;
-    return chute_mc_bind_status(mc, r->status + first, cap, 1) == CHUTE_OK ? 0 : -1;
-}
-
-/* The progress bar over the whole cap, fed by each block's run. */
-typedef struct block_progress {
-    progress *p;
-    size_t offset, cap;
-} block_progress;
-
-static int block_update(void *user, size_t done, size_t total)
-{
-    (void)total;
-    const block_progress *b = user;
-    return progress_update(b->p, b->offset + done, b->cap);
+        if (chute_mc_bind_column(mc, cols[i].column, cols[i].buffer, r->n, 1) != CHUTE_OK) return -1;
+    return chute_mc_bind_status(mc, r->status, r->n, 1) == CHUTE_OK ? 0 : -1;
 }
 
 int until_run(chute_mc *mc, mc_results *r, cli_config *cfg, const until_target *t, int quiet, until_outcome *out)
@@ -268,58 +101,48 @@ int until_run(chute_mc *mc, mc_results *r, cli_config *cfg, const until_target *
     until_target bound = *t; /* a caller that did not bind it: bound here (refused before any sample) */
     if (!bound.bound && until_bind(&bound, cfg) != 0) return CHUTE_E_INVALID_ARG;
     t = &bound;
-    double *okx = malloc((cap ? cap : 1) * sizeof *okx), *oky = malloc((cap ? cap : 1) * sizeof *oky);
-    if (!okx || !oky) {
-        free(okx), free(oky);
+    /* The zones (copied by the library) and the target point cep_target is about. */
+    const size_t nz = cfg->plan.nzones;
+    chute_zone *zones = nz ? malloc(nz * sizeof *zones) : NULL;
+    if (nz && !zones) {
         fprintf(stderr, "chute: out of memory for %zu samples\n", cap);
         return CHUTE_E_NOMEM;
     }
+    for (size_t i = 0; i < nz; i++)
+        zones[i].n = cfg->plan.zones[i].n, zones[i].x = cfg->plan.zones[i].x, zones[i].y = cfg->plan.zones[i].y;
+    int rc = chute_until_set_zones(t->u, zones, nz, t->zone < 0 ? CHUTE_ZONE_ANY : (size_t)t->zone);
+    free(zones);
+    if (rc == CHUTE_OK) rc = chute_until_set_target_point(t->u, cfg->target.x_m, cfg->target.y_m);
+    if (rc != CHUTE_OK) {
+        fprintf(stderr, "chute mc: --until: %s\n", chute_until_last_error(t->u));
+        return rc;
+    }
+    if (bind_all(r, mc) != 0) {
+        fprintf(stderr, "chute: binding the result columns failed: %s\n", chute_mc_last_error(mc));
+        return CHUTE_E_INVALID_ARG;
+    }
     progress prog;
     progress_init(&prog, quiet, "mc --until ");
-    block_progress bp = {&prog, 0, cap};
-    chute_mc_set_progress(mc, block_update, &bp, 0.2);
+    chute_mc_set_progress(mc, progress_update, &prog, 0.2);
     interrupt_install();
     interrupt_watch(mc);
     const double t0 = now_s();
-    size_t n = 0, block = cap < UNTIL_FIRST_BLOCK ? cap : UNTIL_FIRST_BLOCK;
-    int rc = CHUTE_OK;
-    while (n < cap) {
-        const size_t next = cap - n < block ? cap : n + block;
-        bp.offset = n;
-        if (bind_from(r, mc, n) != 0) {
-            fprintf(stderr, "chute: binding the result columns failed: %s\n", chute_mc_last_error(mc));
-            rc = CHUTE_E_INVALID_ARG;
-            break;
-        }
-        rc = chute_mc_run_range(mc, n, next - n);
-        n = next;
-        out->blocks++;
-        if (rc != CHUTE_OK) break;
-        double v, se;
-        out->prev_n = out->n, out->prev_se = out->se;
-        int have = evaluate(r, n, cfg, t, okx, oky, &v, &se) == 0;
-        out->n = n, out->value = v, out->se = have ? se : NAN;
-        if (have && (t->inclusive ? se <= t->target : se < t->target)) {
-            out->met = 1;
-            break;
-        }
-        block = n / 10 > UNTIL_FIRST_BLOCK ? n / 10 : UNTIL_FIRST_BLOCK;
-    }
-    out->n = n;
+    rc = chute_mc_run_until(mc, t->u);
     r->wall_s = now_s() - t0;
     interrupt_watch(NULL);
     progress_finish(&prog);
     chute_mc_set_progress(mc, NULL, NULL, 0.2);
-    free(okx), free(oky);
+    chute_until_get_outcome(t->u, &out->met, &out->n, &out->value, &out->se);
+    chute_until_get_previous(t->u, &out->prev_n, &out->prev_se, &out->blocks);
     r->cancelled = rc == CHUTE_E_CANCELLED;
     if (rc != CHUTE_OK && rc != CHUTE_E_CANCELLED) {
         fprintf(stderr, "chute: the Monte Carlo run failed: %s\n", chute_mc_last_error(mc));
         return rc;
     }
-    /* The run is now the fixed-N run of the final N: its arrays, its counts, its settings. */
+    /* The run is now the fixed-N run of the final N (the library set mc's samples): r's arrays and counts too. */
+    const size_t n = out->n;
     r->n = n;
     cfg->samples = n;
-    chute_mc_set_samples(mc, n);
     memset(r->by_status, 0, r->nstatus * sizeof *r->by_status);
     for (size_t i = 0; i < n; i++)
         if (r->status[i] >= 0 && (size_t)r->status[i] < r->nstatus) r->by_status[r->status[i]]++;
@@ -335,14 +158,17 @@ void until_json(json_w *w, const until_target *t, const until_outcome *o)
     until_describe(t, d, sizeof d);
     json_object(w, "until");
     json_string(w, "expression", d);
-    json_string(w, "statistic", stats[t->stat].name);
+    json_string(w, "statistic", until_stat_name(t));
     if (until_is_zone(t)) {
         if (t->zone >= 0) json_int(w, "zone", t->zone);
         else json_null(w, "zone");
         json_string(w, "zone_name", t->zone_label);
     }
-    json_number(w, "target", t->target);
-    json_bool(w, "inclusive", t->inclusive);
+    double target;
+    int inclusive;
+    chute_until_get_criterion(t->u, NULL, &target, &inclusive);
+    json_number(w, "target", target);
+    json_bool(w, "inclusive", inclusive);
     json_bool(w, "met", o->met);
     json_uint(w, "samples", o->n);
     json_uint(w, "cap", o->cap);
@@ -358,8 +184,8 @@ void until_report(FILE *f, const until_target *t, const until_outcome *o)
 {
     char d[160], u[8] = "";
     until_describe(t, d, sizeof d);
-    if (stats[t->stat].unit[0]) snprintf(u, sizeof u, " %s", stats[t->stat].unit);
-    if (o->met) fprintf(f, "until         %s met at N = %zu: %s = %.6g, se %.4g%s", d, o->n, stats[t->stat].name, o->value, o->se, u);
+    if (unit_of(t)[0]) snprintf(u, sizeof u, " %s", unit_of(t));
+    if (o->met) fprintf(f, "until         %s met at N = %zu: %s = %.6g, se %.4g%s", d, o->n, until_stat_name(t), o->value, o->se, u);
     else fprintf(f, "until         %s NOT met: stopped at N = %zu (the cap, --samples, or an interrupt): se %.4g%s", d,
                  o->n, o->se, u);
     if (o->prev_n > 0) fprintf(f, " (at N = %zu: se %.4g%s)", o->prev_n, o->prev_se, u);

@@ -2,7 +2,8 @@
  * `chute mc --until "se(STAT) < VALUE [m]"`: a run in blocks that stops once the standard
  * error of a statistic of the landings is below a target, or at the sample cap (--samples).
  * Sample i is a pure function of (seed, i) and chute_mc_run_range gives the bits of a whole
- * run, so the result is that of a fixed-N run of the final N, to the bit.
+ * run, so the result is that of a fixed-N run of the final N, to the bit. The criterion and
+ * the run are the library's (chute_until, chute_mc_run_until); this is the command's glue.
  */
 #ifndef CLI_UNTIL_H
 #define CLI_UNTIL_H
@@ -14,9 +15,8 @@
 #include "results.h"
 
 typedef struct until_target {
-    int stat;          /* index in until.c's table of statistics */
-    double target;     /* the se must be below this */
-    int inclusive;     /* "<=" */
+    chute_until *u;    /* the criterion, parsed by the library (until_free) */
+    int stat;          /* chute_until_statistic */
     char zone_name[96];/* p_zone[NAME] as given ("" for p_zone, p_any) */
     int zone;          /* the zone of a P(in zone) statistic, once bound: its index, -1 any zone */
     int bound;         /* until_bind ran (needed by the zone statistics) */
@@ -33,8 +33,10 @@ typedef struct until_outcome {
     size_t cap;               /* the sample cap (--samples) */
 } until_outcome;
 
-/* Parses text; 0, or -1 with a message in err naming what was expected. */
+/* Parses text (chute_until_parse); 0, or -1 with a message in err naming what was expected. */
 int until_parse(const char *text, until_target *t, char *err, size_t size);
+/* Frees what until_parse made (a t never parsed: nothing). */
+void until_free(until_target *t);
 /*
  * Resolves what needs the config (the zone of se(p_zone[NAME]), se(p_any)): 0, or -1 with
  * "chute mc: --until: ..." printed (a config without zones, an unknown zone name).
@@ -46,8 +48,7 @@ int until_is_zone(const until_target *t);
 /* "se(cep) < 1 m" as it will be printed. */
 void until_describe(const until_target *t, char *buf, size_t size);
 /*
- * Runs mc in blocks into r (allocated for cfg->samples, the cap), each block's columns bound
- * at its offset; on return r->n is the final N (and cfg->samples too, so that the outputs
+ * Runs mc in blocks into r (allocated for cfg->samples, the cap) by chute_mc_run_until; on return r->n is the final N (and cfg->samples too, so that the outputs
  * are those of `--samples N`), the counts are those of samples 0 .. N-1. Returns as
  * mcexec_run does (CHUTE_OK, CHUTE_E_CANCELLED, or an error, printed).
  */

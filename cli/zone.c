@@ -2,66 +2,74 @@
 #include "zone.h"
 #include <math.h>
 #include <stdlib.h>
-#include <chute/stats.h>
+#include <chute/plan.h>
 #include "plan_rules.h"
 
-static int fill(size_t k, size_t n, zone_p *out)
+/* The config's zones as the library's caller-array view (no copy of the vertices). */
+#define ZONE_VIEW_STACK 32
+typedef struct zone_view {
+    chute_zone stack[ZONE_VIEW_STACK];
+    chute_zone *z;
+} zone_view;
+
+static int view_open(const cli_config *cfg, zone_view *v)
 {
-    out->k = k, out->n = n;
-    out->p = n ? (double)k / (double)n : NAN;
-    out->lo = out->hi = NAN;
-    if (n == 0) return 0;
-    return chute_stats_proportion_interval(k, n, ZONE_CONFIDENCE, &out->lo, &out->hi) == CHUTE_OK ? 0 : -1;
+    const size_t nz = cfg->plan.nzones;
+    v->z = nz <= ZONE_VIEW_STACK ? v->stack : malloc(nz * sizeof *v->z);
+    if (!v->z) return -1;
+    for (size_t i = 0; i < nz; i++) {
+        const cfg_zone *z = &cfg->plan.zones[i];
+        v->z[i].n = z->n, v->z[i].x = z->x, v->z[i].y = z->y;
+    }
+    return 0;
+}
+
+static void view_close(zone_view *v)
+{
+    if (v->z != v->stack) free(v->z);
+}
+
+/* P(in zone) (zone = CHUTE_ZONE_ANY: in any) by the library; 0 or -1. */
+static int probability(const cli_config *cfg, size_t zone, size_t n, const double *x, const double *y, double dx,
+                       double dy, zone_p *out)
+{
+    zone_view v;
+    if (view_open(cfg, &v) != 0) return -1;
+    int rc = chute_zone_probability(v.z, cfg->plan.nzones, zone, n, x, y, dx, dy, ZONE_CONFIDENCE, out);
+    view_close(&v);
+    return rc == CHUTE_OK ? 0 : -1;
 }
 
 int zone_probability(const cli_config *cfg, size_t i, size_t n, const double *x, const double *y, double dx,
                      double dy, zone_p *out)
 {
-    const cfg_zone *z = &cfg->plan.zones[i];
-    size_t k = 0;
-    if (n > 0 && chute_stats_count_in_polygon(n, x, y, z->n, z->x, z->y, dx, dy, &k) != CHUTE_OK) {
+    if (probability(cfg, i, n, x, y, dx, dy, out) != 0) {
         fprintf(stderr, "chute: zone %zu: the landing points or vertices are not finite\n", i);
         return -1;
     }
-    return fill(k, n, out);
+    return 0;
 }
 
 int zone_probability_any(const cli_config *cfg, size_t n, const double *x, const double *y, zone_p *out)
 {
-    size_t k = 0;
-    for (size_t s = 0; s < n; s++) {
-        for (size_t i = 0; i < cfg->plan.nzones; i++) {
-            const cfg_zone *z = &cfg->plan.zones[i];
-            size_t c = 0;
-            if (chute_stats_count_in_polygon(1, &x[s], &y[s], z->n, z->x, z->y, 0, 0, &c) != CHUTE_OK) return -1;
-            if (c) {
-                k++;
-                break;
-            }
-        }
-    }
-    return fill(k, n, out);
+    return probability(cfg, CHUTE_ZONE_ANY, n, x, y, 0, 0, out);
 }
 
 int zone_of_results(const cli_config *cfg, const mc_results *r, size_t i, zone_p *out)
 {
-    if (r->zone_inside) return fill(r->zone_inside[i], r->zone_n, out);
+    if (r->zone_inside)
+        return chute_zone_p_from_count(r->zone_inside[i], r->zone_n, ZONE_CONFIDENCE, out) == CHUTE_OK ? 0 : -1;
     return i == cfg->plan.nzones ? zone_probability_any(cfg, r->nok, r->okx, r->oky, out)
                                  : zone_probability(cfg, i, r->nok, r->okx, r->oky, 0, 0, out);
 }
 
 int zone_count_point(const cli_config *cfg, double x, double y, size_t *counts)
 {
-    int any = 0;
-    for (size_t i = 0; i < cfg->plan.nzones; i++) {
-        const cfg_zone *z = &cfg->plan.zones[i];
-        size_t c = 0;
-        if (chute_stats_count_in_polygon(1, &x, &y, z->n, z->x, z->y, 0, 0, &c) != CHUTE_OK) return -1;
-        counts[i] += c;
-        any |= c != 0;
-    }
-    counts[cfg->plan.nzones] += (size_t)any;
-    return 0;
+    zone_view v;
+    if (view_open(cfg, &v) != 0) return -1;
+    int rc = chute_zone_count_point(v.z, cfg->plan.nzones, x, y, counts);
+    view_close(&v);
+    return rc == CHUTE_OK ? 0 : -1;
 }
 
 void zone_json(json_w *w, const mc_results *r, const cli_config *cfg)
@@ -83,7 +91,7 @@ void zone_json(json_w *w, const mc_results *r, const cli_config *cfg)
         json_numbers(w, "centroid_m", 2, z->centroid);
         zone_p q;
         if (r->have_stats && zone_of_results(cfg, r, i, &q) == 0) {
-            json_uint(w, "inside", q.k);
+            json_uint(w, "inside", q.inside);
             json_uint(w, "n", q.n);
             json_number(w, "p", q.p);
             json_number(w, "lo", q.lo);
@@ -99,7 +107,7 @@ void zone_json(json_w *w, const mc_results *r, const cli_config *cfg)
     zone_p any;
     if (cfg->plan.nzones > 1 && r->have_stats && zone_of_results(cfg, r, cfg->plan.nzones, &any) == 0) {
         json_object(w, "in_any_zone");
-        json_uint(w, "inside", any.k);
+        json_uint(w, "inside", any.inside);
         json_uint(w, "n", any.n);
         json_number(w, "p", any.p);
         json_number(w, "lo", any.lo);
@@ -116,7 +124,7 @@ void zone_text(FILE *f, const mc_results *r, const cli_config *cfg)
         char name[96];
         if (zone_of_results(cfg, r, i, &q) != 0) continue;
         fprintf(f, "  P(in zone)    %s: %.1f %% (%zu of %zu; 95 %% Wilson interval %.1f - %.1f %%)\n",
-                plan_zone_name(cfg, i, name, sizeof name), 100 * q.p, q.k, q.n, 100 * q.lo, 100 * q.hi);
+                plan_zone_name(cfg, i, name, sizeof name), 100 * q.p, q.inside, q.n, 100 * q.lo, 100 * q.hi);
     }
     zone_p any;
     if (cfg->plan.nzones > 1 && zone_of_results(cfg, r, cfg->plan.nzones, &any) == 0)

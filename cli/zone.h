@@ -1,22 +1,20 @@
 /*
- * P(landing in a drop zone): the landed samples inside each zone of the config (even-odd
- * rule, chute_stats_count_in_polygon) with the 95 % Wilson score interval
- * (chute_stats_proportion_interval, docs/model.md Eq. 40), for summary.json and the printed
- * summary. Failed samples are not in n, as for the other statistics.
+ * P(landing in a drop zone) for summary.json and the printed summary: the config's zones
+ * handed to the library's chute_zone_probability (even-odd rule, 95 % Wilson score interval,
+ * docs/model.md Eq. 40). Failed samples are not in n, as for the other statistics.
  */
 #ifndef CLI_ZONE_H
 #define CLI_ZONE_H
 #include <stdio.h>
+#include <chute/plan.h>
 #include "config.h"
 #include "json.h"
 #include "results.h"
 
 #define ZONE_CONFIDENCE 0.95
 
-typedef struct zone_p {
-    size_t k, n;       /* inside, of n landed */
-    double p, lo, hi;  /* k / n and its Wilson interval */
-} zone_p;
+/* inside of n landed, p = inside / n and its Wilson interval: the library's chute_zone_p. */
+typedef chute_zone_p zone_p;
 
 /* P(in zone i) of the n points shifted by (dx, dy) (the release moved: rigid shift). 0 or -1. */
 int zone_probability(const cli_config *cfg, size_t i, size_t n, const double *x, const double *y, double dx,

@@ -33,6 +33,10 @@ set(CHUTE_SOURCES
   mc_seeds.c
   sensitivity.c
   stats.c
+  plan_zone.c
+  plan_carp.c
+  plan_until.c
+  plan_stream.c
   units.c
   profile.c
   profile_csv.c

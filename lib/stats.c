@@ -19,9 +19,7 @@
 #include <stdlib.h>
 #include <string.h>
 #include "internal.h"
-
-/* Two-sided 95 % normal quantile used by the CEP interval and the Wilson interval. */
-#define CH_Z95 1.959964
+#include "stats_core.h"
 /* M_PI is POSIX, not C11. */
 #define CH_PI 3.14159265358979323846
 
@@ -48,25 +46,10 @@ static void mean_cov_core(size_t n, const double *x, const double *y, double sca
         sx += x[i] * scale;
         sy += y[i] * scale;
     }
-    const double mx = sx / (double)n, my = sy / (double)n;
-    double dx = 0.0, dy = 0.0, sxx = 0.0, sxy = 0.0, syy = 0.0;
-    for (size_t i = 0; i < n; i++) {
-        const double ex = x[i] * scale - mx, ey = y[i] * scale - my;
-        dx += ex;
-        dy += ey;
-        sxx += ex * ex;
-        sxy += ex * ey;
-        syy += ey * ey;
-    }
-    const double nn = (double)n;
-    sxx -= dx * dx / nn;
-    sxy -= dx * dy / nn;
-    syy -= dy * dy / nn;
-    mean[0] = mx + dx / nn; /* the same correction applied to the mean */
-    mean[1] = my + dy / nn;
-    cov[0] = sxx > 0.0 ? sxx / (nn - 1.0) : 0.0;
-    cov[1] = sxy / (nn - 1.0);
-    cov[2] = syy > 0.0 ? syy / (nn - 1.0) : 0.0;
+    ch_cov_acc acc;
+    ch_cov_begin(&acc, sx, sy, n);
+    for (size_t i = 0; i < n; i++) ch_cov_add(&acc, x[i] * scale, y[i] * scale);
+    ch_cov_end(&acc, n, mean, cov);
 }
 
 /* The power of two that keeps a sum of n coordinates below DBL_MAX / 4: 2^-(ceil(log2 n) + 2). */
@@ -156,14 +139,9 @@ static void cep_core(size_t n, const double *x, const double *y, double cx, doub
     for (size_t i = 0; i < n; i++) buf[i] = hypot(x[i] * scale - cx * scale, y[i] * scale - cy * scale);
     qsort(buf, n, sizeof *buf, cmp_double);
     const size_t h = n / 2;
-    *cep = (n % 2) ? buf[h] : 0.5 * (buf[h - 1] + buf[h]);
-
-    const double half = 0.5 * (double)n, w = 0.5 * CH_Z95 * sqrt((double)n);
-    double klo = floor(half - w), khi = ceil(half + w);
-    if (klo < 1.0) klo = 1.0;
-    if (khi > (double)n) khi = (double)n;
-    if (khi < klo) khi = klo;
-    *se = (buf[(size_t)khi - 1] - buf[(size_t)klo - 1]) / (2.0 * CH_Z95);
+    size_t klo, khi;
+    ch_cep_ranks(n, &klo, &khi);
+    ch_cep_from_ranks(n, buf[(n % 2) ? h : h - 1], buf[h], buf[klo - 1], buf[khi - 1], cep, se);
 }
 
 /* cep_core in the points' units, scaled if a distance overflowed; CHUTE_E_INVALID_ARG when a
@@ -299,33 +277,19 @@ int chute_stats_convergence(size_t n, const double *x, const double *y, size_t m
      * if the last is finite every earlier one was, and a history that overflows is refused
      * before anything is written (the outputs stay untouched on failure). */
     {
-        double mx = 0.0, my = 0.0, qx = 0.0, qy = 0.0;
-        for (size_t i = 0; i < counts[m - 1]; i++) {
-            const double inv = 1.0 / (double)(i + 1);
-            const double ex = x[i] - mx, ey = y[i] - my;
-            mx += ex * inv;
-            my += ey * inv;
-            qx += ex * (x[i] - mx);
-            qy += ey * (y[i] - my);
-        }
-        if (!isfinite(mx) || !isfinite(my) || !isfinite(qx) || !isfinite(qy)) return CHUTE_E_INVALID_ARG;
+        ch_welford d = {0.0, 0.0, 0.0, 0.0};
+        for (size_t i = 0; i < counts[m - 1]; i++) ch_welford_add(&d, i, x[i], y[i]);
+        if (!isfinite(d.mx) || !isfinite(d.my) || !isfinite(d.qx) || !isfinite(d.qy)) return CHUTE_E_INVALID_ARG;
     }
-    double mx = 0.0, my = 0.0, qx = 0.0, qy = 0.0;
+    ch_welford w = {0.0, 0.0, 0.0, 0.0};
     size_t i = 0;
     for (size_t k = 0; k < m; k++) {
-        for (; i < counts[k]; i++) {
-            const double inv = 1.0 / (double)(i + 1);
-            const double ex = x[i] - mx, ey = y[i] - my;
-            mx += ex * inv;
-            my += ey * inv;
-            qx += ex * (x[i] - mx);
-            qy += ey * (y[i] - my);
-        }
+        for (; i < counts[k]; i++) ch_welford_add(&w, i, x[i], y[i]);
         const double df = (double)(i - 1);
-        if (mean_x) mean_x[k] = mx;
-        if (mean_y) mean_y[k] = my;
-        if (std_x) std_x[k] = sqrt(qx / df);
-        if (std_y) std_y[k] = sqrt(qy / df);
+        if (mean_x) mean_x[k] = w.mx;
+        if (mean_y) mean_y[k] = w.my;
+        if (std_x) std_x[k] = sqrt(w.qx / df);
+        if (std_y) std_y[k] = sqrt(w.qy / df);
     }
     return CHUTE_OK;
 }
@@ -333,24 +297,8 @@ int chute_stats_convergence(size_t n, const double *x, const double *y, size_t m
 /* ------------------------------------------------------------------------------------ */
 /* Fractions inside a region                                                             */
 
-/*
- * Wilson score interval of a binomial proportion k / n at the normal quantile z (Eq. 40):
- *   centre = (p + z^2 / 2n) / (1 + z^2 / n),
- *   half   = z sqrt(p (1 - p) / n + z^2 / 4n^2) / (1 + z^2 / n).
- * Unlike the normal (Wald) interval it stays inside [0, 1] and is not empty at k = 0 or n.
- */
-static void wilson_at(double z, size_t k, size_t n, double *lo, double *hi)
-{
-    const double nn = (double)n, p = (double)k / nn, z2n = z * z / nn;
-    const double denom = 1.0 + z2n;
-    const double centre = (p + 0.5 * z2n) / denom;
-    const double half = z * sqrt(p * (1.0 - p) / nn + 0.25 * z2n / nn) / denom;
-    double l = k == 0 ? 0.0 : centre - half, h = k == n ? 1.0 : centre + half;
-    if (l < 0.0) l = 0.0;
-    if (h > 1.0) h = 1.0;
-    if (lo) *lo = l;
-    if (hi) *hi = h;
-}
+/* The Wilson score interval (Eq. 40) at the normal quantile z: stats_core.h. */
+#define wilson_at ch_wilson_at
 
 /* The fraction and its 95 % interval (z = 1.959964). */
 static void wilson(size_t k, size_t n, double *fraction, double *lo, double *hi)

@@ -14,6 +14,7 @@
 #include "sim.h"
 #include "mc.h"
 #include "stats.h"
+#include "plan.h"
 #include "sensitivity.h"
 #include "weather.h"
 #include "terrain.h"
