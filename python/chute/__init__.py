@@ -15,7 +15,8 @@ from .components import Atmosphere, Canopy, Network, Payload, Profile, Wind
 from .sim import BodyState, Interrupted, Landing, Sim, record_dtype
 from .mc import MonteCarlo, Results, result_dtype
 from .terrain import Terrain
-from . import stats, sensitivity
+from . import stats, sensitivity, plan
+from .plan import carp
 from ._handle import live_handles
 from .config import Config, load_config
 
@@ -28,6 +29,8 @@ __all__ = [
     "Sim", "BodyState", "Landing", "Interrupted", "record_dtype",
     # Monte Carlo, statistics, sensitivity
     "MonteCarlo", "Results", "result_dtype", "stats", "sensitivity",
+    # planning: drop zones, CARP and the release window, convergence-controlled runs
+    "plan", "carp",
     # configs read by the tool's own reader (libchute_config)
     "Config", "load_config",
     # enumerations and settings

@@ -41,6 +41,7 @@ class Results:
         self.first = first
         self.cancelled = cancelled
         self.interrupted = interrupted
+        self.until = None  # a run(until=...): its outcome (dict)
 
     def __len__(self):
         return len(self.data)
@@ -319,8 +320,14 @@ class MonteCarlo(Handle):
             raise error_for(rc, decode(err.value))
         return {c.libname: float(row[int(c)]) for c in McColumn}, SampleStatus(st.value)
 
-    def run(self, samples=None, first=0, progress=None, progress_interval=0.2):
+    def run(self, samples=None, first=0, progress=None, progress_interval=0.2, until=None):
         """Runs samples first .. first+samples-1 (default: all of the samples setting).
+
+        until: a convergence-controlled run (chute_mc_run_until, as ``chute mc --until``):
+        a criterion "se(STAT) < VALUE [m]" or a chute.plan.Until (with zones, target point);
+        the samples setting is then the cap, blocks run until the criterion is met, and the
+        Results are those of the final N (which becomes the samples setting), to the bit a
+        fixed run's; Results.until holds the outcome (met, samples, value, se, ...).
 
         progress: fn(done, total) -> truthy to cancel; True for a text bar on stderr (also
         the default when stderr is a terminal); False for none. Returns Results; a Ctrl-C
@@ -331,10 +338,16 @@ class MonteCarlo(Handle):
         first = as_int(first, "first", 0, SIZE_MAX)
         if samples is not None:
             samples = as_int(samples, "samples", 0, SIZE_MAX)
+        if until is not None:
+            from .plan import Until
+            if isinstance(until, str):
+                until = Until(until)
+            if samples is not None or first != 0:
+                raise ValueError("MonteCarlo.run(until=...): the cap is the samples setting (no samples=, first=)")
         with self._running("MonteCarlo.run") as h:
-            return self._run(h, samples, first, progress, progress_interval)
+            return self._run(h, samples, first, progress, progress_interval, until)
 
-    def _run(self, h, samples, first, progress, progress_interval):
+    def _run(self, h, samples, first, progress, progress_interval, until=None):
         whole = samples is None and first == 0
         n = self.samples if samples is None else samples
         data = np.zeros(n, dtype=result_dtype())  # zeros: the padding bytes are defined too
@@ -362,6 +375,8 @@ class MonteCarlo(Handle):
             if prog_cb is not None:
                 self._check(lib.chute_mc_set_progress(h, prog_cb, None, float(progress_interval)))
             call = (lambda: lib.chute_mc_run(h)) if whole else (lambda: lib.chute_mc_run_range(h, first, n))
+            if until is not None:
+                call = lambda: lib.chute_mc_run_until(h, until._h)  # noqa: E731
             rc, interrupted = run_interruptible(call, lambda: lib.chute_mc_cancel(h))
             message = self._last_error() if rc != 0 else ""  # before the unbinding clears it
         finally:
@@ -371,7 +386,12 @@ class MonteCarlo(Handle):
             if prog_cb is not None:
                 lib.chute_mc_set_progress(h, MC_PROGRESS_FN(), None, float(progress_interval))
         cancelled = rc == Status.E_CANCELLED or interrupted
+        outcome = None
+        if until is not None:
+            outcome = until.outcome()
+            data = data[:outcome["samples"]]
         res = Results(data, first, cancelled=cancelled, interrupted=interrupted)
+        res.until = outcome
         self.results = res
         if interrupted:
             raise Interrupted(f"Monte Carlo interrupted (Ctrl-C) after {res.finished} of {n} samples", res)
@@ -380,6 +400,28 @@ class MonteCarlo(Handle):
         if rc != 0 and not cancelled:
             raise error_for(rc, message)
         return res
+
+    def fraction_in_zone(self, zones, zone=0, confidence=0.95):
+        """P(in zone) of the last run's landed samples with its Wilson interval.
+
+        Parameters
+        ----------
+        zones : array_like or list of array_like
+            A drop zone's (n, 2) vertices in local metres, or a list of zones.
+        zone : int or None
+            The zone's index; None for P(in any zone).
+        confidence : float
+            Of the interval, in (0, 1); the tool's summary.json uses 0.95.
+
+        Returns
+        -------
+        chute.plan.ZoneProbability
+            inside, n, p, lo, hi: summary.json's "zones" entry for the same landings.
+        """
+        from .plan import fraction_in_zone
+        if self.results is None:
+            raise RuntimeError("MonteCarlo.fraction_in_zone: no run yet (call run() first)")
+        return fraction_in_zone(self.results.x, self.results.y, zones, zone, confidence)
 
     @property
     def counts(self):
