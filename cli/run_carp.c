@@ -165,6 +165,37 @@ static void w_landings(FILE *f, const carp_solution *s, const cli_config *c)
 static const char *const carp_set[] = {"carp.json", "carp.csv", "carp.svg", "landings.csv", "carp.geojson",
                                        "carp.kml",  "report.html", NULL};
 
+/* One run of the CARP solve (chute_carp_solve): released at p, recorded in s->iter, the
+ * last two runs' results kept (the last is the cloud of the outputs). */
+typedef struct carp_ctx {
+    cli_config *cfg;
+    carp_solution *s;
+    const cli_opts *o;
+    mc_results *runs; /* [2] */
+    mc_results *last;
+    int exit_code;
+} carp_ctx;
+
+static int carp_run(void *user, size_t k, const double p[2], double mean[2])
+{
+    carp_ctx *c = user;
+    mc_results *r = &c->runs[k % 2];
+    results_free(r);
+    int rr = run_at(c->cfg, p, c->s->geo, c->o, r, k);
+    if (rr != EXIT_OK) {
+        c->exit_code = rr;
+        return -1;
+    }
+    c->last = r;
+    carp_iter *it = &c->s->iter[c->s->niter++];
+    it->release[0] = p[0], it->release[1] = p[1];
+    it->mean[0] = r->sum.mean[0], it->mean[1] = r->sum.mean[1];
+    it->se[0] = r->sum.se_mean[0], it->se[1] = r->sum.se_mean[1];
+    it->residual_m = hypot(c->s->aim[0] - it->mean[0], c->s->aim[1] - it->mean[1]);
+    mean[0] = it->mean[0], mean[1] = it->mean[1];
+    return 0;
+}
+
 int cmd_carp(int argc, char **argv)
 {
     interrupt_install();
@@ -197,39 +228,20 @@ int cmd_carp(int argc, char **argv)
         goto done;
     }
 
-    /* The fixed point: p_{k+1} = p_k + (aim - mean_k). */
+    /* The fixed point p_{k+1} = p_k + (aim - mean_k): the library's, each run made here. */
     int max_runs = cfg.plan.carp.max_iterations;
     if (max_runs > CARP_MAX_RUNS) max_runs = CARP_MAX_RUNS;
-    double p[2] = {release0[0], release0[1]};
-    mc_results *last = NULL;
-    for (int k = 0; k < max_runs; k++) {
-        mc_results *r = &runs[k % 2];
-        results_free(r);
-        int rr = run_at(&cfg, p, s.geo, &o, r, (size_t)k);
-        if (rr != EXIT_OK) {
-            exit_code = rr;
-            goto done;
-        }
-        last = r;
-        carp_iter *it = &s.iter[s.niter++];
-        it->release[0] = p[0], it->release[1] = p[1];
-        it->mean[0] = r->sum.mean[0], it->mean[1] = r->sum.mean[1];
-        it->se[0] = r->sum.se_mean[0], it->se[1] = r->sum.se_mean[1];
-        it->residual_m = hypot(s.aim[0] - it->mean[0], s.aim[1] - it->mean[1]);
-        /* Converged: within the tolerance. The rigid case also stops after its check run. */
-        if (it->residual_m <= cfg.plan.carp.tolerance_m || (s.rigid && k >= 1)) {
-            s.converged = it->residual_m <= cfg.plan.carp.tolerance_m;
-            break;
-        }
-        if (k + 1 < max_runs) chute_carp_next_release(p, it->mean, s.aim, p);
+    carp_ctx ctx = {&cfg, &s, &o, runs, NULL, EXIT_OK};
+    size_t nruns = 0;
+    int rc_solve = chute_carp_solve(carp_run, &ctx, release0, s.aim, s.rigid, cfg.plan.carp.tolerance_m,
+                                    (size_t)max_runs, &nruns, &s.converged, s.carp_mean);
+    if (rc_solve != CHUTE_OK) {
+        exit_code = ctx.exit_code != EXIT_OK ? ctx.exit_code : EXIT_RUN_FAILED;
+        goto done;
     }
+    mc_results *last = ctx.last;
     const carp_iter *fin = &s.iter[s.niter - 1];
-    s.carp_mean[0] = fin->release[0], s.carp_mean[1] = fin->release[1];
     s.drift[0] = fin->mean[0] - fin->release[0], s.drift[1] = fin->mean[1] - fin->release[1];
-    if (!s.converged) {
-        /* The best estimate then is the next step of the iteration. */
-        chute_carp_next_release(s.carp_mean, fin->mean, s.aim, s.carp_mean);
-    }
     s.cloud = last;
     s.carp[0] = s.carp_mean[0], s.carp[1] = s.carp_mean[1];
     if (s.have_zone) {

@@ -36,6 +36,38 @@ int chute_carp_next_release(const double release[2], const double mean[2], const
     return CHUTE_OK;
 }
 
+int chute_carp_solve(chute_carp_run_fn run, void *user, const double release[2], const double aim[2], int rigid,
+                     double tolerance_m, size_t max_runs, size_t *runs, int *converged, double carp[2])
+{
+    if (!run || !release || !aim || !carp || max_runs < 1 || !(tolerance_m > 0) || !isfinite(tolerance_m))
+        return CHUTE_E_INVALID_ARG;
+    for (int k = 0; k < 2; k++)
+        if (!isfinite(release[k]) || !isfinite(aim[k])) return CHUTE_E_INVALID_ARG;
+    double p[2] = {release[0], release[1]}, rel[2] = {p[0], p[1]}, mean[2] = {NAN, NAN};
+    int conv = 0;
+    size_t k = 0;
+    while (k < max_runs) {
+        rel[0] = p[0], rel[1] = p[1];
+        if (run(user, k, rel, mean) != 0) return CHUTE_E_CALLBACK;
+        if (!isfinite(mean[0]) || !isfinite(mean[1])) return CHUTE_E_CALLBACK;
+        k++;
+        const double residual = hypot(aim[0] - mean[0], aim[1] - mean[1]);
+        /* Converged: within the tolerance. The rigid case also stops after its check run. */
+        if (residual <= tolerance_m || (rigid && k >= 2)) {
+            conv = residual <= tolerance_m;
+            break;
+        }
+        if (k < max_runs) CH_TRY(chute_carp_next_release(p, mean, aim, p));
+    }
+    double c[2] = {rel[0], rel[1]};
+    /* Not converged: the best estimate is the next step of the iteration. */
+    if (!conv) CH_TRY(chute_carp_next_release(c, mean, aim, c));
+    carp[0] = c[0], carp[1] = c[1];
+    if (runs) *runs = k;
+    if (converged) *converged = conv;
+    return CHUTE_OK;
+}
+
 /* The grid points each side: floor(half / step), 1 .. 1e6. */
 static int half_points(double half, double step, size_t *m)
 {

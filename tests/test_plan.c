@@ -163,6 +163,21 @@ static void test_carp_window_known(void **state)
     assert_status(chute_carp_grid_points(0.5, 1.0, &np), CHUTE_E_INVALID_ARG);
 }
 
+/* A run of chute_carp_solve: one 3-DOF descent released at rel (the sim's altitude and velocity kept). */
+static int descent_at(void *user, size_t k, const double rel[2], double mean[2])
+{
+    (void)k;
+    chute_sim *sim = user;
+    if (!sim) return -1;
+    const double W[3] = {-6.0, 2.5, 0.0}, p[3] = {rel[0], rel[1], 300.0}, v[3] = {W[0], W[1], -15.0};
+    double t, land[3], vel[3];
+    if (chute_sim_set_level_release(sim, p, v) != CHUTE_OK || chute_sim_run_to_landing(sim, DT_TEST, 1000.0) != CHUTE_OK ||
+        chute_sim_get_landing(sim, &t, land, vel) != CHUTE_OK)
+        return -1;
+    mean[0] = land[0], mean[1] = land[1];
+    return 0;
+}
+
 /*
  * The CARP in a steady wind W: a point mass released moving with the air (horizontal
  * velocity W) has no horizontal relative velocity, so no horizontal force, and lands at
@@ -192,6 +207,16 @@ static void test_carp_steady_wind(void **state)
     /* upwind: the CARP lies from the aim point against the wind */
     assert_true((carp[0] - aim[0]) * W[0] + (carp[1] - aim[1]) * W[1] < 0);
     assert_status(chute_carp_next_release(rel, mean, NULL, carp), CHUTE_E_INVALID_ARG);
+    /* the whole solve, each run a descent released there: rigid, so run 2 is the check */
+    size_t runs = 0;
+    int conv = 0;
+    double c2[2];
+    assert_ok(chute_carp_solve(descent_at, sim, rel, aim, 1, 1e-6, 10, &runs, &conv, c2));
+    assert_int_equal(runs, 2);
+    assert_true(conv);
+    assert_near(c2[0], aim[0] - W[0] * T, 1e-9);
+    assert_near(c2[1], aim[1] - W[1] * T, 1e-9);
+    assert_status(chute_carp_solve(descent_at, NULL, rel, aim, 1, 1e-6, 10, &runs, &conv, c2), CHUTE_E_CALLBACK);
     chute_sim_destroy(sim);
     chute_wind_destroy(wind);
 }

@@ -80,6 +80,23 @@ CHUTE_API int chute_carp_track(double heading_deg, double u[2]);
  */
 CHUTE_API int chute_carp_next_release(const double release[2], const double mean[2], const double aim[2],
                                       double next[2]);
+/**
+ * One Monte Carlo run of a CARP solve released at `release` (run 0, 1, ...): its mean landing
+ * into mean. 0 on success; anything else stops the solve (CHUTE_E_CALLBACK).
+ */
+typedef int (*chute_carp_run_fn)(void *user, size_t run, const double release[2], double mean[2]);
+/**
+ * The CARP by the fixed point of Eq. 41: run 0 released at `release`, each next one moved by
+ * the miss of the last one's mean landing (chute_carp_next_release), until the mean lands
+ * within tolerance_m of aim, or, with rigid (a wind that depends only on altitude: the cloud
+ * moves rigidly with the release), after the second run (the check), or after max_runs
+ * (>= 1). *runs: the runs made; *converged: the last one's miss <= tolerance_m; carp: the
+ * last run's release, or when not converged the next step from it (the best estimate).
+ * Any of runs and converged may be NULL.
+ */
+CHUTE_API int chute_carp_solve(chute_carp_run_fn run, void *user, const double release[2], const double aim[2],
+                               int rigid, double tolerance_m, size_t max_runs, size_t *runs, int *converged,
+                               double carp[2]);
 /** Grid points of a window search: 2 floor(half_length_m / step_m) + 1 (1 .. 1e6 each side). */
 CHUTE_API int chute_carp_grid_points(double half_length_m, double step_m, size_t *npoints);
 

@@ -46,6 +46,9 @@ _window = _declare("chute_carp_window_compute", C.POINTER(_CZone), C.c_size_t, D
                    C.c_double, C.c_double, C.c_size_t, DP, _zp, C.POINTER(_CWindow))
 _track = _declare("chute_carp_track", C.c_double, DP)
 _next = _declare("chute_carp_next_release", DP, DP, DP, DP)
+_RUN_FN = C.CFUNCTYPE(C.c_int, C.c_void_p, C.c_size_t, DP, DP)
+_solve = _declare("chute_carp_solve", _RUN_FN, C.c_void_p, DP, DP, C.c_int, C.c_double, C.c_size_t,
+                  C.POINTER(C.c_size_t), C.POINTER(C.c_int), DP)
 
 
 def _chk(status, what):
@@ -239,25 +242,30 @@ def carp(run_at, aim, heading_deg, zone=None, release=(0.0, 0.0), threshold=0.8,
     u = (C.c_double * 2)()
     _chk(_track(float(heading_deg), u), "chute_carp_track")
     aim_c = (C.c_double * 2)(float(aim[0]), float(aim[1]))
-    p = (C.c_double * 2)(float(release[0]), float(release[1]))
-    iters, last, converged = [], None, False
-    for k in range(int(max_iterations)):
-        res = run_at((p[0], p[1]))
-        s = res.summary()
-        last = res
-        it = {"release": np.array([p[0], p[1]]), "mean": s.mean.copy(), "se": s.se_mean.copy()}
-        it["residual_m"] = math.hypot(aim_c[0] - s.mean[0], aim_c[1] - s.mean[1])
-        iters.append(it)
-        if it["residual_m"] <= tolerance_m or (rigid and k >= 1):
-            converged = it["residual_m"] <= tolerance_m
-            break
-        if k + 1 < max_iterations:
-            m = (C.c_double * 2)(*s.mean)
-            _chk(_next(p, m, aim_c, p), "chute_carp_next_release")
+    p0 = (C.c_double * 2)(float(release[0]), float(release[1]))
+    iters, last, failure = [], [None], []
+
+    def one_run(user, k, rel, mean):  # the library's fixed point calls this for each run
+        try:
+            res = run_at((rel[0], rel[1]))
+            s = res.summary()
+            last[0] = res
+            iters.append({"release": np.array([rel[0], rel[1]]), "mean": s.mean.copy(), "se": s.se_mean.copy(),
+                          "residual_m": math.hypot(aim_c[0] - s.mean[0], aim_c[1] - s.mean[1])})
+            mean[0], mean[1] = s.mean[0], s.mean[1]
+            return 0
+        except BaseException as e:  # stops the solve; raised below
+            failure.append(e)
+            return 1
+
+    cm, nruns, conv = (C.c_double * 2)(), C.c_size_t(), C.c_int()
+    rc = _solve(_RUN_FN(one_run), None, p0, aim_c, int(bool(rigid)), float(tolerance_m), int(max_iterations),
+                C.byref(nruns), C.byref(conv), cm)
+    if failure:
+        raise failure[0]
+    _chk(rc, "chute_carp_solve")
+    converged, last = bool(conv.value), last[0]
     fin = iters[-1]
-    cm = (C.c_double * 2)(*fin["release"])
-    if not converged:
-        _chk(_next(cm, (C.c_double * 2)(*fin["mean"]), aim_c, cm), "chute_carp_next_release")
     sol = CarpSolution(np.array(cm[:]), np.array(cm[:]), np.array(u[:]), iters, converged, last)
     if zone is not None:
         shift = (cm[0] - fin["release"][0], cm[1] - fin["release"][1])
