@@ -2,7 +2,7 @@
 # object libraries, one per folder, each made by chute_component(): a component sees its own
 # headers, those of the components it names (all below it), lib/shared, the public API
 # (include/) and the generated headers, nothing else, so that an include pointing up the
-# stack fails to compile. Bottom to top: base -> model -> io, solve -> sim -> mc.
+# stack fails to compile. Bottom to top: base -> model -> io, solve -> sim -> mc -> plan.
 find_package(Threads REQUIRED)
 configure_file(${PROJECT_SOURCE_DIR}/include/chute/version.h.in ${PROJECT_BINARY_DIR}/include/chute/version.h @ONLY)
 
@@ -39,12 +39,12 @@ function(chute_component name)
 endfunction()
 
 # lib/shared first: libchute's own copy of the sources compiled into several binaries.
-foreach(c shared base model io solve sim mc)
+foreach(c shared base model io solve sim mc plan)
   add_subdirectory(${c})
 endforeach()
 # Every component folder, for the unit tests: they reach internal functions of all of them.
 set(CHUTE_INTERNAL_INCLUDE_DIRS "")
-foreach(c shared base model io solve sim mc)
+foreach(c shared base model io solve sim mc plan)
   list(APPEND CHUTE_INTERNAL_INCLUDE_DIRS ${CMAKE_CURRENT_SOURCE_DIR}/${c})
 endforeach()
 set(CHUTE_INTERNAL_INCLUDE_DIRS ${CHUTE_INTERNAL_INCLUDE_DIRS} PARENT_SCOPE)
