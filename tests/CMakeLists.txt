@@ -63,7 +63,7 @@ if(TARGET chute_config)
   if(CMAKE_SYSTEM_NAME STREQUAL "Linux")
     add_test(NAME abi_config_symbols
       COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/abi/check_config_symbols.sh $<TARGET_FILE:chute_config>
-              ${PROJECT_SOURCE_DIR}/lib/config/chute_config.map ${PROJECT_SOURCE_DIR}/lib/config/chute_config.h
+              ${PROJECT_SOURCE_DIR}/lib/config/chute_config.map ${PROJECT_SOURCE_DIR}/lib/config/chute/config.h
               ${CMAKE_C_COMPILER} "${CMAKE_CXX_COMPILER}" ${PROJECT_SOURCE_DIR}/include ${PROJECT_BINARY_DIR}/include)
     set_tests_properties(abi_config_symbols PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 60 LABELS abi)
   endif()

@@ -1,5 +1,5 @@
 /*
- * libchute_config (lib/config/chute_config.h): a config loaded through the library runs the
+ * libchute_config (lib/config/chute/config.h): a config loaded through the library runs the
  * Monte Carlo study `chute mc` runs, to the bit (on examples with a profile, deployment stages
  * and an ensemble too); its errors come back in buffers, naming
  * file:line:column and the key, and nothing is printed; overrides are checked as the file's
@@ -13,7 +13,7 @@
 #include <stdlib.h>
 #include <string.h>
 #include <unistd.h>
-#include "chute_config.h"
+#include "chute/config.h"
 #include "test_util.h"
 
 #define QUICK CHUTE_SOURCE_DIR "/examples/quick.yaml"

@@ -1,5 +1,5 @@
 /*
- * The GRIB2 component (lib/grib, chute_grib.h): small pressure-level files written here with
+ * The GRIB2 component (lib/grib, chute/grib.h): small pressure-level files written here with
  * ecCodes from its bundled sample regular_ll_pl_grib2, read back by the real reader. The
  * profile at a point between grid nodes must equal the bilinear interpolation computed by
  * hand from the values written; two files give the profile linear in time; the same
@@ -13,7 +13,7 @@
 #include <stdlib.h>
 #include <string.h>
 #include <unistd.h>
-#include "chute_grib.h"
+#include "chute/grib.h"
 #include "test_util.h"
 
 #define NI 3

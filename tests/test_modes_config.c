@@ -11,7 +11,7 @@
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
-#include "chute_config.h"
+#include "chute/config.h"
 #include "test_util.h"
 
 #define LIGHT CHUTE_SOURCE_DIR "/tests/data/light-drag-canopy.yaml"

@@ -75,6 +75,16 @@ CHUTE_API int chute_atmosphere_set_us1976_offset(chute_atmosphere *atm, double t
 /** The offset of the U.S. 1976 model (0 for the standard; CHUTE_E_STATE for another model). */
 CHUTE_API int chute_atmosphere_get_temperature_offset(const chute_atmosphere *atm, double *temperature_offset_K);
 
+/* The atmosphere of the day from a measured or forecast profile (chute_profile: weather.h). */
+/**
+ * Atmosphere of the day from the profile's thermodynamic levels (model CHUTE_ATMOSPHERE_PROFILE):
+ * temperature and vapour pressure linear and ln(pressure) linear in altitude between levels,
+ * density of moist air from them (virtual temperature); above the highest level the
+ * U.S. 1976 atmosphere offset to match it there (T = T76 + dT, p = p_top p76 / p76(z_top),
+ * constant e / p); below the lowest level its values held. CHUTE_E_STATE without levels.
+ */
+CHUTE_API int chute_atmosphere_set_profile(chute_atmosphere *atmosphere, const chute_profile *profile);
+
 #ifdef __cplusplus
 }
 #endif

@@ -38,6 +38,13 @@
 extern "C" {
 #endif
 
+/**
+ * A measured or forecast weather profile (weather.h has its functions). Declared here because
+ * wind.h, atmosphere.h and mc.h each take one in a setter, and a typedef may appear only once
+ * in C99 and C++98 code that includes several of them.
+ */
+typedef struct chute_profile chute_profile;
+
 /** Status codes returned by every fallible function. Stable values: never renumbered. */
 typedef enum chute_status {
     CHUTE_OK = 0,

@@ -257,6 +257,19 @@ CHUTE_API int chute_mc_set_wind_seed(chute_mc *mc, uint64_t seed);
 CHUTE_API int chute_mc_clear_wind_seed(chute_mc *mc);
 CHUTE_API int chute_mc_get_wind_seed(const chute_mc *mc, int *own, uint64_t *seed);
 
+/* Weather ensembles: one profile per sample (chute_profile: weather.h). */
+/**
+ * Monte Carlo ensemble: sample i uses member m(i) as its mean wind (chute_wind_set_mean_profile),
+ * drawn from (seed, i) on a counter no other input uses, with the given weights (NULL: equal;
+ * else finite, >= 0, not all 0). n = 0 removes the ensemble. The members are copied.
+ */
+CHUTE_API int chute_mc_set_wind_ensemble(chute_mc *mc, size_t n, const chute_profile *const *members,
+                                         const double *weights);
+/** Number of ensemble members (0: none). */
+CHUTE_API int chute_mc_get_ensemble_size(const chute_mc *mc, size_t *n);
+/** The member sample i uses (CHUTE_E_STATE without an ensemble). A pure function of (seed, i). */
+CHUTE_API int chute_mc_sample_member(const chute_mc *mc, size_t sample, size_t *member);
+
 #ifdef __cplusplus
 }
 #endif

@@ -22,9 +22,10 @@
  *
  * Readers fill a profile from files: a CSV whose header names each column's unit, the
  * University of Wyoming TEXT:LIST sounding, and IGRA 2 station files; their errors name
- * file:line. A profile then sets a wind's mean (chute_wind_set_mean_profile) and an
- * atmosphere (chute_atmosphere_set_profile), or is one member of a Monte Carlo ensemble
- * (chute_mc_set_wind_ensemble).
+ * file:line. A profile then sets a wind's mean (chute_wind_set_mean_profile, wind.h) and an
+ * atmosphere (chute_atmosphere_set_profile, atmosphere.h), or is one member of a Monte Carlo
+ * ensemble (chute_mc_set_wind_ensemble, mc.h). Those setters are declared with their concept;
+ * this header includes the three headers, so including it alone still declares them.
  */
 #ifndef CHUTE_WEATHER_H
 #define CHUTE_WEATHER_H
@@ -35,7 +36,7 @@
 extern "C" {
 #endif
 
-typedef struct chute_profile chute_profile;
+/* chute_profile is declared in common.h: wind.h, atmosphere.h and mc.h take one too. */
 
 /** New empty profile: no levels, no units declared, ground altitude 0 m. */
 CHUTE_API int chute_profile_create(chute_profile **out, char *errbuf, size_t errbuf_size);
@@ -161,33 +162,6 @@ CHUTE_API int chute_profile_read_wyoming(chute_profile *profile, const char *pat
  */
 CHUTE_API int chute_profile_read_igra2(chute_profile *profile, const char *path, int year, int month, int day,
                                        int hour);
-
-/**
- * Mean wind from the profile's wind levels (a table in altitude MSL: linear between levels,
- * held at the end values beyond the lowest and the highest level). CHUTE_E_STATE when the
- * profile has no wind levels.
- */
-CHUTE_API int chute_wind_set_mean_profile(chute_wind *wind, const chute_profile *profile);
-/**
- * Atmosphere of the day from the profile's thermodynamic levels (model CHUTE_ATMOSPHERE_PROFILE):
- * temperature and vapour pressure linear and ln(pressure) linear in altitude between levels,
- * density of moist air from them (virtual temperature); above the highest level the
- * U.S. 1976 atmosphere offset to match it there (T = T76 + dT, p = p_top p76 / p76(z_top),
- * constant e / p); below the lowest level its values held. CHUTE_E_STATE without levels.
- */
-CHUTE_API int chute_atmosphere_set_profile(chute_atmosphere *atmosphere, const chute_profile *profile);
-
-/**
- * Monte Carlo ensemble: sample i uses member m(i) as its mean wind (chute_wind_set_mean_profile),
- * drawn from (seed, i) on a counter no other input uses, with the given weights (NULL: equal;
- * else finite, >= 0, not all 0). n = 0 removes the ensemble. The members are copied.
- */
-CHUTE_API int chute_mc_set_wind_ensemble(chute_mc *mc, size_t n, const chute_profile *const *members,
-                                         const double *weights);
-/** Number of ensemble members (0: none). */
-CHUTE_API int chute_mc_get_ensemble_size(const chute_mc *mc, size_t *n);
-/** The member sample i uses (CHUTE_E_STATE without an ensemble). A pure function of (seed, i). */
-CHUTE_API int chute_mc_sample_member(const chute_mc *mc, size_t sample, size_t *member);
 
 #ifdef __cplusplus
 }

@@ -212,6 +212,14 @@ CHUTE_API int chute_wind_turbulence_intensity(const chute_wind *wind, double z_m
  */
 CHUTE_API double chute_random_uniform(uint64_t seed, uint64_t stream, uint64_t counter);
 
+/* The mean wind from a measured or forecast profile (chute_profile: weather.h). */
+/**
+ * Mean wind from the profile's wind levels (a table in altitude MSL: linear between levels,
+ * held at the end values beyond the lowest and the highest level). CHUTE_E_STATE when the
+ * profile has no wind levels.
+ */
+CHUTE_API int chute_wind_set_mean_profile(chute_wind *wind, const chute_profile *profile);
+
 #ifdef __cplusplus
 }
 #endif

@@ -102,6 +102,9 @@ endif()
 add_library(chute::chute_config ALIAS chute_config)
 
 install(TARGETS chute_config EXPORT chuteConfigComponentTargets LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
+# The header is <chute/config.h>, beside libchute's own; <chute_config.h> (one line that
+# includes it) keeps the spelling of 1.0-1.2 working.
+install(FILES chute/config.h DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/chute)
 install(FILES chute_config.h DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 install(EXPORT chuteConfigComponentTargets NAMESPACE chute:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/chute)
 # pkg-config: the GRIB2 component too when the config reader was built with it (profile.grib).

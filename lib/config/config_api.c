@@ -1,5 +1,5 @@
 /*
- * libchute_config (chute_config.h): the tool's own config reader (cli/config*.c, schema.c,
+ * libchute_config (chute/config.h): the tool's own config reader (cli/config*.c, schema.c,
  * the builders build.c, weather_build.c, deploy_build.c) behind a handle. Nothing here reads
  * or checks a key itself: loading is config_default + config_load, an override is
  * config_set, the handles are build_model's with the Monte Carlo run, exactly what
@@ -9,7 +9,7 @@
  * a call's messages are kept, newline-separated, up to MSG_MAX bytes, and become errbuf or
  * chute_config_last_error when the call fails. Notes on success are dropped.
  */
-#include "chute_config.h"
+#include "chute/config.h"
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>

@@ -2,7 +2,7 @@
 #include "weather_grib.h"
 #include <stdio.h>
 #ifdef CHUTE_CLI_HAVE_GRIB
-#include <chute_grib.h>
+#include <chute/grib.h>
 #endif
 
 int cli_grib_available(void)

@@ -34,6 +34,9 @@ endif()
 add_library(chute::chute_grib ALIAS chute_grib)
 
 install(TARGETS chute_grib EXPORT chuteGribTargets LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
+# The header is <chute/grib.h>, beside libchute's own; <chute_grib.h> (one line that
+# includes it) keeps the spelling of 1.0-1.2 working.
+install(FILES chute/grib.h DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/chute)
 install(FILES chute_grib.h DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 install(EXPORT chuteGribTargets NAMESPACE chute:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/chute)
 chute_install_pkgconfig(${PROJECT_SOURCE_DIR}/pkgconfig/chute-grib.pc.in)

@@ -1,6 +1,6 @@
 /*
  * libchute_grib: pressure-level GRIB2 forecasts into a chute_profile, read with ecCodes
- * (chute_grib.h). Only the public libchute API is used, so this component links against the
+ * (chute/grib.h). Only the public libchute API is used, so this component links against the
  * shared library like any other program.
  *
  * Grid: regular_ll only (GFS 0.25 / 0.5 / 1 deg), values row by row (jPointsAreConsecutive
@@ -10,7 +10,7 @@
  *   i = floor(x), j = floor(y), fx = x - i, fy = y - j,
  *   f = (1-fx)(1-fy) f[i,j] + fx (1-fy) f[i+1,j] + (1-fx) fy f[i,j+1] + fx fy f[i+1,j+1].
  */
-#include "chute_grib.h"
+#include "chute/grib.h"
 #include "grib_internal.h"
 #include "numlocale.h"
 #include <eccodes.h>

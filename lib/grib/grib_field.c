@@ -1,5 +1,5 @@
 /*
- * A GRIB2 forecast kept as a 3-D wind field (chute_grib.h, chute_grib_field_*): the wind
+ * A GRIB2 forecast kept as a 3-D wind field (chute/grib.h, chute_grib_field_*): the wind
  * varies with the body's position, through chute_wind_set_mean_field.
  *
  * Position to latitude/longitude: a local tangent plane at the origin (lat0, lon0), which is
@@ -22,7 +22,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
-#include "chute_grib.h"
+#include "chute/grib.h"
 #include "grib_internal.h"
 
 /* One validity time: nlev grids of ni * nj each, levels in increasing height. */

@@ -1,4 +1,4 @@
-"""The chute tool's YAML configuration, through libchute_config (lib/config/chute_config.h).
+"""The chute tool's YAML configuration, through libchute_config (lib/config/chute/config.h).
 
 One implementation of the config format serves the `chute` program and this package, so
 ``chute.load_config("case.yaml").mc.run()`` lands where ``chute mc case.yaml`` does, to the

@@ -19,10 +19,13 @@ fail() { echo "FAIL: $*"; status=1; }
 p=$tmp/prefix
 "$cmake" --install "$build" --prefix "$p" >"$tmp/install.log" 2>&1 ||
     { echo "FAIL: cmake --install failed:"; sed 's/^/    /' "$tmp/install.log"; exit 1; }
-for f in "$libdir/libchute_config.so" "$libdir/libchute_config.so.1" "$incdir/chute_config.h" \
+for f in "$libdir/libchute_config.so" "$libdir/libchute_config.so.1" "$incdir/chute_config.h" "$incdir/chute/config.h" \
     "$libdir/pkgconfig/chute-config.pc" "$libdir/cmake/chute/chuteConfigComponentTargets.cmake"; do
     [ -e "$p/$f" ] || fail "not installed: $f"
 done
+# <chute_config.h> is the deprecated spelling: one include of <chute/config.h>, nothing more.
+grep -q '^#include <chute/config.h>$' "$p/$incdir/chute_config.h" 2>/dev/null ||
+    fail "installed chute_config.h does not include <chute/config.h>"
 grep -v '^[[:space:]]*#' "$p/$libdir/pkgconfig/chute-config.pc" | grep -q '@[A-Za-z_]*@' && fail "unsubstituted @VAR@ in chute-config.pc"
 
 flags=$(PKG_CONFIG_PATH="$p/$libdir/pkgconfig" pkg-config --cflags --libs chute-config) ||

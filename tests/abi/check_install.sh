@@ -76,11 +76,15 @@ layout)
     done
     [ -L "$p/$libdir/libchute.so.$soversion" ] || fail "$libdir/libchute.so.$soversion is not a symbolic link"
     [ -L "$p/$libdir/libchute.so" ] || fail "$libdir/libchute.so is not a symbolic link"
-    # Exactly the public headers plus the generated version.h: nothing from lib/, no templates.
-    (cd "$src/include/chute" && ls -- *.h; echo version.h) | sort -u >"$tmp/want.txt"
+    # Exactly the public headers plus the generated version.h, and the header of each optional
+    # component that was built (lib/config/chute/config.h, lib/grib/chute/grib.h): nothing
+    # internal from lib/, no templates.
+    (cd "$src/include/chute" && ls -- *.h; echo version.h
+     [ -e "$p/$libdir/libchute_config.so" ] && echo config.h
+     [ -e "$p/$libdir/libchute_grib.so" ] && echo grib.h) | sort -u >"$tmp/want.txt"
     (cd "$p/$incdir/chute" && ls) | sort >"$tmp/got.txt"
     if ! cmp -s "$tmp/want.txt" "$tmp/got.txt"; then
-        fail "installed headers differ from include/chute/*.h + version.h:"; diff "$tmp/want.txt" "$tmp/got.txt" | sed 's/^/    /'
+        fail "installed headers differ from include/chute/*.h + version.h (+ config.h, grib.h):"; diff "$tmp/want.txt" "$tmp/got.txt" | sed 's/^/    /'
     fi
     grep -q "CHUTE_VERSION_STRING \"$version\"" "$p/$incdir/chute/version.h" ||
         fail "installed version.h does not define CHUTE_VERSION_STRING \"$version\""

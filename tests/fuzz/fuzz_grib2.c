@@ -15,7 +15,7 @@
 #include <string.h>
 #include <chute/chute.h>
 #include <chute/weather.h>
-#include "chute_grib.h"
+#include "chute/grib.h"
 #include "fuzz_util.h"
 
 int LLVMFuzzerInitialize(int *argc, char ***argv)

@@ -2,7 +2,7 @@
  * Monte Carlo study, print the first landing; a bad override must come back as a message. */
 #include <stdio.h>
 #include <string.h>
-#include <chute_config.h>
+#include <chute/config.h>
 
 int main(int argc, char **argv)
 {
