@@ -3,44 +3,60 @@
 # The config reader is chute_config_core (lib/config/CMakeLists.txt), shared with libchute_config.
 
 # Everything but main() is a static library, so that the unit tests (tests/cli) can call
-# the schema, the config reader and the drift estimate directly. By role: cmd/ the commands
-# (arguments, the run_* of each command, execution, progress, shards, MPI), out/ the outputs
-# (results files, JSON, SVG plots, report.html and its assets, geographic files); the
-# planning parts (zones, CARP, --until, the streaming statistics) at the top.
-add_library(chute_cli_core STATIC
-  cmd/args.c
+# the schema, the config reader and the drift estimate directly. By role, each folder with
+# its own include path, as lib/'s components (tests/test_layering.sh checks it):
+#   out/  the outputs (results and their statistics, JSON, SVG plots and figures, report.html
+#         and its assets, geographic files, the summaries): sees only itself, the planning
+#         headers at the top (zones, CARP, --until: they belong to the library's planning),
+#         the config component and the public API. What it needs of the commands (a signal's
+#         stop, the stability check, the --set options) it is handed as parameters.
+#   cmd/  the commands (arguments, the run_* of each command, execution, progress, shards,
+#         checkpoints, MPI): sees everything.
+# The planning sources at the top (zones, CARP, --until, the streaming runs) are compiled
+# with cmd/.
+add_library(chute_cli_out OBJECT
+  out/opening.c
   out/configjson.c
-  cmd/mcexec.c
-  cmd/run_mc.c
-  cmd/run_sim.c
-  cmd/run_study.c
-  cmd/run_sensitivity.c
   out/sensitivity_out.c
-  until.c
-  cmd/run_sweep.c
   out/weather_columns.c
-  cmd/run_profile.c
-  cmd/run_keys.c
-  cmd/drift.c
   out/results.c
   out/report.c
-  cmd/stability.c
-  cmd/opening.c
   out/outfile.c
   out/json.c
   out/svg.c
   out/plot.c
   out/figures.c
   out/geofile.c
+  out/utm.c
+  out/carp_out.c
+  out/geotrack.c
+  out/html_data.c
+  out/html_page.c
+  out/html_report.c
+  ${CMAKE_CURRENT_BINARY_DIR}/html_assets.c)
+target_compile_definitions(chute_cli_out PRIVATE _POSIX_C_SOURCE=200809L CHUTE_EXPERIMENTAL)
+target_include_directories(chute_cli_out PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/out ${CMAKE_CURRENT_SOURCE_DIR}
+  ${PROJECT_SOURCE_DIR}/lib/shared)
+target_link_libraries(chute_cli_out PRIVATE chute_config_core chute)
+add_library(chute_cli_core STATIC
+  cmd/args.c
+  cmd/mcexec.c
+  cmd/run_mc.c
+  cmd/run_sim.c
+  cmd/run_study.c
+  cmd/run_sensitivity.c
+  until.c
+  cmd/run_sweep.c
+  cmd/run_profile.c
+  cmd/run_keys.c
+  cmd/drift.c
+  cmd/stability.c
   cmd/interrupt.c
   cmd/limits.c
   cmd/progress.c
   zone.c
-  out/utm.c
   carp.c
-  out/carp_out.c
   cmd/run_carp.c
-  out/geotrack.c
   cmd/fingerprint.c
   cmd/shard.c
   cmd/checkpoint.c
@@ -49,11 +65,9 @@ add_library(chute_cli_core STATIC
   stream.c
   stream_stats.c
   cmd/mpi_env.c
-  out/html_data.c
-  out/html_page.c
-  out/html_report.c
   cmd/nominal.c
-  ${CMAKE_CURRENT_BINARY_DIR}/html_assets.c)
+  cmd/run_report.c
+  $<TARGET_OBJECTS:chute_cli_out>)
 # report.html's script, style sheet and map library, read into the program at build time
 # (cmake/EmbedAssets.cmake): the program needs no file at run time. Leaflet is Debian's
 # libjs-leaflet (BSD-2-clause); without it the report draws its own SVG view and says so.

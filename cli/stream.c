@@ -18,6 +18,7 @@
 #include "report.h"
 #include "run_scale.h"
 #include "shard.h"
+#include "stability.h"
 #include "zone.h"
 
 /* A scratch file in the output directory (not /tmp, which may be memory), unlinked at once. */
@@ -55,27 +56,6 @@ static void sub_copy(mc_results *s, size_t j, const mc_results *b, size_t i)
     s->g_load[j] = b->g_load[i], s->t_g_load[j] = b->t_g_load[i], s->q_max[j] = b->q_max[i];
     s->riser_err[j] = b->riser_err[i];
     s->status[j] = b->status[i];
-}
-
-void stream_json(json_w *w, const mc_results *r)
-{
-    const stream_info *si = r->stream;
-    if (!si) return;
-    json_object(w, "stream");
-    json_uint(w, "block", si->block);
-    json_string(w, "statistics", "all samples, from the landings as they were streamed, by the library's "
-                                 "arithmetic in index order: the in-memory run's figures to the bit");
-    json_object(w, "subsample");
-    json_string(w, "rule", "the first samples by index");
-    json_uint(w, "samples", si->subsample);
-    json_uint(w, "landed", si->sub_landed);
-    json_array(w, "files");
-    json_string(w, NULL, "scatter.svg");
-    json_string(w, NULL, "landings.geojson");
-    json_string(w, NULL, "landings.kml");
-    json_end(w);
-    json_end(w);
-    json_end(w);
 }
 
 typedef struct stream_outputs {
@@ -480,7 +460,7 @@ int stream_run(const cli_opts *o, cli_config *cfg, cli_model *m, const char *dir
     if (run_rc == CHUTE_OK || run_rc == CHUTE_E_CANCELLED) {
         int threads = 0;
         chute_mc_get_effective_threads(m->mc, &threads);
-        run_info info = {"mc", threads, run_rc, o, NULL, NULL, m->sim}; /* --set options into summary.json, as run_mc.c */
+        run_info info = {"mc", threads, run_rc, o->sets, o->nsets, NULL, NULL, m->sim, stability_json_last}; /* --set options into summary.json, as run_mc.c */
         exit_code = stream_writer_finish(w, m->mc, &info, run_rc == CHUTE_E_CANCELLED, wall_s, start);
     }
 done:

@@ -27,16 +27,8 @@
 /* The default --stream-block: samples a block (block arrays of 108 bytes a sample: 1.8 MB). */
 #define STREAM_BLOCK_DEFAULT 16384
 
-typedef struct stream_info {
-    size_t block;                   /* samples a block */
-    size_t subsample;               /* K: the plots and geo files have samples 0 .. K-1 */
-    size_t sub_landed;              /* of those, landed */
-    double step_lo, step_hi;        /* the steps the finished samples used (report.c's step_stats) */
-    size_t step_retried;            /* finished at less than a fixed step_s */
-} stream_info;
 
-/* The "stream" object of summary.json (nothing for a run in memory). */
-void stream_json(json_w *w, const mc_results *r);
+/* stream_info (results.h) and stream_json (report.h) belong to the outputs. */
 
 /*
  * `chute mc --stream`: runs cfg's samples with the model m into dir. Returns the exit code.

@@ -8,7 +8,9 @@
 #include <chute/chute.h>
 #include "args.h"
 #include "commands.h"
+#include "interrupt.h"
 #include "mpi_env.h"
+#include "results.h"
 #ifdef CHUTE_WITH_MPI
 #include "mpi_run.h"
 #endif
@@ -41,6 +43,7 @@ static void usage(FILE *f)
 
 int main(int argc, char **argv)
 {
+    results_set_stop_check(interrupt_requested); /* the outputs stop filling arrays on a signal */
     if (argc < 2) {
         usage(stderr);
         return EXIT_USAGE;

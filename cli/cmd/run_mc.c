@@ -265,7 +265,8 @@ int cmd_mc(int argc, char **argv)
     }
     int threads = 0; /* the threads the run used: the setting, or the processors for 0 */
     chute_mc_get_effective_threads(m.mc, &threads);
-    run_info info = {"mc", threads, run_rc, &o, o.until ? &until : NULL, &until_out, m.sim};
+    run_info info = {"mc", threads, run_rc, o.sets, o.nsets, o.until ? &until : NULL, &until_out, m.sim,
+                     stability_json_last};
     exit_code = mc_write_all(&d, &r, &cfg, m.mc, &info);
     if (o.until) until_report(stdout, &until, &until_out);
 done_model:

@@ -135,7 +135,7 @@ static int merge_streamed(shard_in *s, size_t n, const cli_opts *o, const cli_co
     }
     int threads = 0;
     chute_mc_get_effective_threads(m->mc, &threads);
-    run_info info = {"mc", threads, CHUTE_OK, o, NULL, NULL, m->sim}; /* the shards' --set options into summary.json */
+    run_info info = {"mc", threads, CHUTE_OK, o->sets, o->nsets, NULL, NULL, m->sim, stability_json_last}; /* the shards' --set options into summary.json */
     exit_code = stream_writer_finish(w, m->mc, &info, 0, 0.0, 0);
 done:
     stream_writer_close(w);
@@ -265,7 +265,7 @@ int cmd_merge(int argc, char **argv)
     int threads = 0;
     chute_mc_get_effective_threads(m.mc, &threads);
     /* The shards' --set options go into summary.json, as a one-shot run's do. */
-    run_info info = {"mc", threads, CHUTE_OK, &o, NULL, NULL, m.sim};
+    run_info info = {"mc", threads, CHUTE_OK, o.sets, o.nsets, NULL, NULL, m.sim, stability_json_last};
     exit_code = mc_write_all(&d, &r, &cfg, m.mc, &info);
 done_model:
     out_dir_close(&d);

@@ -9,6 +9,7 @@
 #include "limits.h"
 #include "mpi_env.h"
 #include "shard.h"
+#include "stability.h"
 
 const mc_mpi_ops *mc_mpi = NULL;
 
@@ -130,7 +131,7 @@ int mc_run_scaled(const cli_opts *o, cli_config *cfg, cli_model *m, const char *
         fprintf(stderr, "chute mc: interrupted (%s) before any sample finished: nothing written\n", interrupt_name());
         goto done;
     }
-    run_info info = {"mc", threads, run_rc, o, NULL, NULL, m->sim};
+    run_info info = {"mc", threads, run_rc, o->sets, o->nsets, NULL, NULL, m->sim, stability_json_last};
     exit_code = mc_write_all(&d, &r, cfg, m->mc, &info);
 done:
     checkpoint_close(&ck);

@@ -17,6 +17,8 @@ static int have_last;
 
 const cli_stability *stability_last(void) { return have_last ? &last : NULL; }
 
+void stability_json_last(json_w *w) { stability_json(w, stability_last()); }
+
 static void failed(cli_stability *st, const char *what, const char *msg)
 {
     st->failed = 1;

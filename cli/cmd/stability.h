@@ -40,4 +40,6 @@ int stability_report(const char *cmd, const cli_stability *st, double h);
 void stability_json(json_w *w, const cli_stability *st);
 /* The last check of this process (chute mc writes it into every summary.json), or NULL. */
 const cli_stability *stability_last(void);
+/* stability_json of stability_last(): the hook run_info (report.h) hands to the outputs. */
+void stability_json_last(json_w *w);
 #endif

@@ -1,13 +1,11 @@
 /* Monte Carlo report files and text summary: see report.h. */
 #include "report.h"
-#include "stability.h"
 #include "opening.h"
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
 #include "configjson.h"
 #include "json.h"
-#include "stream.h"
 #include "utm.h"
 #include "zone.h"
 
@@ -159,7 +157,7 @@ void report_summary_json(FILE *f, const mc_results *r, const cli_config *cfg, co
     json_string(&w, "library_version", chute_version());
     /* The --set options as given, in order (the config below already has them applied). */
     json_array(&w, "sets");
-    for (size_t i = 0; info->opts && i < info->opts->nsets; i++) json_string(&w, NULL, info->opts->sets[i]);
+    for (size_t i = 0; info->sets && i < info->nsets; i++) json_string(&w, NULL, info->sets[i]);
     json_end(&w);
 
     json_object(&w, "run");
@@ -223,7 +221,7 @@ void report_summary_json(FILE *f, const mc_results *r, const cli_config *cfg, co
     }
     json_end(&w);
     opening_json(&w, r);
-    stability_json(&w, stability_last());
+    if (info->stability_json) info->stability_json(&w);
 
     if (r->have_stats) {
         const chute_stats_summary *s = &r->sum;
@@ -371,4 +369,25 @@ void report_text(FILE *f, const mc_results *r, const cli_config *cfg, const run_
         for (size_t i = 0; i < out->nfiles; i++) fprintf(f, " %s", out->files[i]);
         fputc('\n', f);
     }
+}
+
+void stream_json(json_w *w, const mc_results *r)
+{
+    const stream_info *si = r->stream;
+    if (!si) return;
+    json_object(w, "stream");
+    json_uint(w, "block", si->block);
+    json_string(w, "statistics", "all samples, from the landings as they were streamed, by the library's "
+                                 "arithmetic in index order: the in-memory run's figures to the bit");
+    json_object(w, "subsample");
+    json_string(w, "rule", "the first samples by index");
+    json_uint(w, "samples", si->subsample);
+    json_uint(w, "landed", si->sub_landed);
+    json_array(w, "files");
+    json_string(w, NULL, "scatter.svg");
+    json_string(w, NULL, "landings.geojson");
+    json_string(w, NULL, "landings.kml");
+    json_end(w);
+    json_end(w);
+    json_end(w);
 }

@@ -8,18 +8,23 @@
 #include "config.h"
 #include "geo.h"
 #include "outfile.h"
+#include "json.h"
 #include "results.h"
-#include "args.h"
 #include "until.h"
 
 typedef struct run_info {
     const char *command;    /* "mc" */
     int threads;            /* worker threads actually used */
     int run_status;         /* chute_mc_run's return */
-    const cli_opts *opts;   /* the command line: its --set options go into summary.json (NULL: none) */
+    /* The command line's --set options, "key=value" as given (summary.json lists them). */
+    const char *const *sets;
+    size_t nsets;
     const until_target *until;       /* --until, parsed and bound (NULL without) */
     const until_outcome *until_out;  /* its outcome */
     const chute_sim *nominal;        /* the base simulation, flown for nominal.csv (NULL: none) */
+    /* Writes summary.json's "stability" object: the command layer's linear-stability check
+     * (cmd/stability.h, stability_json_last); NULL: none. */
+    void (*stability_json)(json_w *w);
 } run_info;
 
 /* One row per sample that ran (not_run rows are left out); lat/lon columns when geo != NULL. */
@@ -37,6 +42,9 @@ int report_has_inputs(const cli_config *cfg);
  * one row per row of landings.csv (the samples that ran, in index order). */
 void report_inputs_csv(FILE *f, const mc_results *r, const cli_config *cfg, const chute_mc *mc);
 void report_text(FILE *f, const mc_results *r, const cli_config *cfg, const run_info *info, const out_dir *out);
+
+/* The "stream" object of summary.json (nothing for a run in memory: r->stream NULL). */
+void stream_json(json_w *w, const mc_results *r);
 
 /* Prints a double as %.17g, or nothing for NaN/inf (an empty CSV field). */
 void report_csv_number(FILE *f, double v);

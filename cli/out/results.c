@@ -4,7 +4,11 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
-#include "interrupt.h"
+
+/* The command layer's "a signal asked to stop" (results_set_stop_check); none: never. */
+static int (*stop_requested)(void);
+
+void results_set_stop_check(int (*requested)(void)) { stop_requested = requested; }
 
 const double results_ellipse_p[RES_NELLIPSES] = {0.50, 0.90, 0.95, 0.99};
 
@@ -42,7 +46,7 @@ int results_alloc(mc_results *r, size_t n)
     }
     for (size_t i = 0; i < n; i++) {
         /* Filling gigabytes takes seconds: a signal in that phase stops here, before any file exists. */
-        if ((i & 0xFFFFF) == 0 && interrupt_requested()) {
+        if ((i & 0xFFFFF) == 0 && stop_requested && stop_requested()) {
             results_free(r);
             return -1;
         }

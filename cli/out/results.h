@@ -17,6 +17,16 @@ typedef struct res_within { double radius_m, fraction, lo, hi; } res_within;
 /* The distribution of a peak over the landed samples (opening.c). */
 typedef struct res_opening { size_t n; double mean, p95, p99, max; } res_opening;
 
+/* What a streamed run (stream.h) did: blocks and the subsample of its plots (summary.json's
+ * "stream" object, report.h stream_json). */
+typedef struct stream_info {
+    size_t block;                   /* samples a block */
+    size_t subsample;               /* K: the plots and geo files have samples 0 .. K-1 */
+    size_t sub_landed;              /* of those, landed */
+    double step_lo, step_hi;        /* the steps the finished samples used (report.c's step_stats) */
+    size_t step_retried;            /* finished at less than a fixed step_s */
+} stream_info;
+
 typedef struct mc_results {
     size_t n;                       /* samples asked for (array length) */
     double *x, *y, *t, *speed, *alpha;
@@ -68,9 +78,14 @@ typedef struct mc_results {
 
 /*
  * Arrays for n samples (check their size first: limit_check_memory). 0, or -1 (out of
- * memory, printed; or interrupted by a signal while they were filled, silent).
+ * memory, printed; or interrupted by a signal while they were filled, silent: the function
+ * given to results_set_stop_check said so).
  */
 int results_alloc(mc_results *r, size_t n);
+/* How results_alloc learns that a signal asked the tool to stop while it fills gigabytes: the
+ * command layer's interrupt_requested (cmd/interrupt.h), set once by main; NULL: never. The
+ * outputs do not see the command layer, so it is handed down here. */
+void results_set_stop_check(int (*requested)(void));
 /* Binds the arrays to the run's result columns (zero copy). 0 or -1 (printed). */
 int results_bind(mc_results *r, chute_mc *mc);
 /*
