@@ -11,6 +11,6 @@ int cmd_config_keys(int argc, char **argv);
 int cmd_sensitivity(int argc, char **argv);
 int cmd_carp(int argc, char **argv);
 int cmd_merge(int argc, char **argv);  /* run_merge.c */
-int cmd_report(int argc, char **argv); /* html_report.c: report.html of an output directory */
+int cmd_report(int argc, char **argv); /* run_report.c: report.html of an output directory */
 
 #endif

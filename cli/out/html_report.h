@@ -9,7 +9,7 @@
  *                  the GeoJSON without its landing points, which landings.csv carries)
  *   html_page.c    the page around it: style, the inline Leaflet (when the build found it),
  *                  the page's script (cli/out/report/report.js, embedded at build time)
- *   html_report.c  the entry points below and `chute report DIR`
+ *   html_report.c  the run's page into its pending files (`chute report DIR` is cmd/run_report.c)
  */
 #ifndef CLI_HTML_REPORT_H
 #define CLI_HTML_REPORT_H
