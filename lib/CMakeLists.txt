@@ -45,6 +45,7 @@ set(CHUTE_SOURCES
   turbulence.c
   mc_ensemble.c
   terrain.c
+  terrain_raster.c
 )
 find_package(Threads REQUIRED)
 configure_file(${PROJECT_SOURCE_DIR}/include/chute/version.h.in ${PROJECT_BINARY_DIR}/include/chute/version.h @ONLY)
@@ -98,5 +99,6 @@ install(DIRECTORY ${PROJECT_SOURCE_DIR}/include/chute DESTINATION ${CMAKE_INSTAL
   FILES_MATCHING PATTERN "*.h")
 install(FILES ${PROJECT_BINARY_DIR}/include/chute/version.h DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/chute)
 add_subdirectory(grib)
+add_subdirectory(gdal)
 add_subdirectory(config)
 set(CHUTE_WITH_CONFIG ${CHUTE_WITH_CONFIG} PARENT_SCOPE)

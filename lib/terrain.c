@@ -17,38 +17,6 @@
 #include <string.h>
 #include "terrain.h"
 
-#define DEG (3.14159265358979323846 / 180.0)
-#define WGS84_A 6378137.0
-#define WGS84_F (1.0 / 298.257223563)
-#define HGT_VOID (-32768)
-
-enum { KIND_EMPTY = 0, KIND_HGT, KIND_GRID, KIND_FN };
-
-typedef struct tile {
-    int lat, lon;     /* south-west corner, degrees */
-    int n;            /* samples per side */
-    int16_t *z;       /* n * n, rows north to south */
-    char name[16];    /* N52E005.hgt */
-} tile;
-
-struct chute_terrain {
-    chute_i_error err;
-    atomic_int refs;  /* the caller's reference and one per simulation using it */
-    int kind;
-    int void_rule;
-    int have_origin;
-    double lat0, lon0, x0, y0, m_per_rad_n, m_per_rad_e;
-    tile *tiles;
-    size_t ntiles;
-    size_t nx, ny;
-    double gx0, gy0, gdx, gdy, *gz;
-    chute_terrain_fn fn;
-    void *user;
-    double zmax;
-    double slope_max; /* bound of |grad h| over the data (0 for a function: not known) */
-    double cell_min;  /* smallest cell side, m (1 for a function) */
-};
-
 int chute_terrain_create(chute_terrain **out, char *errbuf, size_t errbuf_size)
 {
     if (out) *out = NULL;
@@ -67,6 +35,10 @@ static void free_data(chute_terrain *t)
 {
     for (size_t i = 0; i < t->ntiles; i++) free(t->tiles[i].z);
     free(t->tiles);
+    for (size_t i = 0; i < t->nrtiles; i++) free(t->rtiles[i].z);
+    free(t->rtiles);
+    t->rtiles = NULL;
+    t->nrtiles = 0;
     free(t->gz);
     t->tiles = NULL;
     t->ntiles = 0;
@@ -83,7 +55,7 @@ static void free_data(chute_terrain *t)
  * A bound of the bilinear surface's gradient: each component is a mean of two edge
  * differences of its cell, so |dh/dx| <= max |dz| along rows / cell_x and likewise in y.
  */
-static void update_slope(chute_terrain *t, const int16_t *z16, const double *zd, size_t nu, size_t nv, double cx,
+void chute_i_terrain_update_slope(chute_terrain *t, const int16_t *z16, const double *zd, size_t nu, size_t nv, double cx,
                          double cy)
 {
     double mx = 0.0, my = 0.0;
@@ -125,7 +97,7 @@ const chute_terrain *chute_i_terrain_retain(const chute_terrain *ct)
 const char *chute_terrain_last_error(const chute_terrain *t) { return t ? t->err.msg : "terrain is NULL"; }
 
 /* A setter's preconditions: a handle no simulation shares. */
-static int check_writable(chute_terrain *t)
+int chute_i_terrain_check_writable(chute_terrain *t)
 {
     if (!t) return CHUTE_E_INVALID_ARG;
     chute_i_clear(&t->err);
@@ -138,7 +110,7 @@ static int check_writable(chute_terrain *t)
 int chute_terrain_set_origin(chute_terrain *t, double lat0_deg, double lon0_deg, double x0_m, double y0_m,
                              double height_m)
 {
-    CH_TRY(check_writable(t));
+    CH_TRY(chute_i_terrain_check_writable(t));
     if (!(fabs(lat0_deg) < 90.0))
         return chute_i_fail(&t->err, CHUTE_E_INVALID_ARG, "terrain origin latitude_deg = %g must be in (-90, 90)",
                             lat0_deg);
@@ -148,26 +120,26 @@ int chute_terrain_set_origin(chute_terrain *t, double lat0_deg, double lon0_deg,
     CH_TRY(chute_i_check_finite(&t->err, "terrain origin x_m", x0_m));
     CH_TRY(chute_i_check_finite(&t->err, "terrain origin y_m", y0_m));
     CH_TRY(chute_i_check_finite(&t->err, "terrain origin height_m", height_m));
-    if (t->ntiles)
+    if (t->ntiles + t->nrtiles)
         return chute_i_fail(&t->err, CHUTE_E_STATE, "terrain origin: set it before the first tile (%zu added)",
-                            t->ntiles);
+                            t->ntiles + t->nrtiles);
     /* The CLI's flat-earth frame (cli/geo.c), arithmetic for arithmetic. */
     double e2 = WGS84_F * (2.0 - WGS84_F);
-    double s = sin(lat0_deg * DEG), w = sqrt(1.0 - e2 * s * s);
+    double s = sin(lat0_deg * CH_TERRAIN_DEG), w = sqrt(1.0 - e2 * s * s);
     double n = WGS84_A / w, m = WGS84_A * (1.0 - e2) / (w * w * w);
     t->lat0 = lat0_deg;
     t->lon0 = lon0_deg;
     t->x0 = x0_m;
     t->y0 = y0_m;
     t->m_per_rad_n = m + height_m;
-    t->m_per_rad_e = (n + height_m) * cos(lat0_deg * DEG);
+    t->m_per_rad_e = (n + height_m) * cos(lat0_deg * CH_TERRAIN_DEG);
     t->have_origin = 1;
     return CHUTE_OK;
 }
 
 int chute_terrain_set_void_rule(chute_terrain *t, int rule)
 {
-    CH_TRY(check_writable(t));
+    CH_TRY(chute_i_terrain_check_writable(t));
     if (rule != CHUTE_TERRAIN_VOID_REFUSE && rule != CHUTE_TERRAIN_VOID_FILL)
         return chute_i_fail(&t->err, CHUTE_E_INVALID_ARG,
                             "terrain void rule = %d must be CHUTE_TERRAIN_VOID_REFUSE (0) or CHUTE_TERRAIN_VOID_FILL (1)",
@@ -281,7 +253,7 @@ static int fill_voids(tile *tl, long *vr, long *vc)
 
 int chute_terrain_add_hgt(chute_terrain *t, const char *path)
 {
-    CH_TRY(check_writable(t));
+    CH_TRY(chute_i_terrain_check_writable(t));
     if (!path) return chute_i_fail(&t->err, CHUTE_E_INVALID_ARG, "terrain hgt path must not be NULL");
     if (t->kind != KIND_EMPTY && t->kind != KIND_HGT)
         return chute_i_fail(&t->err, CHUTE_E_STATE, "terrain: %s: the terrain already holds a grid or a function", path);
@@ -362,8 +334,8 @@ int chute_terrain_add_hgt(chute_terrain *t, const char *path)
     }
     for (size_t k = 0; k < ns; k++)
         if (tl.z[k] > t->zmax) t->zmax = tl.z[k];
-    double cx = t->m_per_rad_e * DEG / (tl.n - 1), cy = t->m_per_rad_n * DEG / (tl.n - 1);
-    update_slope(t, tl.z, NULL, (size_t)tl.n, (size_t)tl.n, cx, cy);
+    double cx = t->m_per_rad_e * CH_TERRAIN_DEG / (tl.n - 1), cy = t->m_per_rad_n * CH_TERRAIN_DEG / (tl.n - 1);
+    chute_i_terrain_update_slope(t, tl.z, NULL, (size_t)tl.n, (size_t)tl.n, cx, cy);
     t->tiles[t->ntiles++] = tl;
     t->kind = KIND_HGT;
     return CHUTE_OK;
@@ -372,14 +344,14 @@ int chute_terrain_add_hgt(chute_terrain *t, const char *path)
 int chute_terrain_tile_count(const chute_terrain *t, size_t *n)
 {
     if (!t || !n) return CHUTE_E_INVALID_ARG;
-    *n = t->ntiles;
+    *n = t->ntiles + t->nrtiles;
     return CHUTE_OK;
 }
 
 int chute_terrain_set_grid(chute_terrain *t, size_t nx, size_t ny, double x0_m, double y0_m, double dx_m,
                            double dy_m, const double *z_m)
 {
-    CH_TRY(check_writable(t));
+    CH_TRY(chute_i_terrain_check_writable(t));
     if (nx < 2 || ny < 2)
         return chute_i_fail(&t->err, CHUTE_E_INVALID_ARG, "terrain grid: nx = %zu, ny = %zu: each must be at least 2",
                             nx, ny);
@@ -405,13 +377,13 @@ int chute_terrain_set_grid(chute_terrain *t, size_t nx, size_t ny, double x0_m, 
     t->gz = z;
     for (size_t k = 0; k < nx * ny; k++)
         if (z[k] > t->zmax) t->zmax = z[k];
-    update_slope(t, NULL, z, nx, ny, dx_m, dy_m);
+    chute_i_terrain_update_slope(t, NULL, z, nx, ny, dx_m, dy_m);
     return CHUTE_OK;
 }
 
 int chute_terrain_set_function(chute_terrain *t, chute_terrain_fn fn, void *user)
 {
-    CH_TRY(check_writable(t));
+    CH_TRY(chute_i_terrain_check_writable(t));
     if (!fn) return chute_i_fail(&t->err, CHUTE_E_INVALID_ARG, "terrain function must not be NULL");
     free_data(t);
     t->kind = KIND_FN;
@@ -440,7 +412,7 @@ double chute_i_terrain_cell(const chute_terrain *t) { return t->cell_min; }
  * the value and its derivatives along u and v. The cell is clamped to the array, so the
  * far edges (u = nu - 1) belong to the last cell.
  */
-static double bilinear(double u, double v, long nu, long nv, const void *data, int is16, double *du, double *dv)
+double chute_i_terrain_bilinear(double u, double v, long nu, long nv, const void *data, int is16, double *du, double *dv)
 {
     long i = (long)floor(u), j = (long)floor(v);
     if (i > nu - 2) i = nu - 2;
@@ -499,14 +471,28 @@ int chute_i_terrain_eval(const chute_terrain *t, chute_i_error *err, double x, d
                                 "terrain: x = %.9g, y = %.9g m is outside the grid [%g, %g] x [%g, %g] m", x, y, t->gx0,
                                 t->gx0 + (t->nx - 1) * t->gdx, t->gy0, t->gy0 + (t->ny - 1) * t->gdy);
         }
-        h = bilinear(u, v, (long)t->nx, (long)t->ny, t->gz, 0, &du, &dv);
+        h = chute_i_terrain_bilinear(u, v, (long)t->nx, (long)t->ny, t->gz, 0, &du, &dv);
         gx = du / t->gdx, gy = dv / t->gdy;
     } else if (t->kind == KIND_HGT) {
-        double lat = t->lat0 + (y - t->y0) / t->m_per_rad_n / DEG;
-        double lon = t->lon0 + (x - t->x0) / t->m_per_rad_e / DEG;
+        double lat = t->lat0 + (y - t->y0) / t->m_per_rad_n / CH_TERRAIN_DEG;
+        double lon = t->lon0 + (x - t->x0) / t->m_per_rad_e / CH_TERRAIN_DEG;
         if (lon > 180.0) lon -= 360.0;
         if (lon < -180.0) lon += 360.0;
         const tile *tl = find_tile(t, lat, lon);
+        if (!tl && t->nrtiles && chute_i_terrain_raster_eval(t, lat, lon, &h, &gx, &gy)) {
+            *z = h;
+            if (grad) grad[0] = gx, grad[1] = gy;
+            return CHUTE_OK;
+        }
+        if (!tl && t->nrtiles) {
+            if (outside) *outside = 1;
+            *z = t->zmax;
+            return chute_i_fail(err, CHUTE_E_INVALID_ARG,
+                                "terrain: x = %.9g, y = %.9g m (latitude %.6f, longitude %.6f) is outside the %zu "
+                                "tiles and rasters loaded (the first: %s)",
+                                x, y, lat, lon, t->ntiles + t->nrtiles,
+                                t->ntiles ? t->tiles[0].name : t->rtiles[0].name);
+        }
         if (!tl) {
             if (outside) *outside = 1;
             *z = t->zmax;
@@ -518,10 +504,10 @@ int chute_i_terrain_eval(const chute_terrain *t, chute_i_error *err, double x, d
         }
         double k = tl->n - 1, du, dv;
         double u = (lon - tl->lon) * k, v = (tl->lat + 1.0 - lat) * k;
-        h = bilinear(u, v, tl->n, tl->n, tl->z, 1, &du, &dv);
+        h = chute_i_terrain_bilinear(u, v, tl->n, tl->n, tl->z, 1, &du, &dv);
         /* d/dx = d/dlon / (east radius), d/dy = d/dlat / (north radius); v grows southward. */
-        gx = du * k / DEG / t->m_per_rad_e;
-        gy = -dv * k / DEG / t->m_per_rad_n;
+        gx = du * k / CH_TERRAIN_DEG / t->m_per_rad_e;
+        gy = -dv * k / CH_TERRAIN_DEG / t->m_per_rad_n;
     } else {
         return chute_i_fail(err, CHUTE_E_STATE, "terrain: no tiles, grid or function set");
     }

@@ -7,7 +7,8 @@
  *
  * One terrain holds one source: SRTM/NASADEM .hgt tiles (1 degree, big-endian int16,
  * 1201 x 1201 or 3601 x 3601 samples, named after their south-west corner: N52E005.hgt),
- * placed in the local frame by a geographic origin; or a regular x/y grid; or a user
+ * placed in the local frame by a geographic origin, with geographic rasters of any spacing
+ * (chute_terrain_add_raster: GeoTIFF DEMs through libchute_gdal); or a regular x/y grid; or a user
  * function. Heights are bilinear in the grid's cell, the slope is that interpolant's
  * gradient. A terrain is immutable once a simulation uses it (chute_sim_set_terrain shares
  * it, counting references): setters then fail with CHUTE_E_STATE.
@@ -55,7 +56,21 @@ CHUTE_API int chute_terrain_set_void_rule(chute_terrain *t, int rule);
  * any case). Tiles may mix 1201 and 3601 samples; adjacent tiles share their edge rows.
  */
 CHUTE_API int chute_terrain_add_hgt(chute_terrain *t, const char *path);
-/** Number of tiles added. */
+/**
+ * Adds a geographic raster already in memory (a DEM read by the GDAL component, libchute_gdal,
+ * or by the caller): z_m[r * ncol + c] is the height (m) at latitude lat_north_deg - r dlat_deg,
+ * longitude lon_west_deg + c dlon_deg (north-up, rows north to south; WGS84 latitude and
+ * longitude on the frame of chute_terrain_set_origin); NaN marks a void, treated by the void
+ * rule as a .hgt tile's (refused, or filled by the same rule without rounding). nrow, ncol >= 2,
+ * spacings in (0, 1] deg; the raster may not cross the antimeridian or overlap another raster.
+ * Rasters on one lattice (equal spacings, origins whole steps apart) form one surface: a cell
+ * between two of them takes its corners from both. name (a file name, may be NULL) is used in
+ * messages. Copied; .hgt tiles and rasters may be mixed (a point inside a .hgt tile uses the tile).
+ */
+CHUTE_API int chute_terrain_add_raster(chute_terrain *t, const char *name, size_t nrow, size_t ncol,
+                                       double lat_north_deg, double lon_west_deg, double dlat_deg, double dlon_deg,
+                                       const double *z_m);
+/** Number of tiles and rasters added. */
 CHUTE_API int chute_terrain_tile_count(const chute_terrain *t, size_t *n);
 
 /**

@@ -9,7 +9,7 @@
 #              prefix from ${pcfiledir});
 #   cmake      configure a fresh project with find_package(chute CONFIG REQUIRED), from a prefix
 #              moved after the install, build consumers against chute::chute and
-#              chute::chute_static, and run them; find_package(... COMPONENTS config grib)
+#              chute::chute_static, and run them; find_package(... COMPONENTS config grib gdal)
 #              finds the components this build installed and refuses the others, saying why;
 #   tool       the chute program's installed man pages (one per command, each naming the
 #              command's options), bash completion (in a bash subshell, completing commands,
@@ -205,7 +205,8 @@ cmake)
     have=""
     [ -e "$p/$libdir/cmake/chute/chuteConfigComponentTargets.cmake" ] && have="$have config"
     [ -e "$p/$libdir/cmake/chute/chuteGribTargets.cmake" ] && have="$have grib"
-    for comp in config grib nosuch; do
+    [ -e "$p/$libdir/cmake/chute/chuteGdalTargets.cmake" ] && have="$have gdal"
+    for comp in config grib gdal nosuch; do
         cc_dir=$tmp/components-$comp
         mkdir -p "$cc_dir"
         cat >"$cc_dir/CMakeLists.txt" <<EOF2
