@@ -9,6 +9,8 @@ file(GLOB CHUTE_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_
 list(REMOVE_ITEM CHUTE_TEST_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/test_util.c)
 # test_grib.c needs the optional GRIB2 component: built below, when there is one.
 list(REMOVE_ITEM CHUTE_TEST_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/test_grib.c)
+# test_gdal.c needs the optional DEM component: built below, when there is one.
+list(REMOVE_ITEM CHUTE_TEST_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/test_gdal.c)
 # test_config_api.c needs the optional config component: built below, when there is one.
 list(REMOVE_ITEM CHUTE_TEST_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/test_config_api.c)
 list(REMOVE_ITEM CHUTE_TEST_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/test_modes_config.c)
@@ -35,6 +37,18 @@ if(TARGET chute_grib)
   target_link_libraries(test_grib PRIVATE chute_grib chute ${ECCODES_LIBRARY} ${CMOCKA_LIBRARY} m)
   add_test(NAME test_grib COMMAND test_grib)
   set_tests_properties(test_grib PROPERTIES TIMEOUT 120)
+endif()
+# The DEM component (lib/gdal) against the shared libraries; it writes its GeoTIFFs with GDAL.
+# Without the component ctest lists test_gdal as skipped, saying why.
+if(TARGET chute_gdal)
+  add_executable(test_gdal test_gdal.c test_util.c)
+  target_include_directories(test_gdal PRIVATE ${CMOCKA_INCLUDE_DIR} ${CMAKE_CURRENT_SOURCE_DIR} ${GDAL_C_INCLUDE_DIR})
+  target_link_libraries(test_gdal PRIVATE chute_gdal chute ${GDAL_C_LIBRARY} ${CMOCKA_LIBRARY} m)
+  add_test(NAME test_gdal COMMAND test_gdal)
+  set_tests_properties(test_gdal PROPERTIES TIMEOUT 120)
+else()
+  add_test(NAME test_gdal COMMAND sh -c "echo 'test_gdal skipped: libchute_gdal is not built (GDAL not found: apt-get install -y libgdal-dev, or tools/deps.sh with CHUTE_DEPS_GDAL=1)'; exit 77")
+  set_tests_properties(test_gdal PROPERTIES SKIP_RETURN_CODE 77)
 endif()
 # The config component (lib/config) against the shared libraries, as a program using it
 # links; it compares its runs with the chute program's when this build has it. Its exports:
