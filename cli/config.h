@@ -121,6 +121,8 @@ typedef struct cli_config {
     struct {
         char **hgt;           /* terrain.hgt: tiles or directories of them, resolved */
         size_t nhgt;
+        char **geotiff;       /* terrain.geotiff: GDAL rasters or directories of them, resolved */
+        size_t ngeotiff;
         int void_rule;        /* chute_terrain_void */
     } terrain;
 

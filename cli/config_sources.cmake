@@ -47,6 +47,7 @@ add_library(chute_config_core STATIC
   ${chute_cli_dir}/deploy_build.c
   ${chute_cli_dir}/plan_cfg.c
   ${chute_cli_dir}/terrain_cfg.c
+  ${chute_cli_dir}/terrain_gdal.c
   # Numbers in the C locale whatever the embedding application's (its own copy: libchute's
   # internal symbols are not exported).
   ${PROJECT_SOURCE_DIR}/lib/numlocale.c)
@@ -59,4 +60,9 @@ target_link_libraries(chute_config_core PUBLIC chute ${CHUTE_CONFIG_YAML} m)
 if(TARGET chute_grib)
   target_link_libraries(chute_config_core PUBLIC chute_grib)
   target_compile_definitions(chute_config_core PUBLIC CHUTE_CLI_HAVE_GRIB)
+endif()
+# GeoTIFF DEMs through the optional component (lib/gdal), when this build has it.
+if(TARGET chute_gdal)
+  target_link_libraries(chute_config_core PUBLIC chute_gdal)
+  target_compile_definitions(chute_config_core PUBLIC CHUTE_CLI_HAVE_GDAL)
 endif()

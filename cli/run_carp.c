@@ -14,6 +14,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include "terrain_cfg.h"
 #include "release_cfg.h"
 #include "args.h"
 #include "build.h"
@@ -105,7 +106,7 @@ static int setup(cli_config *cfg, carp_solution *s)
     s->threshold = pl->carp.threshold;
     /* Only a 3-D wind field or a terrain depends on the horizontal position (flat earth,
      * zoned gusts): with either the release point is iterated. */
-    s->rigid = !cfg->weather.grib_3d && !cfg->terrain.nhgt;
+    s->rigid = !cfg->weather.grib_3d && !terrain_cfg_active(cfg);
     return 0;
 }
 
@@ -120,7 +121,7 @@ static int run_at(cli_config *cfg, const double p[2], const geo_origin *geo, con
     cfg->release.position_m[0] = p[0];
     cfg->release.position_m[1] = p[1];
     /* a terrain too: its tiles are placed by the release's latitude/longitude */
-    if ((cfg->weather.grib_3d || cfg->terrain.nhgt) && geo)
+    if ((cfg->weather.grib_3d || terrain_cfg_active(cfg)) && geo)
         geo_to_latlon(geo, p[0], p[1], &cfg->release.latitude_deg, &cfg->release.longitude_deg);
     cli_model m;
     if (build_model(cfg, 1, &m) != 0) return EXIT_USAGE;

@@ -1,6 +1,7 @@
 /* `chute mc`: a Monte Carlo landing-dispersion study from a config. */
 #include <stdio.h>
 #include <string.h>
+#include "terrain_cfg.h"
 #include "args.h"
 #include "build.h"
 #include "stability.h"
@@ -252,7 +253,7 @@ int cmd_mc(int argc, char **argv)
     }
     /* landings.csv's step and stage columns: with a deployment table or step_retries (deploy_cfg.c). */
     r.extra_columns = mc_extra_columns(&cfg);
-    r.terrain_columns = cfg.terrain.nhgt > 0;
+    r.terrain_columns = terrain_cfg_active(&cfg);
     /* The output directory is made only once the config is known good: a bad config leaves nothing. */
     if (interrupt_before_run("mc") || out_dir_open(&d, dir, mc_set) != 0) goto done_model;
 

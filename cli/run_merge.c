@@ -10,6 +10,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include "terrain_cfg.h"
 #include "args.h"
 #include "build.h"
 #include "stability.h"
@@ -240,6 +241,7 @@ int cmd_merge(int argc, char **argv)
     exit_code = EXIT_RUN_FAILED;
     if (results_alloc(&r, cfg.samples) != 0 || !(have = calloc(cfg.samples ? cfg.samples : 1, 1))) goto done_model;
     r.extra_columns = s[0].h.extra_columns;
+    r.terrain_columns = terrain_cfg_active(&cfg);
     exit_code = EXIT_USAGE;
     for (size_t i = 0; i < n; i++) {
         shard_read rd;

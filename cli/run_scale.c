@@ -1,4 +1,5 @@
 /* Sharded, checkpointed and MPI runs of `chute mc`: see run_scale.h. */
+#include "terrain_cfg.h"
 #include "run_scale.h"
 #include <stdio.h>
 #include <stdlib.h>
@@ -26,7 +27,7 @@ void mc_fill_header(shard_header *h, const cli_config *cfg, const cli_opts *o, c
     h->seed = cfg->seed;
     h->first = first;
     h->count = count;
-    h->columns = 15;
+    h->columns = 17;
     h->extra_columns = mc_extra_columns(cfg);
 }
 
@@ -86,6 +87,7 @@ int mc_run_scaled(const cli_opts *o, cli_config *cfg, cli_model *m, const char *
         goto done;
     }
     r.extra_columns = mc_extra_columns(cfg);
+    r.terrain_columns = terrain_cfg_active(cfg);
     shard_header h;
     mc_fill_header(&h, cfg, o, fp, first, count);
     size_t loaded = 0;

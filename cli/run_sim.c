@@ -4,6 +4,7 @@
 #include <stdlib.h>
 #include <string.h>
 #include <unistd.h>
+#include "terrain_cfg.h"
 #include "args.h"
 #include "build.h"
 #include "stability.h"
@@ -301,7 +302,7 @@ int cmd_sim(int argc, char **argv)
         }
     }
     print_number("t_land_s", t_land);
-    if (cfg.terrain.nhgt) {
+    if (terrain_cfg_active(&cfg)) {
         /* on a terrain: the ground where it landed */
         double hz = NAN, slope = NAN;
         chute_sim_get_landing_ground(sim, &hz, NULL, &slope);

@@ -302,8 +302,10 @@ static const cfg_key rows[] = {
     {.path = "terrain", .type = CFG_TABLE, .doc = "land on a DEM instead of the constant ground altitude"},
     {.path = "terrain.hgt", .type = CFG_PATH, .apply = rule_terrain_hgt, .def = "none",
      .doc = "SRTM/NASADEM .hgt tiles: a file, a directory (its *.hgt) or a list of them; placed by release.latitude_deg/longitude_deg"},
+    {.path = "terrain.geotiff", .type = CFG_PATH, .apply = rule_terrain_geotiff, .def = "none",
+     .doc = "GeoTIFF DEMs (any raster GDAL reads, geographic, north-up: Copernicus GLO-30, USGS 3DEP): a file, a directory (its *.tif, *.tiff) or a list; needs the GDAL component"},
     {.path = "terrain.void", .type = CFG_ENUM, .choices = void_rules, AT(terrain.void_rule), .def = "refuse",
-     .doc = "refuse, fill (inverse-distance mean of the nearest valid samples along the row and column)"},
+     .doc = "refuse, fill (inverse-distance mean of the nearest valid samples along the row and column): .hgt voids and GeoTIFF no-data alike"},
 
     {.path = "target", .type = CFG_TABLE, .check = rule_check_target,
      .doc = "point the CEP and the fractions within radii are measured from"},

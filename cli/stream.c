@@ -1,4 +1,5 @@
 /* `chute mc --stream`: a run in memory flat in N (stream.h). */
+#include "terrain_cfg.h"
 #include "stream.h"
 #include "nominal.h"
 #include <errno.h>
@@ -40,7 +41,7 @@ static FILE *scratch_open(const out_dir *d)
 static void block_reset(mc_results *b, size_t n)
 {
     double *cols[] = {b->x, b->y, b->t, b->speed, b->alpha, b->step, b->t_drogue, b->t_deploy, b->t_ls, b->t_full,
-                      b->riser, b->g_load, b->t_g_load, b->q_max, b->riser_err};
+                      b->riser, b->g_load, b->t_g_load, b->q_max, b->riser_err, b->land_z, b->land_slope};
     for (size_t c = 0; c < sizeof cols / sizeof cols[0]; c++)
         for (size_t i = 0; i < n; i++) cols[c][i] = NAN;
     for (size_t i = 0; i < n; i++) b->status[i] = CHUTE_SAMPLE_NOT_RUN;
@@ -54,6 +55,7 @@ static void sub_copy(mc_results *s, size_t j, const mc_results *b, size_t i)
     s->t_ls[j] = b->t_ls[i], s->t_full[j] = b->t_full[i], s->riser[j] = b->riser[i];
     s->g_load[j] = b->g_load[i], s->t_g_load[j] = b->t_g_load[i], s->q_max[j] = b->q_max[i];
     s->riser_err[j] = b->riser_err[i];
+    s->land_z[j] = b->land_z[i], s->land_slope[j] = b->land_slope[i];
     s->status[j] = b->status[i];
 }
 
@@ -256,6 +258,7 @@ int stream_writer_open(stream_writer **out, const cli_opts *o, const cli_config 
         goto fail;
     }
     p->blk.extra_columns = p->sub.extra_columns = p->all.extra_columns = mc_extra_columns(cfg);
+    p->blk.terrain_columns = p->sub.terrain_columns = p->all.terrain_columns = terrain_cfg_active(cfg);
     p->all.n = total;
     p->all.nstatus = (size_t)chute_sample_status_count();
     p->all.by_status = calloc(p->all.nstatus, sizeof *p->all.by_status);
