@@ -61,8 +61,12 @@ if(TARGET chute_grib)
   target_link_libraries(chute_config_core PUBLIC chute_grib)
   target_compile_definitions(chute_config_core PUBLIC CHUTE_CLI_HAVE_GRIB)
 endif()
-# GeoTIFF DEMs through the optional component (lib/gdal), when this build has it.
+# GeoTIFF DEMs through the optional component (lib/gdal), when this build has it: loaded at
+# run time (dlopen) by the first terrain.geotiff, so that the tool (and libchute_config) does
+# not load GDAL's hundred libraries on every start (cli/terrain_gdal.c).
+target_link_libraries(chute_config_core PUBLIC ${CMAKE_DL_LIBS})
 if(TARGET chute_gdal)
-  target_link_libraries(chute_config_core PUBLIC chute_gdal)
-  target_compile_definitions(chute_config_core PUBLIC CHUTE_CLI_HAVE_GDAL)
+  target_compile_definitions(chute_config_core PUBLIC CHUTE_CLI_HAVE_GDAL
+    CHUTE_CLI_GDAL_SONAME="libchute_gdal.so.1")
+  add_dependencies(chute_config_core chute_gdal)
 endif()

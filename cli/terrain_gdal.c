@@ -1,9 +1,15 @@
-/* GeoTIFF (any GDAL raster) DEMs through the optional chute_gdal component, or a clear
- * refusal (terrain_gdal.h). */
+/*
+ * GeoTIFF (any GDAL raster) DEMs through the optional chute_gdal component, or a clear
+ * refusal (terrain_gdal.h). The component is loaded at run time (dlopen) by the first
+ * GeoTIFF, found as libchute is (the program's run path: lib/ of the build tree or of the
+ * install prefix): linking it would make every start of the tool load GDAL and its hundred
+ * libraries (a quarter of a second each time on a busy machine), most runs for nothing.
+ */
 #include "terrain_gdal.h"
 #include <stdio.h>
 #ifdef CHUTE_CLI_HAVE_GDAL
-#include <chute_gdal.h>
+#include <dlfcn.h>
+#include <pthread.h>
 #endif
 
 int cli_gdal_available(void)
@@ -22,10 +28,40 @@ const char *cli_gdal_missing(void)
            "SRTM/NASADEM tiles need no component (terrain.hgt)";
 }
 
+#ifdef CHUTE_CLI_HAVE_GDAL
+typedef int (*add_fn)(chute_terrain *t, const char *path, char *errbuf, size_t errbuf_size);
+static pthread_once_t loaded = PTHREAD_ONCE_INIT;
+static add_fn gdal_add;
+static char load_error[512];
+
+static void load(void)
+{
+    void *h = dlopen(CHUTE_CLI_GDAL_SONAME, RTLD_NOW | RTLD_LOCAL);
+    if (!h) {
+        const char *e = dlerror();
+        snprintf(load_error, sizeof load_error, "cannot load the GDAL component %s (%s): install it beside libchute",
+                 CHUTE_CLI_GDAL_SONAME, e ? e : "no reason given");
+        return;
+    }
+    /* POSIX: a function pointer through a void * (dlsym's documented idiom) */
+    void *sym = dlsym(h, "chute_gdal_terrain_add");
+    if (!sym) {
+        snprintf(load_error, sizeof load_error, "%s has no chute_gdal_terrain_add", CHUTE_CLI_GDAL_SONAME);
+        return;
+    }
+    *(void **)(&gdal_add) = sym; /* kept loaded for the process's life */
+}
+#endif
+
 int cli_gdal_terrain_add(chute_terrain *t, const char *path, char *err, size_t size)
 {
 #ifdef CHUTE_CLI_HAVE_GDAL
-    return chute_gdal_terrain_add(t, path, err, size);
+    pthread_once(&loaded, load);
+    if (!gdal_add) {
+        snprintf(err, size, "%s: %s", path, load_error);
+        return CHUTE_E_UNSUPPORTED;
+    }
+    return gdal_add(t, path, err, size);
 #else
     (void)t;
     snprintf(err, size, "%s: %s", path, cli_gdal_missing());

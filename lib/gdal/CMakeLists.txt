@@ -25,6 +25,9 @@ target_include_directories(chute_gdal PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_S
 target_include_directories(chute_gdal PRIVATE ${GDAL_C_INCLUDE_DIR})
 target_link_libraries(chute_gdal PUBLIC chute PRIVATE ${GDAL_C_LIBRARY} m)
 # INSTALL_RPATH $ORIGIN: the installed component finds libchute beside it in any prefix.
+# Beside libchute in the build tree as when installed: the chute tool loads it at run time
+# (dlopen, only for terrain.geotiff) through the run path that finds libchute.
+set_target_properties(chute_gdal PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/lib)
 set_target_properties(chute_gdal PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION 1 C_VISIBILITY_PRESET hidden INSTALL_RPATH "$ORIGIN"
   LINK_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/chute_gdal.map)
 if(NOT APPLE)
