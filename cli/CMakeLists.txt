@@ -34,6 +34,7 @@ add_library(chute_cli_core STATIC
   limits.c
   progress.c
   zone.c
+  terrain_stats.c
   utm.c
   carp.c
   carp_out.c

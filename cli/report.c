@@ -1,4 +1,5 @@
 /* Monte Carlo report files and text summary: see report.h. */
+#include "terrain_stats.h"
 #include "report.h"
 #include "stability.h"
 #include "opening.h"
@@ -270,6 +271,7 @@ void report_summary_json(FILE *f, const mc_results *r, const cli_config *cfg, co
         json_null(&w, "within_target");
     }
     zone_json(&w, r, cfg); /* drop zones, when the config has any */
+    terrain_stats_json(&w, r, cfg); /* landing heights and slopes, on a terrain */
     stream_json(&w, r);    /* a streamed run: its blocks and the subsample of the plots */
 
     if (geo) {
@@ -363,6 +365,7 @@ void report_text(FILE *f, const mc_results *r, const cli_config *cfg, const run_
             fputc('\n', f);
         }
         zone_text(f, r, cfg);
+        terrain_stats_text(f, r, cfg);
     } else {
         fprintf(f, "  statistics    none: fewer than 2 samples landed\n");
     }

@@ -61,6 +61,8 @@ typedef struct mc_results {
      * any zone, of zone_n landed (borrowed, not freed here); NULL: counted from okx, oky. */
     const size_t *zone_inside;
     size_t zone_n;
+    /* A streamed run's terrain statistics (terrain_stats.h, borrowed); NULL: from the arrays. */
+    const struct terrain_acc *terrain_acc;
 } mc_results;
 
 /* Bytes results_alloc takes per sample: 15 result columns, the status, the landed x, y. */

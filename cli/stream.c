@@ -1,4 +1,5 @@
 /* `chute mc --stream`: a run in memory flat in N (stream.h). */
+#include "terrain_stats.h"
 #include "terrain_cfg.h"
 #include "stream.h"
 #include "nominal.h"
@@ -139,6 +140,7 @@ typedef struct stream_pass {
     FILE *scratch;
     size_t nok, *first_of;      /* landed; the first sample of each status (SIZE_MAX: none) */
     size_t *zone_in;            /* landed inside each drop zone, then inside any (zone.h); NULL without zones */
+    terrain_acc *tacc;          /* terrain statistics (terrain_stats.h); NULL without a terrain */
     double sx, sy;              /* chute_stats_mean_cov's first-pass sums, in index order */
     opening_stream op;          /* the landed samples' peaks (runs with the extra columns) */
     size_t far_at;              /* the landed sample of the largest |x|, |y| (far_xy), for an overflow's message */
@@ -183,6 +185,10 @@ static int take_block(stream_pass *p, FILE *landings, const geo_origin *geo, con
             if (fmax(fabs(xy[0]), fabs(xy[1])) > p->far)
                 p->far = fmax(fabs(xy[0]), fabs(xy[1])), p->far_at = base + i, p->far_xy[0] = xy[0], p->far_xy[1] = xy[1];
             if (p->zone_in && zone_count_point(cfg, xy[0], xy[1], p->zone_in) != 0) {
+                fprintf(stderr, "chute mc: a landing point or a zone vertex is not finite\n");
+                return -1;
+            }
+            if (p->tacc && terrain_acc_add(cfg, p->tacc, xy[0], xy[1], b->land_z[i], b->land_slope[i]) != 0) {
                 fprintf(stderr, "chute mc: a landing point or a zone vertex is not finite\n");
                 return -1;
             }
@@ -231,6 +237,7 @@ void stream_writer_close(stream_writer *w)
     results_free(&w->p.all);
     free(w->p.first_of);
     free(w->p.zone_in);
+    free(w->p.tacc);
     free(w);
 }
 
@@ -264,7 +271,9 @@ int stream_writer_open(stream_writer **out, const cli_opts *o, const cli_config 
     p->all.by_status = calloc(p->all.nstatus, sizeof *p->all.by_status);
     p->first_of = malloc(p->all.nstatus * sizeof *p->first_of);
     if (cfg->plan.nzones > 0) p->zone_in = calloc(cfg->plan.nzones + 1, sizeof *p->zone_in);
-    if (!p->all.by_status || !p->first_of || (cfg->plan.nzones > 0 && !p->zone_in)) {
+    if (p->all.terrain_columns) p->tacc = terrain_acc_new(cfg);
+    if (!p->all.by_status || !p->first_of || (cfg->plan.nzones > 0 && !p->zone_in) ||
+        (p->all.terrain_columns && !p->tacc)) {
         fprintf(stderr, "chute: out of memory\n");
         goto fail;
     }
@@ -329,6 +338,7 @@ int stream_writer_finish(stream_writer *w, const chute_mc *mc, const run_info *i
     /* The drop zones' counts of the whole run, for summary.json, the text and the geo files. */
     p->all.zone_inside = p->sub.zone_inside = p->zone_in;
     p->all.zone_n = p->sub.zone_n = p->nok;
+    p->all.terrain_acc = p->sub.terrain_acc = p->tacc;
 
     /* The subsample: its landed points for the scatter, the whole run's statistics on it. */
     size_t sub_n = p->info.subsample;

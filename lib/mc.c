@@ -49,7 +49,7 @@
 /* Names                                                                                  */
 
 static const char *const status_names[MC_NSTATUS] = {
-    "ok", "diverged", "solver_failed", "time_limit", "not_run", "invalid_input", "callback_failed",
+    "ok", "diverged", "solver_failed", "time_limit", "not_run", "invalid_input", "callback_failed", "off_terrain",
 };
 
 static const char *const column_names[MC_NCOLUMNS] = {

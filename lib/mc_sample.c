@@ -39,6 +39,7 @@
 #include <string.h>
 
 #include "mc_internal.h"
+#include "terrain.h"
 #include "random.h"
 
 #define MC_DEG 0.017453292519943295 /* pi / 180 */
@@ -325,7 +326,7 @@ int chute_i_mc_run_one(const chute_mc *mc, size_t i, chute_sim *sim, mc_scratch 
     else
         rc = chute_sim_run_to_landing(sim, mc->dt, mc->t_max);
     if (rc == CHUTE_E_CANCELLED) return rc;
-    st = status_of_run(rc);
+    st = rc == CHUTE_E_INVALID_ARG && chute_i_sim_off_terrain(sim) ? CHUTE_SAMPLE_OFF_TERRAIN : status_of_run(rc);
     if (st < 0) return chute_i_fail(why, rc, "sample %zu could not be run: %s", i, chute_sim_last_error(sim));
     /* The largest alpha and tension and the step are reported for failed samples too (how far
      * they got, and at what step). */

@@ -93,6 +93,8 @@ const chute_i_event chute_i_landing_event = {"landing", -1, 1e-9, landing_value,
  * above the highest sample (g = z - z_max > 0, a lower bound that keeps the sign); below it
  * the run stops (the landing would be unknown).
  */
+int chute_i_sim_off_terrain(const chute_sim *s) { return s->off_terrain; }
+
 int chute_i_terrain_gap(chute_sim *s, const double *y, double *g, double *rate)
 {
     double h, grad[2];
@@ -110,6 +112,7 @@ int chute_i_terrain_gap(chute_sim *s, const double *y, double *g, double *rate)
         return CHUTE_OK;
     }
     if (outside) {
+        s->off_terrain = 1;
         char msg[CH_ERRMSG_SIZE];
         snprintf(msg, sizeof msg, "%s", s->err.msg);
         chute_i_fail(&s->err, rc, "%s, and the payload at z = %.6g m is below its highest sample %.6g m", msg, y[2], h);

@@ -138,6 +138,7 @@ struct chute_sim {
     double land_ground[3];    /* at the landing: ground height, dh/dx, dh/dy */
     const chute_terrain *terrain; /* NULL: the constant ground; else a shared reference */
     int terrain_rc;           /* a failure of the terrain inside an event's value (0: none) */
+    int off_terrain;          /* the last run stopped below the terrain's top outside its data */
     /* recording: a callback and a caller buffer, each on its own interval */
     chute_record_fn rec_fn;
     void *rec_user;

@@ -306,6 +306,7 @@ int chute_sim_run_to_landing(chute_sim *s, double dt, double t_max)
 {
     if (!s) return CHUTE_E_INVALID_ARG;
     if (!take_run(s)) return CHUTE_E_STATE;
+    s->off_terrain = 0;
     int rc = run_to_landing(s, dt, t_max);
     end_run(s);
     return rc;
@@ -329,6 +330,7 @@ int chute_sim_run_to_landing_retry(chute_sim *s, double dt, double t_max, int ma
 {
     if (!s) return CHUTE_E_INVALID_ARG;
     if (!take_run(s)) return CHUTE_E_STATE;
+    s->off_terrain = 0;
     int rc = run_retry(s, dt, t_max, max_retries, dt_used);
     end_run(s);
     return rc;

@@ -67,6 +67,9 @@ void chute_i_terrain_release(const chute_terrain *t);
 int chute_i_terrain_eval(const chute_terrain *t, chute_i_error *err, double x, double y, double *z, double grad[2],
                          int *outside);
 double chute_i_terrain_zmax(const chute_terrain *t);
+/* Whether the simulation's last run stopped below the terrain's top outside its data (the
+ * Monte Carlo sample's status off_terrain). sim_events.c. */
+int chute_i_sim_off_terrain(const chute_sim *s);
 /* A bound of |grad h| over the data (0 for a function) and the smallest cell side, m (1 for
  * a function): what the 3-DOF step needs to not step over a crossing. */
 double chute_i_terrain_slope_max(const chute_terrain *t);

@@ -61,8 +61,9 @@ static void test_names_round_trip(void **state)
     assert_int_equal(k, 77);   /* a failed find writes nothing */
 
     static const char *const sts[] = {"ok", "diverged", "solver_failed", "time_limit", "not_run", "invalid_input",
-                                      "callback_failed"};
-    assert_int_equal(chute_sample_status_count(), 7);
+                                      "callback_failed", "off_terrain"};
+    assert_int_equal(chute_sample_status_count(), 8);
+    assert_int_equal(CHUTE_SAMPLE_OFF_TERRAIN, 7);
     assert_int_equal(CHUTE_SAMPLE_CALLBACK_FAILED, 6);
     for (int s = 0; s < chute_sample_status_count(); s++) {
         assert_string_equal(chute_sample_status_name(s), sts[s]);

@@ -240,7 +240,7 @@
   if (!marks.items.length) layers.splice(layers.indexOf(marks), 1);
 
   /* ------------------------------------------------------------------ colouring of the landings */
-  var STATUS = {ok: '#1565c0', diverged: '#c62828', solver_failed: '#ef6c00', time_limit: '#6d4c41', invalid_input: '#ad1457', callback_failed: '#455a64'};
+  var STATUS = {ok: '#1565c0', diverged: '#c62828', solver_failed: '#ef6c00', time_limit: '#6d4c41', invalid_input: '#ad1457', callback_failed: '#455a64', off_terrain: '#827717'};
   var colorBy = 'status';
   function ramp(t) { /* viridis-like, t in [0, 1] */
     var c = [[68, 1, 84], [59, 82, 139], [33, 145, 140], [94, 201, 98], [253, 231, 37]];

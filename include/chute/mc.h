@@ -30,11 +30,15 @@ typedef enum chute_sample_status {
     CHUTE_SAMPLE_NOT_RUN = 4,        /**< not run: the run was cancelled first */
     CHUTE_SAMPLE_INVALID_INPUT = 5,  /**< a drawn input is outside the model's domain (e.g. a normal
                                           payload mass <= 0); not run, counted as failed */
-    CHUTE_SAMPLE_CALLBACK_FAILED = 6 /**< the wind field or the per-sample wind hook failed */
+    CHUTE_SAMPLE_CALLBACK_FAILED = 6, /**< the wind field or the per-sample wind hook failed */
+    CHUTE_SAMPLE_OFF_TERRAIN = 7     /**< 1.3: the payload came down outside the terrain's tiles, rasters or
+                                          grid (below its highest sample, where its landing is unknown);
+                                          counted as failed, the run goes on */
 } chute_sample_status;
 /** Number of sample statuses of this library. */
 CHUTE_API int chute_sample_status_count(void);
-/** "ok", "diverged", "solver_failed", "time_limit", "not_run", "invalid_input", "callback_failed"; NULL otherwise. */
+/** "ok", "diverged", "solver_failed", "time_limit", "not_run", "invalid_input", "callback_failed",
+ *  "off_terrain" (1.3); NULL otherwise. */
 CHUTE_API const char *chute_sample_status_name(int sample_status);
 CHUTE_API int chute_sample_status_find(const char *name, int *sample_status);
 
