@@ -10,7 +10,7 @@ target_link_libraries(cli_check_summary PRIVATE chute_static m)
 
 set(CLI_TESTS usage mc examples bad_configs unwritable wellformed profiles interrupt valgrind status golden limits
     dockeys weather deployment symlinks outdir diskfull signals inputs until sensitivity sweep carp zone model shard resume stream
-    measured release_inputs realcases turbulence blame report progress terrain modes)
+    measured release_inputs realcases turbulence blame report progress terrain modes geotiff)
 if(CHUTE_CLI_SLOW_TESTS)
   list(APPEND CLI_TESTS noarg)
 endif()
@@ -50,6 +50,14 @@ if(CMOCKA_LIBRARY AND CMOCKA_INCLUDE_DIR)
   target_link_libraries(test_cli_nogrib PRIVATE chute_static ${CMOCKA_LIBRARY} m)
   add_test(NAME test_cli_nogrib COMMAND test_cli_nogrib)
   set_tests_properties(test_cli_nogrib PROPERTIES TIMEOUT 60 LABELS cli)
+  # ... and the GeoTIFF entry point of a build without GDAL, likewise.
+  add_executable(test_cli_nogdal test_cli_nogdal.c ${CMAKE_CURRENT_SOURCE_DIR}/../test_util.c)
+  target_include_directories(test_cli_nogdal PRIVATE ${CMOCKA_INCLUDE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/..
+    ${PROJECT_SOURCE_DIR}/cli)
+  target_compile_definitions(test_cli_nogdal PRIVATE _POSIX_C_SOURCE=200809L)
+  target_link_libraries(test_cli_nogdal PRIVATE chute_static ${CMOCKA_LIBRARY} m)
+  add_test(NAME test_cli_nogdal COMMAND test_cli_nogdal)
+  set_tests_properties(test_cli_nogdal PROPERTIES TIMEOUT 60 LABELS cli)
 endif()
 if(TARGET chute_grib)
   add_executable(cli_grib_sample grib_sample.c)
