@@ -9,7 +9,8 @@
 # CHUTE_DEPS_DEB=1, the Debian packaging tools (tools/build-deb.sh), with
 # CHUTE_DEPS_ABI=1, abigail-tools (abidiff, the ABI check of tools/test.sh) and binutils, and,
 # with CHUTE_DEPS_BROWSER=1, libjs-leaflet (the map library report.html inlines, read at build
-# time) and chromium (the test cli_report loads the page in it headless).
+# time) and chromium (the test cli_report loads the page in it headless), and, with
+# CHUTE_DEPS_GDAL=1, GDAL (libgdal-dev: the GeoTIFF terrain component lib/gdal and its tests).
 # Runs apt-get only when something is missing, and only as root (otherwise it says what to
 # install).
 set -euo pipefail
@@ -45,6 +46,13 @@ fi
 # they skip, saying so. CHUTE_DEPS_LOCALES=0 leaves it out.
 if [ "${CHUTE_DEPS_LOCALES:-1}" = 1 ]; then
     locale -a 2>/dev/null | grep -qiE '^(de_DE|fr_FR)\.utf-?8$' || need+=(locales-all)
+fi
+# GDAL: the optional GeoTIFF terrain component (lib/gdal) and its tests test_gdal and
+# cli_geotiff (skipped, saying so, without it). Big: libgdal-dev pulls in ~200 packages
+# (about 230 MB to download, 1.2 GB installed with everything it needs on a bare system), so
+# it is opt-in; tools/test.sh (CI) turns it on.
+if [ "${CHUTE_DEPS_GDAL:-0}" = 1 ]; then
+    [ -f /usr/include/gdal/gdal.h ] || [ -f /usr/include/gdal.h ] || need+=(libgdal-dev)
 fi
 if [ "${CHUTE_DEPS_VALGRIND:-0}" = 1 ]; then command -v valgrind >/dev/null 2>&1 || need+=(valgrind); fi
 # CHUTE_DEPS_FUZZ=1 (tools/fuzz.sh): clang and its libFuzzer runtime (libclang-rt-dev).

@@ -11,14 +11,14 @@
 # Build trees go to build-test/, build-asan/, build-tsan/, build-fuzz/ (override with CHUTE_BUILD_ROOT).
 set -euo pipefail
 cd "$(dirname "$0")/.."
-CHUTE_DEPS_VALGRIND=1 CHUTE_DEPS_ABI=1 CHUTE_DEPS_BROWSER=1 bash tools/deps.sh
+CHUTE_DEPS_VALGRIND=1 CHUTE_DEPS_ABI=1 CHUTE_DEPS_BROWSER=1 CHUTE_DEPS_GDAL=1 bash tools/deps.sh
 root=${CHUTE_BUILD_ROOT:-.}
 jobs=$(nproc 2>/dev/null || echo 2)
 
 echo "== normal build (Release; the library with -g for abidiff, same code) =="
 # ON, not AUTO: a missing dependency must fail here, not quietly drop tests.
 cmake -S . -B "$root/build-test" -DCMAKE_BUILD_TYPE=Release -DCHUTE_BUILD_TESTS=ON -DCHUTE_BUILD_CLI=ON \
-    -DCHUTE_ABI_CHECK=ON
+    -DCHUTE_ABI_CHECK=ON -DCHUTE_WITH_GDAL=ON
 cmake --build "$root/build-test" -j "$jobs"
 (cd "$root/build-test" && ctest --output-on-failure -j "$jobs")
 
