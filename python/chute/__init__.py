@@ -14,7 +14,7 @@ from .enums import (AtmosphereModel, Counter, Distribution, FillKind, GustMode, 
 from .components import Atmosphere, Canopy, Network, Payload, Profile, Wind
 from .sim import BodyState, Interrupted, Landing, Sim, record_dtype
 from .mc import MonteCarlo, Results, result_dtype
-from .terrain import Terrain
+from .terrain import GdalUnavailable, Terrain
 from . import stats, sensitivity
 from ._handle import live_handles
 from .config import Config, load_config
@@ -34,7 +34,7 @@ __all__ = [
     "AtmosphereModel", "Counter", "Distribution", "FillKind", "GustMode", "McColumn", "McInput", "MeanWindKind",
     "Param", "RecordColumn", "SampleStatus", "StageKind", "Status", "TriggerKind", "TurbulenceModel", "param_info",
     # errors (one subclass of ChuteError per status, and these)
-    "ChuteError", "ConfigUnavailable", "Busy",
+    "ChuteError", "ConfigUnavailable", "GdalUnavailable", "Busy",
     # the library
     "library_path", "library_version", "version_tuple", "live_handles", "random_uniform",
 ] + [name for name in _errors_all if name not in ("ChuteError", "ConfigUnavailable", "Busy")]

@@ -6,11 +6,14 @@ without one it lands on ``sim.ground_altitude`` as before. The simulation shares
 StateError. docs/model.md, "Terrain"; docs/api.md.
 """
 import ctypes as C
+import ctypes.util
+import os
 
 import numpy as np
 
 from ._handle import Handle
-from ._lib import DP, decode, dptr, errbuf, lib
+from ._lib import DP, MAJOR, decode, dptr, errbuf, lib
+from ._lib import path as _chute_path
 
 TERRAIN_FN = C.CFUNCTYPE(C.c_int, C.c_void_p, C.c_double, C.c_double, DP, DP)
 _VOID = {"refuse": 0, "fill": 1}
@@ -44,9 +47,28 @@ class Terrain(Handle):
         """Adds one SRTM/NASADEM .hgt tile (named after its south-west corner: N46E007.hgt)."""
         self._call("add_hgt", str(path).encode())
 
+    def add_raster(self, z, lat_north_deg, lon_west_deg, dlat_deg, dlon_deg, name=None):
+        """Adds a geographic raster: z[r, c] (m, NaN: a void) at latitude lat_north - r dlat,
+        longitude lon_west + c dlon (north-up); voids under the void rule, as .hgt tiles'."""
+        a = np.ascontiguousarray(z, dtype=float)
+        if a.ndim != 2:
+            raise ValueError(f"add_raster: z must be 2-D (rows, columns), got shape {a.shape}")
+        self._call("add_raster", None if name is None else str(name).encode(), a.shape[0], a.shape[1],
+                   float(lat_north_deg), float(lon_west_deg), float(dlat_deg), float(dlon_deg), dptr(a))
+
+    def add_geotiff(self, path):
+        """Adds a GeoTIFF DEM (any raster GDAL reads: geographic, north-up) through the optional
+        component libchute_gdal; GdalUnavailable (an ImportError) when it is not there."""
+        fn = _gdal().chute_gdal_terrain_add
+        err = errbuf()
+        rc = fn(self._h, str(path).encode(), err, len(err))
+        if rc != 0:
+            from .errors import error_for
+            raise error_for(rc, decode(err.value))
+
     @property
     def tile_count(self):
-        """Number of .hgt tiles loaded."""
+        """Number of .hgt tiles and rasters loaded."""
         n = C.c_size_t()
         self._get("tile_count", C.byref(n))
         return n.value
@@ -83,3 +105,40 @@ class Terrain(Handle):
         z = C.c_double()
         self._get("get_max_height", C.byref(z))
         return z.value
+
+
+class GdalUnavailable(ImportError):
+    """Terrain.add_geotiff needs libchute_gdal (the optional GDAL component), which was not found."""
+
+
+_gdal_lib = []
+
+
+def _gdal():
+    """libchute_gdal.so.1: CHUTE_GDAL_LIBRARY, else beside the libchute loaded, else the loader's search."""
+    if _gdal_lib:
+        return _gdal_lib[0]
+    soname = f"libchute_gdal.so.{MAJOR}"
+    env = os.environ.get("CHUTE_GDAL_LIBRARY")
+    cands = [env] if env else []
+    if not env and os.sep in _chute_path:
+        cands.append(os.path.join(os.path.dirname(os.path.abspath(_chute_path)), soname))
+    if not env:
+        found = ctypes.util.find_library("chute_gdal")
+        cands += [found] if found else []
+        cands.append(soname)
+    errors = []
+    for c in cands:
+        try:
+            g = C.CDLL(c)
+        except OSError as e:
+            errors.append(f"{c}: {e}")
+            continue
+        g.chute_gdal_terrain_add.restype = C.c_int
+        g.chute_gdal_terrain_add.argtypes = [C.c_void_p, C.c_char_p, C.c_char_p, C.c_size_t]
+        _gdal_lib.append(g)
+        return g
+    raise GdalUnavailable("Terrain.add_geotiff needs libchute_gdal, the optional GDAL component (Debian: "
+                          "apt-get install -y libgdal-dev, configure with -DCHUTE_WITH_GDAL=ON and build; then "
+                          "set CHUTE_GDAL_LIBRARY to build/lib/libchute_gdal.so.1 or cmake --install it): "
+                          + "; ".join(errors))

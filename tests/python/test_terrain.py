@@ -1,5 +1,6 @@
 """chute.Terrain (library 1.3): the Python view of landing on a height field."""
 import math
+import os
 
 import numpy as np
 import pytest
@@ -69,3 +70,61 @@ def test_hgt_errors(tmp_path):
     t.add_hgt(bad)
     assert t.tile_count == 1
     assert t.height(0.0, 0.0)[0] == pytest.approx(1500.0)
+
+
+def _radii(lat):
+    f = 1.0 / 298.257223563
+    e2 = f * (2 - f)
+    s = math.sin(math.radians(lat))
+    w = math.sqrt(1 - e2 * s * s)
+    return 6378137.0 * (1 - e2) / w ** 3, 6378137.0 / w * math.cos(math.radians(lat))
+
+
+def test_raster_plane_and_void():
+    # A geographic raster (1" pixels) of a plane linear in latitude and longitude: bilinear
+    # heights are the plane to rounding (1e-9 m) and its gradient on the origin's frame; a
+    # void (NaN) is refused naming the raster, and filled (on a plane: the plane) on request.
+    mn, me = _radii(46.5)
+    step = 1.0 / 3600
+    lat = 46.505 - step * np.arange(37)[:, None]
+    lon = 7.495 + step * np.arange(109)[None, :]
+    z = 1500 + 0.1 * np.radians(lon - 7.5) * me + 0.02 * np.radians(lat - 46.5) * mn
+    t = chute.Terrain()
+    t.set_origin(46.5, 7.5)
+    t.add_raster(z, 46.505, 7.495, step, step, name="plane")
+    assert t.tile_count == 1
+    for x, y in ((0.0, 0.0), (123.4, -56.7), (-300.0, 100.0)):
+        h, g = t.height(x, y)
+        assert h == pytest.approx(1500 + 0.1 * x + 0.02 * y, abs=1e-9)
+        assert g == pytest.approx((0.1, 0.02), abs=1e-9)
+    zv = z.copy()
+    zv[10, 40] = np.nan
+    t2 = chute.Terrain()
+    t2.set_origin(46.5, 7.5)
+    with pytest.raises(chute.ParseError, match="voided.tif has 1 void samples"):
+        t2.add_raster(zv, 46.505, 7.495, step, step, name="voided.tif")
+    t2.set_void_rule("fill")
+    t2.add_raster(zv, 46.505, 7.495, step, step, name="voided.tif")
+    x, y = np.radians(lon[0, 40] - 7.5) * me, np.radians(lat[10, 0] - 46.5) * mn
+    assert t2.height(x, y)[0] == pytest.approx(1500 + 0.1 * x + 0.02 * y, abs=1e-9)
+
+
+def test_geotiff(tmp_path):
+    # A GeoTIFF written by tools/make_geotiff.py (64-bit samples), read through libchute_gdal:
+    # the plane of the file (sea-level radii: the origin is set at height 0 here) at three points.
+    import subprocess
+    import sys
+    src = os.path.join(os.path.dirname(__file__), "..", "..", "tools", "make_geotiff.py")
+    p = tmp_path / "dz.tif"
+    subprocess.run([sys.executable, src, "--out", str(p), "--centre", "46.5", "7.5", "--base", "1500",
+                    "--slope-east", "0.05", "--float64"], check=True, stdout=subprocess.DEVNULL)
+    t = chute.Terrain()
+    t.set_origin(46.5, 7.5)
+    try:
+        t.add_geotiff(p)
+    except chute.GdalUnavailable as e:
+        pytest.skip(f"no GDAL component: {e}")
+    for x in (-500.0, 0.0, 777.0):
+        assert t.height(x, 10.0)[0] == pytest.approx(1500 + 0.05 * x, abs=1e-9)
+    with pytest.raises(chute.ChuteIOError, match="none.tif"):
+        t.add_geotiff(tmp_path / "none.tif")
