@@ -15,6 +15,7 @@ GLO-30 tiles do). No real terrain: a stand-in for a drop zone on a mountain plat
 """
 import argparse
 import math
+import os
 import struct
 import sys
 
@@ -114,6 +115,8 @@ def main(argv):
             vals.append(v)
     data = struct.pack("<%d%s" % (len(vals), "d" if o.float64 else "f"), *vals)
     west, north = lon_w + (c0 - 0.5) * step, lat_n + 0.5 * step  # outer corner of the first pixel
+    if os.path.dirname(o.out):
+        os.makedirs(os.path.dirname(o.out), exist_ok=True)
     with open(o.out, "wb") as f:
         f.write(tiff(nc, nr, data, 64 if o.float64 else 32, west, north, step, o.nodata))
     print("%s: %d x %d pixels of %g arc-seconds, latitude %.6f..%.6f, longitude %.6f..%.6f (pixel centres)" %
