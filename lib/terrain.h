@@ -26,7 +26,7 @@ typedef struct rtile {
     double lat_n, lon_w, dlat, dlon;
     size_t nr, nc;
     double *z;       /* nr * nc, rows north to south */
-    char name[96];   /* the caller's name for it (a file), for messages */
+    char name[256];  /* the caller's name for it (a file), for messages: its end if longer */
 } rtile;
 
 struct chute_terrain {

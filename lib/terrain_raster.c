@@ -159,7 +159,9 @@ int chute_terrain_add_raster(chute_terrain *t, const char *name, size_t nrow, si
                             nm, lat_s, lat_north_deg, lon_west_deg, lon_e);
     if (!z_m) return chute_i_fail(&t->err, CHUTE_E_INVALID_ARG, "terrain: %s: the heights must not be NULL", nm);
     rtile rt = {lat_north_deg, lon_west_deg, dlat_deg, dlon_deg, nrow, ncol, NULL, ""};
-    snprintf(rt.name, sizeof rt.name, "%s", nm);
+    size_t len = strlen(nm);
+    if (len < sizeof rt.name) snprintf(rt.name, sizeof rt.name, "%s", nm);
+    else snprintf(rt.name, sizeof rt.name, "...%s", nm + len - (sizeof rt.name - 4)); /* the file name is at the end */
     for (size_t i = 0; i < t->nrtiles; i++) {
         const rtile *o = &t->rtiles[i];
         double ols = o->lat_n - (double)(o->nr - 1) * o->dlat, ole = o->lon_w + (double)(o->nc - 1) * o->dlon;

@@ -73,8 +73,11 @@ static const char *write_tif(const char *name, int nr, int c0, int nc, field_fn 
     assert_non_null(ds);
     double gt[6] = {lon_of(c0) - 0.5 * STEP, STEP, 0.0, lat_of(0) + 0.5 * STEP, 0.0, -STEP};
     OGRSpatialReferenceH srs = OSRNewSpatialReference(NULL);
-    assert_int_equal(OSRImportFromEPSG(srs, epsg), OGRERR_NONE);
-    if (epsg != 4326) {
+    if (epsg == 3855) /* WGS 84 + EGM2008 height, as Copernicus GLO-30 tiles may declare it */
+        assert_int_equal(OSRSetFromUserInput(srs, "EPSG:4326+3855"), OGRERR_NONE);
+    else
+        assert_int_equal(OSRImportFromEPSG(srs, epsg), OGRERR_NONE);
+    if (epsg != 4326 && epsg != 3855) {
         /* a projected raster: UTM 32N metres around the same place */
         gt[0] = 415000.0, gt[1] = 30.0, gt[3] = 5151000.0, gt[5] = -30.0;
     }
@@ -318,6 +321,19 @@ static void test_void(void **state)
     chute_terrain_destroy(t);
 }
 
+/* A compound CRS (geographic + a vertical datum: WGS 84 + EGM2008 height) is geographic: read,
+ * the heights as they are (the vertical datum is the file's). */
+static void test_compound_crs(void **state)
+{
+    (void)state;
+    chute_terrain *t = new_terrain(CHUTE_TERRAIN_VOID_REFUSE);
+    add_ok(t, write_tif("compound.tif", NR, 0, NC, field_plane, 3855, -1, -1));
+    double h, x = x_of(lon_of(70) + 0.3 * STEP), y = y_of(lat_of(20) - 0.6 * STEP);
+    assert_ok(chute_terrain_height(t, x, y, &h, NULL));
+    assert_near(h, PA + PB * x + PC * y, 1e-9);
+    chute_terrain_destroy(t);
+}
+
 /* Rasters it cannot use, each refused naming the file and the reason. */
 static void test_refusals(void **state)
 {
@@ -377,7 +393,8 @@ static int setup(void **state)
 static int teardown(void **state)
 {
     (void)state;
-    const char *names[] = {"west.tif", "east.tif", "cliff.tif", "void.tif", "utm.tif", "notes.tif", "plain.tif", "w.tif"};
+    const char *names[] = {"west.tif", "east.tif", "cliff.tif", "void.tif", "utm.tif", "notes.tif", "plain.tif", "w.tif",
+                           "compound.tif"};
     char path[512];
     for (size_t i = 0; i < sizeof names / sizeof *names; i++) {
         snprintf(path, sizeof path, "%s/%s", tmpdir, names[i]);
@@ -394,7 +411,7 @@ int main(void)
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_plane_two_files), cmocka_unit_test(test_landing_across_seam),
         cmocka_unit_test(test_cliff),           cmocka_unit_test(test_void),
-        cmocka_unit_test(test_refusals),
+        cmocka_unit_test(test_compound_crs),    cmocka_unit_test(test_refusals),
     };
     return cmocka_run_group_tests(tests, setup, teardown);
 }
