@@ -1,15 +1,21 @@
 /*
  * GeoTIFF (any GDAL raster) DEMs through the optional chute_gdal component, or a clear
  * refusal (terrain_gdal.h). The component is loaded at run time (dlopen) by the first
- * GeoTIFF, found as libchute is (the program's run path: lib/ of the build tree or of the
- * install prefix): linking it would make every start of the tool load GDAL and its hundred
- * libraries (a quarter of a second each time on a busy machine), most runs for nothing.
+ * GeoTIFF, from the directory of the libchute in use (it is built and installed beside it),
+ * else by the loader's search: linking it would make every start of the tool load GDAL and
+ * its hundred libraries (a quarter of a second each time on a busy machine), most runs for
+ * nothing. (Not the caller's run path alone: under AddressSanitizer dlopen is called from
+ * its runtime, which has none.)
  */
+#ifdef CHUTE_CLI_HAVE_GDAL
+#define _GNU_SOURCE /* dladdr */
+#endif
 #include "terrain_gdal.h"
 #include <stdio.h>
 #ifdef CHUTE_CLI_HAVE_GDAL
 #include <dlfcn.h>
 #include <pthread.h>
+#include <string.h>
 #endif
 
 int cli_gdal_available(void)
@@ -36,7 +42,17 @@ static char load_error[512];
 
 static void load(void)
 {
-    void *h = dlopen(CHUTE_CLI_GDAL_SONAME, RTLD_NOW | RTLD_LOCAL);
+    void *h = NULL;
+    Dl_info info;
+    /* beside libchute: the directory of the object that holds chute_version */
+    if (dladdr((void *)(size_t)&chute_version, &info) && info.dli_fname && strchr(info.dli_fname, '/')) {
+        char path[4096];
+        const char *slash = strrchr(info.dli_fname, '/');
+        int n = snprintf(path, sizeof path, "%.*s/%s", (int)(slash - info.dli_fname), info.dli_fname,
+                         CHUTE_CLI_GDAL_SONAME);
+        if (n > 0 && (size_t)n < sizeof path) h = dlopen(path, RTLD_NOW | RTLD_LOCAL);
+    }
+    if (!h) h = dlopen(CHUTE_CLI_GDAL_SONAME, RTLD_NOW | RTLD_LOCAL);
     if (!h) {
         const char *e = dlerror();
         snprintf(load_error, sizeof load_error, "cannot load the GDAL component %s (%s): install it beside libchute",
