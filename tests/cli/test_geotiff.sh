@@ -90,6 +90,21 @@ assert abs(t["land_slope_deg"]["mean"] - sum(s) / n) <= 1e-12 and t["land_slope_
 assert t["land_z_m"]["std"] > 0.1  # the gusts spread the landings along the slope
 P
 
+# per drop zone: a rectangle east of x = 232 m holds about half the landings; its terrain
+# statistics are those of the landings.csv rows inside it (same tolerances)
+run 0 "$CHUTE" mc dz.yaml --out mz --quiet --set 'zones=[{name: east, points_m: [[232, -100], [400, -100], [400, 100], [232, 100]]}]'
+python3 - mz > w.txt 2>&1 << 'P' || fail "summary.json zone terrain statistics: $(cat w.txt)"
+import csv, json, math, sys
+d = sys.argv[1]
+zt = json.load(open(d + "/summary.json"))["terrain"]["zones"]
+rows = [r for r in csv.DictReader(open(d + "/landings.csv")) if r["status"] == "ok"
+        and 232 < float(r["x_m"]) < 400 and -100 < float(r["y_m"]) < 100]
+z = [float(r["land_z_m"]) for r in rows]
+assert len(zt) == 1 and zt[0]["name"] == "east" and zt[0]["n"] == len(z) and 5 <= len(z) <= 35, (zt, len(z))
+mean = sum(z) / len(z)
+assert abs(zt[0]["land_z_m"]["mean"] - mean) <= 1e-9 and zt[0]["land_z_m"]["min"] == min(z), (zt[0], mean)
+P
+
 # the same run by every other path: the same landings.csv, the same terrain statistics
 terrain_of() { python3 -c 'import json, sys; print(json.dumps(json.load(open(sys.argv[1]))["terrain"], sort_keys=True))' "$1"; }
 terrain_of m/summary.json > t_ref.txt
