@@ -33,6 +33,7 @@ add_library(chute_cli_out OBJECT
   out/html_data.c
   out/html_page.c
   out/html_report.c
+  out/terrain_stats.c
   ${CMAKE_CURRENT_BINARY_DIR}/html_assets.c)
 target_compile_definitions(chute_cli_out PRIVATE _POSIX_C_SOURCE=200809L CHUTE_EXPERIMENTAL)
 target_include_directories(chute_cli_out PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/out ${CMAKE_CURRENT_SOURCE_DIR}

@@ -9,7 +9,7 @@
 #              prefix from ${pcfiledir});
 #   cmake      configure a fresh project with find_package(chute CONFIG REQUIRED), from a prefix
 #              moved after the install, build consumers against chute::chute and
-#              chute::chute_static, and run them; find_package(... COMPONENTS config grib)
+#              chute::chute_static, and run them; find_package(... COMPONENTS config grib gdal)
 #              finds the components this build installed and refuses the others, saying why;
 #   tool       the chute program's installed man pages (one per command, each naming the
 #              command's options), bash completion (in a bash subshell, completing commands,
@@ -77,14 +77,15 @@ layout)
     [ -L "$p/$libdir/libchute.so.$soversion" ] || fail "$libdir/libchute.so.$soversion is not a symbolic link"
     [ -L "$p/$libdir/libchute.so" ] || fail "$libdir/libchute.so is not a symbolic link"
     # Exactly the public headers plus the generated version.h, and the header of each optional
-    # component that was built (lib/config/chute/config.h, lib/grib/chute/grib.h): nothing
+    # component that was built (lib/config/chute/config.h, lib/grib/chute/grib.h, lib/gdal/chute/gdal.h): nothing
     # internal from lib/, no templates.
     (cd "$src/include/chute" && ls -- *.h; echo version.h
      [ -e "$p/$libdir/libchute_config.so" ] && echo config.h
-     [ -e "$p/$libdir/libchute_grib.so" ] && echo grib.h) | sort -u >"$tmp/want.txt"
+     [ -e "$p/$libdir/libchute_grib.so" ] && echo grib.h
+     [ -e "$p/$libdir/libchute_gdal.so" ] && echo gdal.h) | sort -u >"$tmp/want.txt"
     (cd "$p/$incdir/chute" && ls) | sort >"$tmp/got.txt"
     if ! cmp -s "$tmp/want.txt" "$tmp/got.txt"; then
-        fail "installed headers differ from include/chute/*.h + version.h (+ config.h, grib.h):"; diff "$tmp/want.txt" "$tmp/got.txt" | sed 's/^/    /'
+        fail "installed headers differ from include/chute/*.h + version.h (+ config.h, grib.h, gdal.h):"; diff "$tmp/want.txt" "$tmp/got.txt" | sed 's/^/    /'
     fi
     grep -q "CHUTE_VERSION_STRING \"$version\"" "$p/$incdir/chute/version.h" ||
         fail "installed version.h does not define CHUTE_VERSION_STRING \"$version\""
@@ -209,7 +210,8 @@ cmake)
     have=""
     [ -e "$p/$libdir/cmake/chute/chuteConfigComponentTargets.cmake" ] && have="$have config"
     [ -e "$p/$libdir/cmake/chute/chuteGribTargets.cmake" ] && have="$have grib"
-    for comp in config grib nosuch; do
+    [ -e "$p/$libdir/cmake/chute/chuteGdalTargets.cmake" ] && have="$have gdal"
+    for comp in config grib gdal nosuch; do
         cc_dir=$tmp/components-$comp
         mkdir -p "$cc_dir"
         cat >"$cc_dir/CMakeLists.txt" <<EOF2
