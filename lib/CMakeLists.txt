@@ -81,6 +81,5 @@ install(DIRECTORY ${PROJECT_SOURCE_DIR}/include/chute DESTINATION ${CMAKE_INSTAL
 install(FILES ${PROJECT_BINARY_DIR}/include/chute/version.h DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/chute)
 add_subdirectory(grib)
 add_subdirectory(gdal)
-add_subdirectory(gdal)
 add_subdirectory(config)
 set(CHUTE_WITH_CONFIG ${CHUTE_WITH_CONFIG} PARENT_SCOPE)

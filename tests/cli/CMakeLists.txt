@@ -53,7 +53,7 @@ if(CMOCKA_LIBRARY AND CMOCKA_INCLUDE_DIR)
   # ... and the GeoTIFF entry point of a build without GDAL, likewise.
   add_executable(test_cli_nogdal test_cli_nogdal.c ${CMAKE_CURRENT_SOURCE_DIR}/../test_util.c)
   target_include_directories(test_cli_nogdal PRIVATE ${CMOCKA_INCLUDE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/..
-    ${PROJECT_SOURCE_DIR}/cli)
+    ${PROJECT_SOURCE_DIR}/lib/config)
   target_compile_definitions(test_cli_nogdal PRIVATE _POSIX_C_SOURCE=200809L)
   target_link_libraries(test_cli_nogdal PRIVATE chute_static ${CMOCKA_LIBRARY} m)
   add_test(NAME test_cli_nogdal COMMAND test_cli_nogdal)

@@ -1,5 +1,5 @@
 /*
- * A build without the GDAL component: the tool's GeoTIFF entry point (cli/terrain_gdal.c,
+ * A build without the GDAL component: the tool's GeoTIFF entry point (lib/config/terrain_gdal.c,
  * compiled here without CHUTE_CLI_HAVE_GDAL whatever this build has) says it is absent,
  * refuses with CHUTE_E_UNSUPPORTED naming the file, and says what to install and how to
  * build it (the config reader puts the same sentence at terrain.geotiff's file:line:col).
