@@ -45,6 +45,7 @@ set(CHUTE_SOURCES
   turbulence.c
   mc_ensemble.c
   terrain.c
+  geodesy.c
 )
 find_package(Threads REQUIRED)
 configure_file(${PROJECT_SOURCE_DIR}/include/chute/version.h.in ${PROJECT_BINARY_DIR}/include/chute/version.h @ONLY)

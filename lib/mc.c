@@ -56,7 +56,7 @@ static const char *const column_names[MC_NCOLUMNS] = {
     "x_m", "y_m", "t_land_s", "impact_speed_m_s", "max_alpha_deg",
     "step_s", "t_drogue_s", "t_deploy_s", "t_line_stretch_s", "t_full_open_s", "max_riser_tension_N",
     "max_g_load", "t_max_g_load_s", "max_dynamic_pressure_Pa", "max_riser_tension_error_N",
-    "land_z_m", "land_slope_deg",
+    "land_z_m", "land_slope_deg", "land_lat_deg", "land_lon_deg",
 };
 
 int chute_sample_status_count(void) { return MC_NSTATUS; }

@@ -13,7 +13,7 @@
 /* Sizes of this library's enumerations (the public headers give them at run time only:
  * chute_mc_input_count() etc. return these). */
 #define MC_NINPUTS (CHUTE_INPUT_WIND_VERTICAL + 1)
-#define MC_NCOLUMNS (CHUTE_MC_LAND_SLOPE + 1)
+#define MC_NCOLUMNS (CHUTE_MC_LAND_LON + 1)
 #define MC_NSTATUS (CHUTE_SAMPLE_CALLBACK_FAILED + 1)
 
 /* Sample i uses the generator streams 2 i and 2 i + 1, which must not wrap around 2^64. */

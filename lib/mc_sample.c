@@ -346,6 +346,7 @@ int chute_i_mc_run_one(const chute_mc *mc, size_t i, chute_sim *sim, mc_scratch 
         r->col[CHUTE_MC_LAND_TIME] = t;
         r->col[CHUTE_MC_IMPACT_SPEED] = sqrt(vel[0] * vel[0] + vel[1] * vel[1] + vel[2] * vel[2]);
         chute_sim_get_landing_ground(sim, &r->col[CHUTE_MC_LAND_Z], NULL, &r->col[CHUTE_MC_LAND_SLOPE]);
+        chute_sim_get_landing_geo(sim, &r->col[CHUTE_MC_LAND_LAT], &r->col[CHUTE_MC_LAND_LON]); /* NaN: no origin */
     } else {
         chute_i_fail(why, rc, "sample %zu: %s: %s", i, chute_sample_status_name(st), chute_sim_last_error(sim));
     }

@@ -667,6 +667,7 @@ int chute_i_pm_run(chute_sim *s, double dt, double t_max)
             put_state(&p, t, y);
             return rc;
         }
+        chute_i_geo_step(s, y, t); /* the accepted step's end: the geographic track follows */
         int to_fn = cut && s->rec_fn && t >= t_rec, to_buf = cut && s->buf && t >= t_buf;
         int prog_due = s->prog_fn && t >= t0 + k_prog * prog_dt;
         if (to_fn || to_buf || prog_due) {

@@ -24,6 +24,7 @@
 #include "confluence.h"
 #include "model.h"
 #include "terrain.h"
+#include "geodesy.h"
 
 #define CH_MAX_STATE 32
 #define CH_BODY 13
@@ -90,6 +91,7 @@ typedef struct chute_i_snapshot {
     double y[CH_MAX_STATE], k1[CH_MAX_STATE], node[3], centroid[3], t;
     size_t zone[2];
     int zones_valid, k1_valid, centroid_valid;
+    chute_i_geo_track geo; /* the geographic track: always restored */
     /* exact restore only */
     double alpha_deg, max_alpha_deg, wind_payload[3];
     double max_riser, max_riser_t, canopy_force2;
@@ -138,6 +140,14 @@ struct chute_sim {
     double land_ground[3];    /* at the landing: ground height, dh/dx, dh/dy */
     const chute_terrain *terrain; /* NULL: the constant ground; else a shared reference */
     int terrain_rc;           /* a failure of the terrain inside an event's value (0: none) */
+    /* The geographic origin (chute/geodesy.h): geo_set, the local point (geo_x0, geo_y0) at
+     * (geo_lat0, geo_lon0) deg, the radii's height geo_h; the payload's track and its
+     * landing (land_geo_ok: the track was on at the landing). */
+    int geo_set;
+    double geo_lat0, geo_lon0, geo_x0, geo_y0, geo_h;
+    chute_i_geo_track geo;
+    int land_geo_ok;
+    double land_lat, land_lon;
     /* recording: a callback and a caller buffer, each on its own interval */
     chute_record_fn rec_fn;
     void *rec_user;
@@ -357,6 +367,16 @@ double chute_i_fill_next_kink(const chute_sim *s, double t);
 int chute_i_sim_record(chute_sim *s, int to_buf, int to_fn);
 int chute_i_sim_progress(chute_sim *s);
 int chute_i_sim_interrupted(chute_sim *s);
+
+/* geodesy.c: the track begins (from the payload's position, when an origin is set and it has
+ * not begun since the state was set) and advances after an accepted step to the payload's
+ * position pos at time t. One call of each per model: the run's start, each step's end; the
+ * landing's partial step is taken by chute_i_sim_landing_ground. */
+void chute_i_geo_begin(chute_sim *s);
+void chute_i_geo_step(chute_sim *s, const double *pos, double t);
+/* At the landing (s->land_pos, s->land_t just set): the last partial step, and the landing's
+ * latitude and longitude kept. */
+void chute_i_geo_landed(chute_sim *s);
 
 /* pointmass.c: chute_sim_run_to_landing of the 3-DOF model (the checks of the run done). */
 int chute_i_pm_run(chute_sim *s, double dt, double t_max);

@@ -74,6 +74,7 @@ int chute_sim_get_recorded_rows(const chute_sim *s, size_t *rows)
 /* The ground at the landing just recorded (s->land_pos). */
 int chute_i_sim_landing_ground(chute_sim *s)
 {
+    chute_i_geo_landed(s);
     s->land_ground[0] = s->ground;
     s->land_ground[1] = s->land_ground[2] = 0.0;
     if (!s->terrain) return CHUTE_OK;
@@ -207,6 +208,7 @@ static int run(chute_sim *s, double dt, double t_max)
 {
     CH_TRY(check_run(s, dt, t_max));
     chute_i_sim_keep_release(s);
+    chute_i_geo_begin(s);
     if (s->model == CHUTE_MODEL_3DOF) {
         s->landed = 0;
         s->buf_rows = s->fn_rows = s->rec_rows = 0;
@@ -268,6 +270,7 @@ static int run(chute_sim *s, double dt, double t_max)
             chute_i_sim_restore(s, 1);
             return chute_i_sim_step_failed(s, rc, dt);
         }
+        chute_i_geo_step(s, s->y, s->t);
         int rec_due = due(&rec), buf_due = due(&buf);
         CH_TRY(chute_i_sim_record(s, buf_due, rec_due));
         if (due(&prog)) CH_TRY(chute_i_sim_progress(s));

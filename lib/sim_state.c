@@ -26,6 +26,7 @@ void chute_i_sim_state_changed(chute_sim *s)
     s->t = 0.0;
     s->advanced = 0;
     s->retries = 0;
+    s->geo.on = 0; /* the geographic track begins again from the new state */
 }
 
 void chute_i_sim_keep_release(chute_sim *s)

@@ -82,6 +82,7 @@ void chute_i_sim_save_to(chute_sim *s, chute_i_snapshot *p)
     p->zones_valid = s->zones_valid;
     p->k1_valid = s->k1_valid;
     p->centroid_valid = s->centroid_valid;
+    p->geo = s->geo;
     p->alpha_deg = s->alpha_deg;
     p->max_alpha_deg = s->max_alpha_deg;
     p->max_riser = s->max_riser;
@@ -112,6 +113,7 @@ void chute_i_sim_restore_from(chute_sim *s, const chute_i_snapshot *p, int exact
     s->zone[1] = p->zone[1];
     s->zones_valid = p->zones_valid;
     s->k1_valid = p->k1_valid;
+    s->geo = p->geo;
     if (s->staged) s->st = p->st; /* where the sequence was is part of the state */
     if (!exact) {
         /* Restart: the solver starts from the saved node with the centroid predictor, as the
@@ -217,6 +219,7 @@ int chute_sim_step(chute_sim *s, double dt)
                             "chute_sim_step integrates the 6-DOF model: this simulation's model is 3dof "
                             "(chute_sim_run_to_landing runs it)");
     chute_i_sim_keep_release(s);
+    chute_i_geo_begin(s);
     if (s->staged) {
         CH_TRY(chute_i_stages_check(s, HUGE_VAL));
         int rc = chute_i_stages_begin(s);
@@ -224,7 +227,10 @@ int chute_sim_step(chute_sim *s, double dt)
     }
     chute_i_sim_save(s);
     int rc = chute_i_sim_advance(s, dt);
-    if (rc == CHUTE_OK) return CHUTE_OK;
+    if (rc == CHUTE_OK) {
+        chute_i_geo_step(s, s->y, s->t);
+        return CHUTE_OK;
+    }
     chute_i_sim_restore(s, 1);
     return chute_i_sim_step_failed(s, rc, dt);
 }

@@ -16,10 +16,9 @@
 #include <stdlib.h>
 #include <string.h>
 #include "terrain.h"
+#include "geodesy.h"
 
 #define DEG (3.14159265358979323846 / 180.0)
-#define WGS84_A 6378137.0
-#define WGS84_F (1.0 / 298.257223563)
 #define HGT_VOID (-32768)
 
 enum { KIND_EMPTY = 0, KIND_HGT, KIND_GRID, KIND_FN };
@@ -151,10 +150,9 @@ int chute_terrain_set_origin(chute_terrain *t, double lat0_deg, double lon0_deg,
     if (t->ntiles)
         return chute_i_fail(&t->err, CHUTE_E_STATE, "terrain origin: set it before the first tile (%zu added)",
                             t->ntiles);
-    /* The CLI's flat-earth frame (cli/geo.c), arithmetic for arithmetic. */
-    double e2 = WGS84_F * (2.0 - WGS84_F);
-    double s = sin(lat0_deg * DEG), w = sqrt(1.0 - e2 * s * s);
-    double n = WGS84_A / w, m = WGS84_A * (1.0 - e2) / (w * w * w);
+    /* The CLI's tangent plane (cli/geo.c): the library's one WGS84 arithmetic (geodesy.h). */
+    double m, n;
+    chute_i_wgs84_radii_sin(sin(lat0_deg * DEG), &m, &n);
     t->lat0 = lat0_deg;
     t->lon0 = lon0_deg;
     t->x0 = x0_m;

@@ -44,8 +44,10 @@ static void test_names_round_trip(void **state)
                                        "max_g_load", "t_max_g_load_s", "max_dynamic_pressure_Pa",
                                        "max_riser_tension_error_N",
                                        /* 1.3: terrain */
-                                       "land_z_m", "land_slope_deg"};
-    assert_int_equal(chute_mc_column_count(), 17);
+                                       "land_z_m", "land_slope_deg",
+                                       /* 1.3: geodesy */
+                                       "land_lat_deg", "land_lon_deg"};
+    assert_int_equal(chute_mc_column_count(), 19);
     for (int c = 0; c < chute_mc_column_count(); c++) {
         assert_string_equal(chute_mc_column_name(c), cols[c]);
         int back = -1;

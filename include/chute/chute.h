@@ -17,6 +17,7 @@
 #include "sensitivity.h"
 #include "weather.h"
 #include "terrain.h"
+#include "geodesy.h"
 #ifdef CHUTE_EXPERIMENTAL
 #include "experimental.h"
 #endif

@@ -90,14 +90,16 @@ typedef enum chute_mc_column {
     CHUTE_MC_MAX_DYNAMIC_PRESSURE, /**< 1.3: the peak dynamic pressure at the payload, Pa */
     CHUTE_MC_MAX_RISER_TENSION_ERROR, /**< 1.3: the peak riser tension's estimated error, N */
     CHUTE_MC_LAND_Z,           /**< 1.3: ground height at the landing, m (the terrain's, else the ground altitude) */
-    CHUTE_MC_LAND_SLOPE        /**< 1.3: terrain slope at the landing, degrees from level (0 without a terrain) */
+    CHUTE_MC_LAND_SLOPE,       /**< 1.3: terrain slope at the landing, degrees from level (0 without a terrain) */
+    CHUTE_MC_LAND_LAT,         /**< 1.3: landing latitude, deg (NaN without a geographic origin: chute/geodesy.h) */
+    CHUTE_MC_LAND_LON          /**< 1.3: landing longitude, deg in [-180, 180] (likewise) */
 } chute_mc_column;
 /** Number of result columns of this library. */
 CHUTE_API int chute_mc_column_count(void);
 /** "x_m", "y_m", "t_land_s", "impact_speed_m_s", "max_alpha_deg", "step_s", "t_drogue_s",
  *  "t_deploy_s", "t_line_stretch_s", "t_full_open_s", "max_riser_tension_N", (1.3) "max_g_load",
  *  "t_max_g_load_s", "max_dynamic_pressure_Pa", "max_riser_tension_error_N", "land_z_m",
- *  "land_slope_deg"; NULL for an invalid index. */
+ *  "land_slope_deg", "land_lat_deg", "land_lon_deg"; NULL for an invalid index. */
 CHUTE_API const char *chute_mc_column_name(int column);
 CHUTE_API int chute_mc_column_find(const char *name, int *column);
 
