@@ -316,6 +316,13 @@ static int set_sim_settings(const cli_config *cfg, chute_sim *sim)
     CHECK(chute_sim_set_max_stretch(sim, cfg->network.max_stretch), "network.max_stretch", chute_sim_last_error, sim);
     CHECK(chute_sim_set_max_steps(sim, cfg->max_steps), "max_steps", chute_sim_last_error, sim);
     CHECK(chute_sim_set_model(sim, cfg->model), "model", chute_sim_last_error, sim);
+    /* The payload's latitude/longitude integrated along its track (chute/geodesy.h), about the
+     * release as the geographic outputs place it; x, y are metres at the ground's height. */
+    if (cfg->release.has_geo)
+        CHECK(chute_sim_set_geo_origin(sim, cfg->release.latitude_deg, cfg->release.longitude_deg,
+                                       cfg->release.position_m[0], cfg->release.position_m[1],
+                                       cfg->release.ground_altitude_m),
+              "release.latitude_deg", chute_sim_last_error, sim);
     return 0;
 }
 

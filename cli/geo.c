@@ -1,18 +1,14 @@
 /* Flat-earth (local tangent plane) conversion: see geo.h. */
 #include "geo.h"
 #include <math.h>
+#include <chute/chute.h>
 
-#define WGS84_A 6378137.0                 /* semi-major axis, m */
-#define WGS84_F (1.0 / 298.257223563)     /* flattening */
 #define DEG (3.14159265358979323846 / 180.0)
 
 void geo_origin_init(geo_origin *g, double lat_deg, double lon_deg, double x0_m, double y0_m, double h_m)
 {
-    double e2 = WGS84_F * (2.0 - WGS84_F);
-    double s = sin(lat_deg * DEG);
-    double w = sqrt(1.0 - e2 * s * s);
-    double n = WGS84_A / w;                   /* prime vertical radius of curvature */
-    double m = WGS84_A * (1.0 - e2) / (w * w * w); /* meridian radius of curvature */
+    double m = NAN, n = NAN; /* meridian and prime-vertical radii of curvature (the library's WGS84) */
+    chute_wgs84_radii(lat_deg, &m, &n);
     g->lat0_deg = lat_deg;
     g->lon0_deg = lon_deg;
     g->x0_m = x0_m;

@@ -182,7 +182,7 @@ void geofile_geojson(FILE *f, const mc_results *r, const cli_config *cfg, const 
     for (size_t i = 0; i < r->n; i++) {
         if (r->status[i] == CHUTE_SAMPLE_NOT_RUN || !isfinite(r->x[i]) || !isfinite(r->y[i])) continue;
         double lat, lon;
-        geo_to_latlon(g, r->x[i], r->y[i], &lat, &lon);
+        results_latlon(r, g, i, &lat, &lon); /* the library's track */
         json_object(&w, NULL);
         json_string(&w, "type", "Feature");
         json_object(&w, "geometry");
@@ -310,7 +310,10 @@ void geofile_kml(FILE *f, const mc_results *r, const cli_config *cfg, const geo_
         if (r->status[i] == CHUTE_SAMPLE_NOT_RUN || !isfinite(r->x[i]) || !isfinite(r->y[i])) continue;
         char name[64];
         snprintf(name, sizeof name, "sample %zu (%s)", i, chute_sample_status_name(r->status[i]));
-        kml_point(f, g, r->x[i], r->y[i], name, "landing");
+        double lat, lon, px, py; /* the library's track, through the tangent plane (exact both ways) */
+        results_latlon(r, g, i, &lat, &lon);
+        geo_from_latlon(g, lat, lon, &px, &py);
+        kml_point(f, g, px, py, name, "landing");
     }
     fputs("</Folder>\n", f);
     geofile_kml_release(f, g, cfg->release.position_m, cfg->release.velocity_m_s, "release", NULL);

@@ -11,6 +11,13 @@ static size_t pick(size_t k, size_t m, size_t n)
     return (size_t)((double)k * (double)(n - 1) / (double)(m - 1) + 0.5);
 }
 
+/* Point i: the library's latitude/longitude when given, else the tangent plane's. */
+static void point_latlon(const geotrack *g, size_t i, double *lat, double *lon)
+{
+    if (g->lat && g->lon) *lat = g->lat[i], *lon = g->lon[i];
+    else geo_to_latlon(g->geo, g->x[i], g->y[i], lat, lon);
+}
+
 static size_t count(const geotrack *g) { return g->n < GEOTRACK_MAX_POINTS ? g->n : GEOTRACK_MAX_POINTS; }
 
 void geotrack_kml(FILE *f, const geotrack *g)
@@ -31,7 +38,7 @@ void geotrack_kml(FILE *f, const geotrack *g)
     for (size_t k = 0; k < m; k++) {
         size_t i = pick(k, m, g->n);
         double lat, lon;
-        geo_to_latlon(g->geo, g->x[i], g->y[i], &lat, &lon);
+        point_latlon(g, i, &lat, &lon);
         fprintf(f, "%.7f,%.7f,%.2f\n", lon, lat, g->z[i]);
     }
     fputs("</coordinates></LineString></Placemark>\n", f);
@@ -40,7 +47,7 @@ void geotrack_kml(FILE *f, const geotrack *g)
     for (int e = 0; e < 2; e++) {
         double lat, lon;
         size_t i = ends[e];
-        geo_to_latlon(g->geo, g->x[i], g->y[i], &lat, &lon);
+        point_latlon(g, i, &lat, &lon);
         char desc[256];
         snprintf(desc, sizeof desc, "t = %.2f s, x %.1f m, y %.1f m, altitude %.1f m", g->t[i], g->x[i], g->y[i], g->z[i]);
         fputs("<Placemark><name>", f);
@@ -61,7 +68,7 @@ void geotrack_kml(FILE *f, const geotrack *g)
 static void lonlatalt(json_w *w, const geotrack *g, size_t i)
 {
     double lat, lon;
-    geo_to_latlon(g->geo, g->x[i], g->y[i], &lat, &lon);
+    point_latlon(g, i, &lat, &lon);
     json_array_compact(w, NULL);
     json_number_fixed(w, NULL, lon, GEO_DECIMALS);
     json_number_fixed(w, NULL, lat, GEO_DECIMALS);
@@ -103,7 +110,7 @@ void geotrack_geojson(FILE *f, const geotrack *g)
         json_string(&w, "type", "Point");
         json_array_compact(&w, "coordinates");
         double lat, lon;
-        geo_to_latlon(g->geo, g->x[ends[e]], g->y[ends[e]], &lat, &lon);
+        point_latlon(g, ends[e], &lat, &lon);
         json_number_fixed(&w, NULL, lon, GEO_DECIMALS);
         json_number_fixed(&w, NULL, lat, GEO_DECIMALS);
         json_number_fixed(&w, NULL, g->z[ends[e]], 2);

@@ -20,6 +20,8 @@ typedef struct geotrack {
     const geo_origin *geo;
     const char *title;             /* the run, for names */
     const char *description;       /* landing statistics for the placemarks (may be NULL) */
+    const double *lat, *lon;       /* the library's track (chute_sim_get_geo_position), n points; NULL:
+                                      geo's conversion of x, y */
 } geotrack;
 
 void geotrack_kml(FILE *f, const geotrack *g);

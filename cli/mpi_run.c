@@ -13,7 +13,7 @@
 #include "run_scale.h"
 
 enum { TAG_HELLO = 1, TAG_DATA = 2, TAG_WORK = 3 };
-#define NCOL 15 /* the result columns, in chute_mc_column order */
+#define NCOL 19 /* the result columns, in chute_mc_column order */
 
 /* The columns of a block, as sent: first, count, then count rows of 11 doubles, then count int32 statuses. */
 typedef struct block_msg { uint64_t first, count; } block_msg;
@@ -48,7 +48,8 @@ static void probe_any(MPI_Status *st)
 static double *col_of(mc_results *r, int c)
 {
     double *const cols[NCOL] = {r->x, r->y, r->t, r->speed, r->alpha, r->step, r->t_drogue, r->t_deploy,
-                                r->t_ls, r->t_full, r->riser, r->g_load, r->t_g_load, r->q_max, r->riser_err};
+                                r->t_ls, r->t_full, r->riser, r->g_load, r->t_g_load, r->q_max, r->riser_err,
+                                r->land_z, r->land_slope, r->lat, r->lon};
     return cols[c];
 }
 

@@ -22,7 +22,11 @@ static int keep_row(void *user, const double *row, size_t ncolumns)
         if (y) tr->y = y;
         double *z = y ? realloc(tr->z, cap * sizeof *z) : NULL;
         if (z) tr->z = z;
-        if (!z) {
+        double *la = z ? realloc(tr->lat, cap * sizeof *la) : NULL;
+        if (la) tr->lat = la;
+        double *lo = la ? realloc(tr->lon, cap * sizeof *lo) : NULL;
+        if (lo) tr->lon = lo;
+        if (!lo) {
             tr->out_of_memory = 1;
             return 0;
         }
@@ -32,6 +36,8 @@ static int keep_row(void *user, const double *row, size_t ncolumns)
     tr->x[tr->n] = row[CHUTE_REC_PAYLOAD_X];
     tr->y[tr->n] = row[CHUTE_REC_PAYLOAD_Y];
     tr->z[tr->n] = row[CHUTE_REC_PAYLOAD_Z];
+    tr->lat[tr->n] = tr->lon[tr->n] = NAN;
+    chute_sim_get_geo_position(tr->sim, &tr->lat[tr->n], &tr->lon[tr->n]);
     tr->n++;
     return 0;
 }
@@ -42,10 +48,12 @@ int nominal_fly(const chute_sim *base, const cli_config *cfg, nominal_track *tr)
     chute_sim *sim = NULL;
     char err[256] = "";
     if (chute_sim_clone(base, &sim, err, sizeof err) != CHUTE_OK) return -1;
+    tr->sim = sim;
     int rc = chute_sim_set_recorder(sim, cfg->outputs.record_interval_s, keep_row, tr);
     double dt_used = NAN;
     if (rc == CHUTE_OK) rc = deploy_run(cfg, sim, &dt_used);
     tr->status = rc;
+    tr->sim = NULL;
     chute_sim_destroy(sim);
     return rc == CHUTE_OK && !tr->out_of_memory && tr->n > 0 ? 0 : -1;
 }
@@ -62,8 +70,8 @@ void nominal_csv(FILE *f, const nominal_track *tr, const geo_origin *geo)
             report_csv_number(f, v[k]);
         }
         if (geo) {
-            double lat, lon;
-            geo_to_latlon(geo, tr->x[i], tr->y[i], &lat, &lon);
+            double lat = tr->lat[i], lon = tr->lon[i]; /* the library's track */
+            if (!isfinite(lat) || !isfinite(lon)) geo_to_latlon(geo, tr->x[i], tr->y[i], &lat, &lon);
             fprintf(f, ",%.9f,%.9f", lat, lon);
         }
         fputc('\n', f);
@@ -96,5 +104,7 @@ void nominal_free(nominal_track *tr)
     free(tr->x);
     free(tr->y);
     free(tr->z);
+    free(tr->lat);
+    free(tr->lon);
     memset(tr, 0, sizeof *tr);
 }

@@ -16,6 +16,8 @@
 typedef struct nominal_track {
     size_t n, cap;
     double *t, *x, *y, *z;
+    double *lat, *lon;   /* the library's track (NaN: no geographic origin) */
+    const chute_sim *sim; /* the descent being recorded */
     int status;          /* the descent's chute status (CHUTE_OK: it landed) */
     int out_of_memory;
 } nominal_track;

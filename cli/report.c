@@ -49,7 +49,7 @@ void report_landings_rows(FILE *f, const mc_results *r, const geo_origin *geo, s
         fputs(chute_sample_status_name(r->status[i]), f);
         if (geo) {
             double lat = NAN, lon = NAN;
-            if (isfinite(r->x[i]) && isfinite(r->y[i])) geo_to_latlon(geo, r->x[i], r->y[i], &lat, &lon);
+            results_latlon(r, geo, i, &lat, &lon); /* the library's track */
             fputc(',', f);
             report_csv_number(f, lat);
             fputc(',', f);
@@ -274,8 +274,9 @@ void report_summary_json(FILE *f, const mc_results *r, const cli_config *cfg, co
 
     if (geo) {
         json_object(&w, "geo");
-        json_string(&w, "method", "local flat earth (east-north tangent plane at the release point), "
-                                  "WGS84 radii of curvature");
+        json_string(&w, "method", "WGS84: each landing's latitude/longitude integrated along its track (local "
+                                  "east/north); statistics and zones in the east-north tangent plane at the "
+                                  "release point (radii of curvature there)");
         json_number(&w, "release_latitude_deg", cfg->release.latitude_deg);
         json_number(&w, "release_longitude_deg", cfg->release.longitude_deg);
         double lat, lon;

@@ -26,10 +26,11 @@ int results_alloc(mc_results *r, size_t n)
     r->speed = malloc(k * sizeof *r->speed);
     r->alpha = malloc(k * sizeof *r->alpha);
     r->status = malloc(k * sizeof *r->status);
-    double **extra[12] = {&r->step, &r->t_drogue, &r->t_deploy, &r->t_ls, &r->t_full, &r->riser,
-                          &r->g_load, &r->t_g_load, &r->q_max, &r->riser_err, &r->land_z, &r->land_slope};
+    double **extra[14] = {&r->step, &r->t_drogue, &r->t_deploy, &r->t_ls,  &r->t_full,     &r->riser,
+                          &r->g_load, &r->t_g_load, &r->q_max,  &r->riser_err, &r->land_z, &r->land_slope,
+                          &r->lat, &r->lon};
     int extra_ok = 1;
-    for (int e = 0; e < 12; e++) extra_ok &= (*extra[e] = malloc(k * sizeof(double))) != NULL;
+    for (int e = 0; e < 14; e++) extra_ok &= (*extra[e] = malloc(k * sizeof(double))) != NULL;
     r->okx = malloc(k * sizeof *r->okx);
     r->oky = malloc(k * sizeof *r->oky);
     r->nstatus = (size_t)chute_sample_status_count();
@@ -47,7 +48,7 @@ int results_alloc(mc_results *r, size_t n)
             return -1;
         }
         r->x[i] = r->y[i] = r->t[i] = r->speed[i] = r->alpha[i] = NAN;
-        for (int e = 0; e < 12; e++) (*extra[e])[i] = NAN;
+        for (int e = 0; e < 14; e++) (*extra[e])[i] = NAN;
         r->status[i] = CHUTE_SAMPLE_NOT_RUN;
     }
     return 0;
@@ -73,6 +74,8 @@ void results_free(mc_results *r)
     free(r->riser_err);
     free(r->land_z);
     free(r->land_slope);
+    free(r->lat);
+    free(r->lon);
     free(r->okx);
     free(r->oky);
     free(r->by_status);
@@ -127,6 +130,7 @@ int results_bind(mc_results *r, chute_mc *mc)
         {CHUTE_MC_MAX_G_LOAD, r->g_load}, {CHUTE_MC_T_MAX_G_LOAD, r->t_g_load},
         {CHUTE_MC_MAX_DYNAMIC_PRESSURE, r->q_max}, {CHUTE_MC_MAX_RISER_TENSION_ERROR, r->riser_err},
         {CHUTE_MC_LAND_Z, r->land_z}, {CHUTE_MC_LAND_SLOPE, r->land_slope},
+        {CHUTE_MC_LAND_LAT, r->lat}, {CHUTE_MC_LAND_LON, r->lon},
     };
     for (size_t i = 0; i < sizeof cols / sizeof cols[0]; i++) {
         int rc = chute_mc_bind_column(mc, cols[i].column, cols[i].buffer, r->n, 1);
@@ -140,12 +144,13 @@ int results_bind_range(mc_results *r, chute_mc *mc, size_t from, size_t count)
 {
     double *const cols[] = {r->x, r->y, r->t, r->speed, r->alpha, r->step, r->t_drogue, r->t_deploy, r->t_ls,
                             r->t_full, r->riser, r->g_load, r->t_g_load, r->q_max, r->riser_err, r->land_z,
-                            r->land_slope};
+                            r->land_slope, r->lat, r->lon};
     static const int ids[] = {CHUTE_MC_LAND_X, CHUTE_MC_LAND_Y, CHUTE_MC_LAND_TIME, CHUTE_MC_IMPACT_SPEED,
                               CHUTE_MC_MAX_ALPHA, CHUTE_MC_STEP, CHUTE_MC_T_DROGUE, CHUTE_MC_T_DEPLOY,
                               CHUTE_MC_T_LINE_STRETCH, CHUTE_MC_T_FULL_OPEN, CHUTE_MC_MAX_RISER_TENSION,
                               CHUTE_MC_MAX_G_LOAD, CHUTE_MC_T_MAX_G_LOAD, CHUTE_MC_MAX_DYNAMIC_PRESSURE,
-                              CHUTE_MC_MAX_RISER_TENSION_ERROR, CHUTE_MC_LAND_Z, CHUTE_MC_LAND_SLOPE};
+                              CHUTE_MC_MAX_RISER_TENSION_ERROR, CHUTE_MC_LAND_Z, CHUTE_MC_LAND_SLOPE,
+                              CHUTE_MC_LAND_LAT, CHUTE_MC_LAND_LON};
     for (size_t i = 0; i < sizeof ids / sizeof ids[0]; i++) {
         int rc = chute_mc_bind_column(mc, ids[i], cols[i] + from, count, 1);
         if (rc != CHUTE_OK) return lib_error("chute_mc_bind_column", rc);
@@ -231,13 +236,44 @@ static int stats_overflow(const mc_results *r, const char *what, int rc)
     return -1;
 }
 
+void results_latlon(const mc_results *r, const geo_origin *g, size_t i, double *lat, double *lon)
+{
+    *lat = *lon = NAN;
+    if (r->lat && r->lon && isfinite(r->lat[i]) && isfinite(r->lon[i])) {
+        *lat = r->lat[i];
+        *lon = r->lon[i];
+    } else if (g && isfinite(r->x[i]) && isfinite(r->y[i])) {
+        geo_to_latlon(g, r->x[i], r->y[i], lat, lon);
+    }
+}
+
+const geo_origin *results_projection(const mc_results *r, const cli_config *cfg, geo_origin *own)
+{
+    if (r->proj) return r->proj;
+    if (!cfg->release.has_geo) return NULL;
+    geo_origin_init(own, cfg->release.latitude_deg, cfg->release.longitude_deg, cfg->release.position_m[0],
+                    cfg->release.position_m[1], cfg->release.ground_altitude_m);
+    return own;
+}
+
+void results_plane_xy(const mc_results *r, const geo_origin *g, size_t i, double *x, double *y)
+{
+    *x = r->x[i];
+    *y = r->y[i];
+    if (g && r->lat && r->lon && isfinite(r->lat[i]) && isfinite(r->lon[i])) geo_from_latlon(g, r->lat[i], r->lon[i], x, y);
+}
+
 int results_compute(mc_results *r, const cli_config *cfg)
 {
+    /* A geographic run's landings as the release's tangent plane maps their latitude and
+     * longitude: the one projection of the zones given in degrees and of the target, so that
+     * P(in zone), the CEP and the ellipses are those of the exact landings. */
+    geo_origin own;
+    const geo_origin *g = results_projection(r, cfg, &own);
     r->nok = 0;
     for (size_t i = 0; i < r->n; i++) {
         if (r->status[i] == CHUTE_SAMPLE_OK && isfinite(r->x[i]) && isfinite(r->y[i])) {
-            r->okx[r->nok] = r->x[i];
-            r->oky[r->nok] = r->y[i];
+            results_plane_xy(r, g, i, &r->okx[r->nok], &r->oky[r->nok]);
             r->nok++;
         }
     }

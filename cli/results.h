@@ -9,6 +9,7 @@
 #include <stdint.h>
 #include <chute/chute.h>
 #include "config.h"
+#include "geo.h"
 
 #define RES_NELLIPSES 4
 
@@ -32,6 +33,12 @@ typedef struct mc_results {
      * terrain_columns is set: terrain.hgt given). */
     double *land_z, *land_slope;
     int terrain_columns;
+    /* With a geographic release: each landing's latitude and longitude as the library's
+     * track integrated them (NaN where not known: a file of samples written without them). */
+    double *lat, *lon;
+    /* The projection of a geographic run's statistics and zones (NULL: the config's release):
+     * the tangent plane of results_compute, which chute carp keeps at the first release. */
+    const geo_origin *proj;
     /* Counts of the run, from the library (chute_mc_get_counts, chute_mc_get_status_count). */
     size_t nstatus;                 /* chute_sample_status_count() */
     size_t *by_status;              /* samples of each status, not_run included */
@@ -63,14 +70,24 @@ typedef struct mc_results {
     size_t zone_n;
 } mc_results;
 
-/* Bytes results_alloc takes per sample: 15 result columns, the status, the landed x, y. */
-#define RESULTS_BYTES_PER_SAMPLE (17 * sizeof(double) + sizeof(int32_t))
+/* Bytes results_alloc takes per sample: 19 result columns, the status, the landed x, y. */
+#define RESULTS_BYTES_PER_SAMPLE (21 * sizeof(double) + sizeof(int32_t))
 
 /*
  * Arrays for n samples (check their size first: limit_check_memory). 0, or -1 (out of
  * memory, printed; or interrupted by a signal while they were filled, silent).
  */
 int results_alloc(mc_results *r, size_t n);
+/*
+ * Latitude and longitude of sample i's landing: the library's track when it gave them, else
+ * the tangent plane g's conversion of its x, y (NaN, NaN when it has neither).
+ */
+void results_latlon(const mc_results *r, const geo_origin *g, size_t i, double *lat, double *lon);
+/* The plane of a geographic run's statistics and zones: r->proj, else the config's release
+ * (in own); NULL for a run without a geographic release. */
+const geo_origin *results_projection(const mc_results *r, const cli_config *cfg, geo_origin *own);
+/* Sample i's landing in that plane: its latitude/longitude mapped by g when known, else x, y. */
+void results_plane_xy(const mc_results *r, const geo_origin *g, size_t i, double *x, double *y);
 /* Binds the arrays to the run's result columns (zero copy). 0 or -1 (printed). */
 int results_bind(mc_results *r, chute_mc *mc);
 /*

@@ -103,9 +103,11 @@ static int setup(cli_config *cfg, carp_solution *s)
         return -1;
     }
     s->threshold = pl->carp.threshold;
-    /* Only a 3-D wind field or a terrain depends on the horizontal position (flat earth,
-     * zoned gusts): with either the release point is iterated. */
-    s->rigid = !cfg->weather.grib_3d && !cfg->terrain.nhgt;
+    /* Only a 3-D wind field, a terrain or the Earth's curvature depends on the horizontal
+     * position (zoned gusts): with any of them the release point is iterated. A geographic
+     * release's drift, as latitude/longitude, changes with the latitude it starts from (at
+     * 65 deg a 10 km shift north turns a 16 km drift's projection by some 40 m). */
+    s->rigid = !cfg->weather.grib_3d && !cfg->terrain.nhgt && !cfg->release.has_geo;
     return 0;
 }
 
@@ -119,14 +121,15 @@ static int run_at(cli_config *cfg, const double p[2], const geo_origin *geo, con
 {
     cfg->release.position_m[0] = p[0];
     cfg->release.position_m[1] = p[1];
-    /* a terrain too: its tiles are placed by the release's latitude/longitude */
-    if ((cfg->weather.grib_3d || cfg->terrain.nhgt) && geo)
-        geo_to_latlon(geo, p[0], p[1], &cfg->release.latitude_deg, &cfg->release.longitude_deg);
+    /* a terrain too: its tiles are placed by the release's latitude/longitude; and the
+     * payload's geographic track starts there */
+    if (geo) geo_to_latlon(geo, p[0], p[1], &cfg->release.latitude_deg, &cfg->release.longitude_deg);
     cli_model m;
     if (build_model(cfg, 1, &m) != 0) return EXIT_USAGE;
     int rc = EXIT_RUN_FAILED;
     memset(r, 0, sizeof *r);
     if (results_alloc(r, cfg->samples) != 0) goto done;
+    r->proj = geo; /* the statistics in the first release's tangent plane, as the aim and the zones */
     char label[32];
     snprintf(label, sizeof label, "carp run %zu ", k + 1);
     int run_rc = mcexec_run(m.mc, r, o->quiet, label);

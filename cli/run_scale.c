@@ -26,7 +26,7 @@ void mc_fill_header(shard_header *h, const cli_config *cfg, const cli_opts *o, c
     h->seed = cfg->seed;
     h->first = first;
     h->count = count;
-    h->columns = 15;
+    h->columns = 19; /* shard.c's SHARD_NCOL: every result column */
     h->extra_columns = mc_extra_columns(cfg);
 }
 

@@ -46,9 +46,11 @@ typedef struct recording {
     int attempts;             /* attempts seen (a retry at half the step starts again at release) */
     int write_failed;         /* the file could not be rewound for the retry */
     size_t n, cap;
-    double *t, *px, *py, *pz, *cx, *cy, *cz;
+    double *t, *px, *py, *pz, *cx, *cy, *cz, *lat, *lon;
     int out_of_memory;
     const geo_origin *geo;    /* a geographic release: latitude, longitude columns too */
+    const chute_sim *sim;     /* ... which its track gives (chute_sim_get_geo_position) */
+    double row_lat, row_lon;  /* of the row being written */
 } recording;
 
 /*
@@ -63,8 +65,8 @@ static int keep(recording *rec, const double *row)
     if (rec->n == KEEP_MAX_ROWS) return -1;
     if (rec->n == rec->cap) {
         size_t ncap = rec->cap ? 2 * rec->cap : 1024;
-        double **cols[7] = {&rec->t, &rec->px, &rec->py, &rec->pz, &rec->cx, &rec->cy, &rec->cz};
-        for (int k = 0; k < 7; k++) {
+        double **cols[9] = {&rec->t, &rec->px, &rec->py, &rec->pz, &rec->cx, &rec->cy, &rec->cz, &rec->lat, &rec->lon};
+        for (int k = 0; k < 9; k++) {
             double *p = realloc(*cols[k], ncap * sizeof *p);
             if (!p) return -1;
             *cols[k] = p;
@@ -79,6 +81,8 @@ static int keep(recording *rec, const double *row)
     rec->cx[i] = row[CHUTE_REC_CANOPY_X];
     rec->cy[i] = row[CHUTE_REC_CANOPY_Y];
     rec->cz[i] = row[CHUTE_REC_CANOPY_Z];
+    rec->lat[i] = rec->row_lat;
+    rec->lon[i] = rec->row_lon;
     return 0;
 }
 
@@ -106,10 +110,13 @@ static int on_row(void *user, const double *row, size_t ncolumns)
         if (c) fputc(',', rec->f);
         report_csv_number(rec->f, row[c]);
     }
+    rec->row_lat = rec->row_lon = NAN;
     if (rec->geo) {
-        double lat, lon;
-        geo_to_latlon(rec->geo, row[CHUTE_REC_PAYLOAD_X], row[CHUTE_REC_PAYLOAD_Y], &lat, &lon);
-        fprintf(rec->f, ",%.9f,%.9f", lat, lon);
+        double lat = NAN, lon = NAN; /* NaN: the track stopped near a pole */
+        if (chute_sim_get_geo_position(rec->sim, &lat, &lon) == CHUTE_OK) fprintf(rec->f, ",%.9f,%.9f", lat, lon);
+        else fputs(",nan,nan", rec->f);
+        rec->row_lat = lat;
+        rec->row_lon = lon;
     }
     fputc('\n', rec->f);
     if (!rec->out_of_memory && keep(rec, row) != 0) rec->out_of_memory = 1; /* plots only; the CSV goes on */
@@ -125,6 +132,8 @@ static void recording_free(recording *rec)
     free(rec->cx);
     free(rec->cy);
     free(rec->cz);
+    free(rec->lat);
+    free(rec->lon);
 }
 
 /* Status of a finished run as the name landings.csv uses for it. */
@@ -155,7 +164,7 @@ static const char *const sim_set[] = {"trajectory.csv", "track.svg", "altitude.s
 /* trajectory.kml and trajectory.geojson (geotrack.h). 0, or -1 (a write failed, printed). */
 static int write_geo(out_dir *d, const recording *rec, const geo_origin *geo, const char *title, const char *desc)
 {
-    geotrack g = {rec->n, rec->t, rec->px, rec->py, rec->pz, geo, title, desc};
+    geotrack g = {rec->n, rec->t, rec->px, rec->py, rec->pz, geo, title, desc, rec->lat, rec->lon};
     out_file of;
     FILE *f = out_begin(d, &of, "trajectory.kml");
     if (!f) return -1;
@@ -218,6 +227,7 @@ int cmd_sim(int argc, char **argv)
         geo_origin_init(&geo, cfg.release.latitude_deg, cfg.release.longitude_deg, cfg.release.position_m[0],
                         cfg.release.position_m[1], cfg.release.ground_altitude_m);
         rec.geo = &geo;
+        rec.sim = sim;
     }
     /* Every record column of the library linked, however many it has. */
     for (int c = 0; c < chute_record_column_count(); c++)
@@ -288,9 +298,10 @@ int cmd_sim(int argc, char **argv)
     printf("  %-18s %s\n", "status", status_word(run_rc));
     print_number("x_m", pos[0]);
     print_number("y_m", pos[1]);
-    if (rec.geo && run_rc == CHUTE_OK) {
-        double lat, lon;
-        geo_to_latlon(rec.geo, pos[0], pos[1], &lat, &lon);
+    double lat = NAN, lon = NAN;
+    if (rec.geo && run_rc == CHUTE_OK && chute_sim_get_landing_geo(sim, &lat, &lon) != CHUTE_OK)
+        fprintf(stderr, "chute sim: no landing latitude/longitude: the track passed within 1 m of the pole\n");
+    if (rec.geo && run_rc == CHUTE_OK && isfinite(lat)) {
         printf("  %-18s %.7f\n  %-18s %.7f\n", "latitude_deg", lat, "longitude_deg", lon);
         utm_coord u;
         char buf[64];

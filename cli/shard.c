@@ -8,14 +8,16 @@
 #define SHARD_MAGIC_1 "chute-samples 1"
 #define SHARD_MAGIC "chute-samples 2"
 #define SHARD_LINE_MAX (1 << 20) /* the longest header line read (a --set of a long list) */
-#define SHARD_NCOL 15 /* the value columns of mc_results, in chute_mc_column order */
+#define SHARD_NCOL 19 /* the value columns of mc_results, in chute_mc_column order */
 #define SHARD_NCOL_1_2 11 /* ... of a file of chute 1.2 (no opening-shock columns: read as NaN) */
+#define SHARD_NCOL_15 15  /* ... of one written before the terrain and geodesy columns (read as NaN) */
 
 static double *column(const mc_results *r, int c)
 {
     double *const cols[SHARD_NCOL] = {r->x,    r->y,        r->t,        r->speed, r->alpha, r->step,
                                       r->t_drogue, r->t_deploy, r->t_ls, r->t_full, r->riser,
-                                      r->g_load, r->t_g_load, r->q_max, r->riser_err};
+                                      r->g_load, r->t_g_load, r->q_max, r->riser_err, r->land_z,
+                                      r->land_slope, r->lat, r->lon};
     return cols[c];
 }
 
@@ -281,7 +283,8 @@ int shard_read_header(FILE *f, const char *name, shard_header *h)
         }
         case 7: ok = (strcmp(v, "0") == 0 || strcmp(v, "1") == 0); h->extra_columns = v[0] == '1'; break;
         default:
-            ok = parse_size(v, &h->columns) == 0 && (h->columns == SHARD_NCOL || h->columns == SHARD_NCOL_1_2);
+            ok = parse_size(v, &h->columns) == 0 && (h->columns == SHARD_NCOL || h->columns == SHARD_NCOL_1_2 ||
+                                                         h->columns == SHARD_NCOL_15);
             break;
         }
         if (!ok) {
@@ -330,8 +333,8 @@ static int parse_record(char *line, size_t *index, int32_t *status, double v[SHA
     for (int c = 0; c < SHARD_NCOL; c++) {
         v[c] = strtod(p, &tok);
         if (tok == p) {
-            if (c != SHARD_NCOL_1_2) return -1;
-            for (; c < SHARD_NCOL; c++) v[c] = NAN; /* a record of chute 1.2 */
+            if (c != SHARD_NCOL_1_2 && c != SHARD_NCOL_15) return -1;
+            for (; c < SHARD_NCOL; c++) v[c] = NAN; /* a record of chute 1.2, or of 15 columns */
             break;
         }
         p = tok;

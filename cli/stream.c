@@ -40,7 +40,7 @@ static FILE *scratch_open(const out_dir *d)
 static void block_reset(mc_results *b, size_t n)
 {
     double *cols[] = {b->x, b->y, b->t, b->speed, b->alpha, b->step, b->t_drogue, b->t_deploy, b->t_ls, b->t_full,
-                      b->riser, b->g_load, b->t_g_load, b->q_max, b->riser_err};
+                      b->riser, b->g_load, b->t_g_load, b->q_max, b->riser_err, b->lat, b->lon};
     for (size_t c = 0; c < sizeof cols / sizeof cols[0]; c++)
         for (size_t i = 0; i < n; i++) cols[c][i] = NAN;
     for (size_t i = 0; i < n; i++) b->status[i] = CHUTE_SAMPLE_NOT_RUN;
@@ -54,6 +54,7 @@ static void sub_copy(mc_results *s, size_t j, const mc_results *b, size_t i)
     s->t_ls[j] = b->t_ls[i], s->t_full[j] = b->t_full[i], s->riser[j] = b->riser[i];
     s->g_load[j] = b->g_load[i], s->t_g_load[j] = b->t_g_load[i], s->q_max[j] = b->q_max[i];
     s->riser_err[j] = b->riser_err[i];
+    s->lat[j] = b->lat[i], s->lon[j] = b->lon[i];
     s->status[j] = b->status[i];
 }
 
@@ -170,7 +171,9 @@ static int take_block(stream_pass *p, FILE *landings, const geo_origin *geo, con
             return -1;
         }
         if (st == CHUTE_SAMPLE_OK && isfinite(b->x[i]) && isfinite(b->y[i])) {
-            const double xy[2] = {b->x[i], b->y[i]};
+            geo_origin own; /* a geographic run: in the plane of results_compute */
+            double xy[2];
+            results_plane_xy(b, results_projection(b, cfg, &own), i, &xy[0], &xy[1]);
             if (fwrite(xy, sizeof xy, 1, p->scratch) != 1) {
                 fprintf(stderr, "chute mc: cannot write the scratch file: %s\n", strerror(errno));
                 return -1;
@@ -330,10 +333,11 @@ int stream_writer_finish(stream_writer *w, const chute_mc *mc, const run_info *i
     /* The subsample: its landed points for the scatter, the whole run's statistics on it. */
     size_t sub_n = p->info.subsample;
     p->sub.nok = 0;
+    geo_origin own;
     for (size_t i = 0; i < sub_n; i++)
         if (p->sub.status[i] == CHUTE_SAMPLE_OK && isfinite(p->sub.x[i]) && isfinite(p->sub.y[i])) {
-            p->sub.okx[p->sub.nok] = p->sub.x[i];
-            p->sub.oky[p->sub.nok] = p->sub.y[i];
+            results_plane_xy(&p->sub, results_projection(&p->sub, cfg, &own), i, &p->sub.okx[p->sub.nok],
+                             &p->sub.oky[p->sub.nok]);
             p->sub.nok++;
         }
     p->info.sub_landed = p->sub.nok;

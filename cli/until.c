@@ -219,8 +219,10 @@ static int evaluate(const mc_results *r, size_t n, const cli_config *cfg, const 
                     double *oky, double *v, double *se)
 {
     size_t m = 0;
+    geo_origin own; /* a geographic run: the plane of results_compute */
+    const geo_origin *g = results_projection(r, cfg, &own);
     for (size_t i = 0; i < n; i++)
-        if (r->status[i] == CHUTE_SAMPLE_OK) okx[m] = r->x[i], oky[m] = r->y[i], m++;
+        if (r->status[i] == CHUTE_SAMPLE_OK) results_plane_xy(r, g, i, &okx[m], &oky[m]), m++;
     *v = NAN, *se = NAN;
     if (m < 2) return -1;
     chute_stats_summary s = CHUTE_STATS_SUMMARY_INIT;
@@ -239,6 +241,7 @@ static int bind_from(mc_results *r, chute_mc *mc, size_t first)
         {CHUTE_MC_STEP, r->step}, {CHUTE_MC_T_DROGUE, r->t_drogue}, {CHUTE_MC_T_DEPLOY, r->t_deploy},
         {CHUTE_MC_T_LINE_STRETCH, r->t_ls}, {CHUTE_MC_T_FULL_OPEN, r->t_full}, {CHUTE_MC_MAX_RISER_TENSION, r->riser},
         {CHUTE_MC_LAND_Z, r->land_z}, {CHUTE_MC_LAND_SLOPE, r->land_slope},
+        {CHUTE_MC_LAND_LAT, r->lat}, {CHUTE_MC_LAND_LON, r->lon},
     };
     const size_t cap = r->n - first;
     for (size_t i = 0; i < sizeof cols / sizeof cols[0]; i++)

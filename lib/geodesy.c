@@ -225,6 +225,17 @@ int chute_sim_get_geo_stop(const chute_sim *s, int *stopped, double *t_s, double
     return CHUTE_OK;
 }
 
+void chute_i_geo_at(const chute_sim *s, double x, double y, double *lat_deg, double *lon_deg)
+{
+    *lat_deg = *lon_deg = NAN;
+    const chute_i_geo_track *g = &s->geo;
+    if (!s->geo_set || g->on != 1) return;
+    double la = g->lat, lo = g->lon;
+    if (chute_i_geo_move(&la, &lo, s->geo_h, x - g->x, y - g->y) != 0) return;
+    *lat_deg = la / CH_GEO_DEG;
+    *lon_deg = wrap180(lo / CH_GEO_DEG);
+}
+
 void chute_i_geo_landed(chute_sim *s)
 {
     chute_i_geo_step(s, s->land_pos, s->land_t);

@@ -97,7 +97,9 @@ int chute_i_terrain_gap(chute_sim *s, const double *y, double *g, double *rate)
 {
     double h, grad[2];
     int outside = 0;
-    int rc = chute_i_terrain_eval(s->terrain, &s->err, y[0], y[1], &h, grad, &outside);
+    double la, lo; /* the body's latitude/longitude on its track (NaN without one) */
+    chute_i_geo_at(s, y[0], y[1], &la, &lo);
+    int rc = chute_i_terrain_eval_geo(s->terrain, &s->err, y[0], y[1], la, lo, &h, grad, &outside);
     if (rc == CHUTE_OK) {
         *g = y[2] - h;
         if (rate) *rate = y[5] - grad[0] * y[3] - grad[1] * y[4];

@@ -377,6 +377,9 @@ void chute_i_geo_step(chute_sim *s, const double *pos, double t);
 /* At the landing (s->land_pos, s->land_t just set): the last partial step, and the landing's
  * latitude and longitude kept. */
 void chute_i_geo_landed(chute_sim *s);
+/* Latitude/longitude (deg) of the local point (x, y) on the current track: its last point
+ * moved along the chord to (x, y). NaN, NaN without a track. */
+void chute_i_geo_at(const chute_sim *s, double x, double y, double *lat_deg, double *lon_deg);
 
 /* pointmass.c: chute_sim_run_to_landing of the 3-DOF model (the checks of the run done). */
 int chute_i_pm_run(chute_sim *s, double dt, double t_max);

@@ -79,7 +79,9 @@ int chute_i_sim_landing_ground(chute_sim *s)
     s->land_ground[1] = s->land_ground[2] = 0.0;
     if (!s->terrain) return CHUTE_OK;
     double h, grad[2];
-    CH_TRY(chute_i_terrain_eval(s->terrain, &s->err, s->land_pos[0], s->land_pos[1], &h, grad, NULL));
+    double la, lo;
+    chute_i_geo_at(s, s->land_pos[0], s->land_pos[1], &la, &lo);
+    CH_TRY(chute_i_terrain_eval_geo(s->terrain, &s->err, s->land_pos[0], s->land_pos[1], la, lo, &h, grad, NULL));
     s->land_ground[0] = h;
     s->land_ground[1] = grad[0];
     s->land_ground[2] = grad[1];

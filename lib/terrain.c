@@ -36,7 +36,7 @@ struct chute_terrain {
     int kind;
     int void_rule;
     int have_origin;
-    double lat0, lon0, x0, y0, m_per_rad_n, m_per_rad_e;
+    double lat0, lon0, x0, y0, m_per_rad_n, m_per_rad_e, h0;
     tile *tiles;
     size_t ntiles;
     size_t nx, ny;
@@ -159,6 +159,7 @@ int chute_terrain_set_origin(chute_terrain *t, double lat0_deg, double lon0_deg,
     t->y0 = y0_m;
     t->m_per_rad_n = m + height_m;
     t->m_per_rad_e = (n + height_m) * cos(lat0_deg * DEG);
+    t->h0 = height_m;
     t->have_origin = 1;
     return CHUTE_OK;
 }
@@ -475,6 +476,12 @@ static const tile *find_tile(const chute_terrain *t, double lat, double lon)
 int chute_i_terrain_eval(const chute_terrain *t, chute_i_error *err, double x, double y, double *z, double grad[2],
                          int *outside)
 {
+    return chute_i_terrain_eval_geo(t, err, x, y, NAN, NAN, z, grad, outside);
+}
+
+int chute_i_terrain_eval_geo(const chute_terrain *t, chute_i_error *err, double x, double y, double glat,
+                             double glon, double *z, double grad[2], int *outside)
+{
     double gx = 0.0, gy = 0.0, h = 0.0;
     if (outside) *outside = 0;
     if (!(isfinite(x) && isfinite(y)))
@@ -500,8 +507,17 @@ int chute_i_terrain_eval(const chute_terrain *t, chute_i_error *err, double x, d
         h = bilinear(u, v, (long)t->nx, (long)t->ny, t->gz, 0, &du, &dv);
         gx = du / t->gdx, gy = dv / t->gdy;
     } else if (t->kind == KIND_HGT) {
-        double lat = t->lat0 + (y - t->y0) / t->m_per_rad_n / DEG;
-        double lon = t->lon0 + (x - t->x0) / t->m_per_rad_e / DEG;
+        int given = isfinite(glat) && isfinite(glon);
+        double lat = given ? glat : t->lat0 + (y - t->y0) / t->m_per_rad_n / DEG;
+        double lon = given ? glon : t->lon0 + (x - t->x0) / t->m_per_rad_e / DEG;
+        double rn = t->m_per_rad_n, re = t->m_per_rad_e;
+        if (given) {
+            /* the body's own latitude/longitude (its geographic track): the radii there */
+            double m, n;
+            chute_i_wgs84_radii_sin(sin(lat * DEG), &m, &n);
+            rn = m + t->h0;
+            re = (n + t->h0) * cos(lat * DEG);
+        }
         if (lon > 180.0) lon -= 360.0;
         if (lon < -180.0) lon += 360.0;
         const tile *tl = find_tile(t, lat, lon);
@@ -518,8 +534,8 @@ int chute_i_terrain_eval(const chute_terrain *t, chute_i_error *err, double x, d
         double u = (lon - tl->lon) * k, v = (tl->lat + 1.0 - lat) * k;
         h = bilinear(u, v, tl->n, tl->n, tl->z, 1, &du, &dv);
         /* d/dx = d/dlon / (east radius), d/dy = d/dlat / (north radius); v grows southward. */
-        gx = du * k / DEG / t->m_per_rad_e;
-        gy = -dv * k / DEG / t->m_per_rad_n;
+        gx = du * k / DEG / re;
+        gy = -dv * k / DEG / rn;
     } else {
         return chute_i_fail(err, CHUTE_E_STATE, "terrain: no tiles, grid or function set");
     }

@@ -12,6 +12,10 @@ void chute_i_terrain_release(const chute_terrain *t);
  * the data: the status is then CHUTE_E_INVALID_ARG and *z the highest sample. */
 int chute_i_terrain_eval(const chute_terrain *t, chute_i_error *err, double x, double y, double *z, double grad[2],
                          int *outside);
+/* The same at the body's latitude/longitude glat, glon (deg; NaN: from x, y by the terrain's
+ * origin): what .hgt tiles are sampled at when the simulation has a geographic track. */
+int chute_i_terrain_eval_geo(const chute_terrain *t, chute_i_error *err, double x, double y, double glat,
+                             double glon, double *z, double grad[2], int *outside);
 double chute_i_terrain_zmax(const chute_terrain *t);
 /* A bound of |grad h| over the data (0 for a function) and the smallest cell side, m (1 for
  * a function): what the 3-DOF step needs to not step over a crossing. */

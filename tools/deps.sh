@@ -34,6 +34,15 @@ if [ "${CHUTE_DEPS_PYTHON:-1}" = 1 ]; then
         /usr/bin/python3 -c "import ${m%%:*}" >/dev/null 2>&1 || need+=("${m#*:}")
     done
 fi
+# The geodesy test (cli_geodesy) checks long drifts against scipy's ODE integration and
+# GeographicLib's geodesic distance; without them it skips, saying so. CHUTE_DEPS_GEODESY=0
+# leaves them out.
+if [ "${CHUTE_DEPS_GEODESY:-1}" = 1 ]; then
+    [ -x /usr/bin/python3 ] || need+=(python3)
+    for m in scipy:python3-scipy geographiclib:python3-geographiclib; do
+        /usr/bin/python3 -c "import ${m%%:*}" >/dev/null 2>&1 || need+=("${m#*:}")
+    done
+fi
 # OpenMPI: `chute mc` over MPI ranks (issue 14, CHUTE_WITH_MPI=AUTO finds it) and its test
 # cli_mpi, which runs mpirun; CHUTE_DEPS_MPI=0 leaves it out (the tool then runs in one process).
 if [ "${CHUTE_DEPS_MPI:-1}" = 1 ]; then

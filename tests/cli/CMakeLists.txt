@@ -10,7 +10,7 @@ target_link_libraries(cli_check_summary PRIVATE chute_static m)
 
 set(CLI_TESTS usage mc examples bad_configs unwritable wellformed profiles interrupt valgrind status golden limits
     dockeys weather deployment symlinks outdir diskfull signals inputs until sensitivity sweep carp zone model shard resume stream
-    measured release_inputs realcases turbulence blame report progress terrain modes)
+    measured release_inputs realcases turbulence blame report progress terrain modes geodesy)
 if(CHUTE_CLI_SLOW_TESTS)
   list(APPEND CLI_TESTS noarg)
 endif()

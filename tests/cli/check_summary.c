@@ -250,6 +250,10 @@ static const char *const shock_names[NSHOCK] = {"max_riser_tension_N", "max_g_lo
 struct points {
     size_t n, rows, cap;
     double *x, *y;
+    /* A geographic release: the landings' lat_deg, lon_deg mapped by the release's tangent
+     * plane (the statistics of a geographic run are of these; docs/cli.md "Geographic outputs"). */
+    int geo;
+    double lat0, lon0, x0, y0, north, east;
     double *shock[NSHOCK]; /* per ok row (NaN: no value) */
     int have_shock;
     /* Rows per status name, as written in the file. */
@@ -283,7 +287,7 @@ static int read_landings(const char *path, points *pt)
         return -1;
     }
     char line[4096];
-    int cx = -1, cy = -1, cs = -1, csh[NSHOCK] = {-1, -1, -1};
+    int cx = -1, cy = -1, cs = -1, csh[NSHOCK] = {-1, -1, -1}, cla = -1, clo = -1;
     if (!fgets(line, sizeof line, f)) {
         fclose(f);
         return -1;
@@ -294,6 +298,8 @@ static int read_landings(const char *path, points *pt)
         if (strcmp(tok, "x_m") == 0) cx = col;
         if (strcmp(tok, "y_m") == 0) cy = col;
         if (strcmp(tok, "status") == 0) cs = col;
+        if (strcmp(tok, "lat_deg") == 0) cla = col;
+        if (strcmp(tok, "lon_deg") == 0) clo = col;
         for (int q = 0; q < NSHOCK; q++)
             if (strcmp(tok, shock_names[q]) == 0) csh[q] = col;
     }
@@ -340,6 +346,16 @@ static int read_landings(const char *path, points *pt)
         }
         pt->x[pt->n] = strtod(field[cx], NULL);
         pt->y[pt->n] = strtod(field[cy], NULL);
+        if (pt->geo && cla >= 0 && clo >= 0 && cla < nf && clo < nf) {
+            /* cli/geo.c's geo_from_latlon, arithmetic for arithmetic (the longitude difference
+             * needs no wrap here: the test runs stay far from the antimeridian) */
+            const double deg = 3.14159265358979323846 / 180.0;
+            double la = strtod(field[cla], NULL), lo = strtod(field[clo], NULL);
+            if (isfinite(la) && isfinite(lo)) {
+                pt->y[pt->n] = pt->y0 + (la - pt->lat0) * deg * pt->north;
+                pt->x[pt->n] = pt->x0 + (lo - pt->lon0) * deg * pt->east;
+            }
+        }
         for (int q = 0; q < NSHOCK; q++)
             pt->shock[q][pt->n] = pt->have_shock && csh[q] < nf && *field[csh[q]] ? strtod(field[csh[q]], NULL) : NAN;
         pt->n++;
@@ -612,6 +628,18 @@ int main(int argc, char **argv)
         return 1;
     }
     points pt = {0};
+    int fla, flo, fx, fy, fh;
+    pt.lat0 = json_number(doc, "config.release.latitude_deg", &fla);
+    pt.lon0 = json_number(doc, "config.release.longitude_deg", &flo);
+    pt.x0 = json_number(doc, "config.release.position_m[0]", &fx);
+    pt.y0 = json_number(doc, "config.release.position_m[1]", &fy);
+    double h = json_number(doc, "config.release.ground_altitude_m", &fh);
+    double m, n;
+    pt.geo = fla && flo && fx && fy && fh && isfinite(pt.lat0) && chute_wgs84_radii(pt.lat0, &m, &n) == CHUTE_OK;
+    if (pt.geo) {
+        pt.north = m + h;
+        pt.east = (n + h) * cos(pt.lat0 * (3.14159265358979323846 / 180.0));
+    }
     snprintf(path, sizeof path, "%s/landings.csv", argv[1]);
     if (read_landings(path, &pt) != 0) {
         free(doc);
