@@ -293,7 +293,7 @@ static const cfg_key rows[] = {
     {.path = "release.ground_altitude_m", .type = CFG_NUMBER, AT(release.ground_altitude_m),
      .doc = "landing = the payload mass centre reaching it; bottom of the gust zones"},
     {.path = "release.latitude_deg", .type = CFG_NUMBER, .def = "", OPEN(-89, 89), AT(release.latitude_deg),
-     .doc = "WGS84 latitude of the release point (flat-earth conversion: |latitude| < 89)"},
+     .doc = "WGS84 latitude of the release point (targets and zones in its tangent plane: |latitude| < 89)"},
     {.path = "release.longitude_deg", .type = CFG_NUMBER, .def = "", IN(-180, 180), AT(release.longitude_deg),
      .doc = "WGS84 longitude of the release point"},
     {.path = "release.max_range_m", .type = CFG_NUMBER, IN(1, 2.1e7), AT(release.max_range_m),

@@ -1,7 +1,8 @@
 /*
  * The terrain keys: `terrain: {hgt: <file, directory or list of them>, void: refuse|fill}`.
- * The tiles are placed by the release's latitude/longitude (the flat-earth frame of the
- * geographic outputs, cli/geo.c) and the simulation lands on them (chute_sim_set_terrain).
+ * The tiles are placed by the release's latitude/longitude (cli/geo.c's tangent plane; a
+ * simulation samples them at the body's geographic track) and the simulation lands on them
+ * (chute_sim_set_terrain).
  * Heights above the ground (profile heights, gust zones, stage triggers) stay above
  * release.ground_altitude_m.
  */
