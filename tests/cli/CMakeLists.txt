@@ -23,6 +23,8 @@ foreach(t ${CLI_TESTS})
   set_tests_properties(cli_${t} PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300 LABELS cli)
 endforeach()
 set_tests_properties(cli_valgrind PROPERTIES LABELS "cli;valgrind")
+# 20 descents of 1440 s (3-DOF), a few seconds on an idle machine.
+set_tests_properties(cli_geodesy PROPERTIES TIMEOUT 900)
 # A dozen headless-browser page loads, ~10 s each on a loaded machine.
 set_tests_properties(cli_report PROPERTIES LABELS "cli;browser" TIMEOUT 900)
 if(CHUTE_CLI_SLOW_TESTS)
