@@ -24,7 +24,8 @@ static const char *method(const carp_solution *s)
 {
     return s->rigid ? "rigid shift: the wind depends only on altitude, so the landing cloud moves with the release "
                       "point; one run gives P against the offset, a second released at the CARP checks it"
-                    : "fixed-point iteration on the mean landing: the wind (3-D field) or the ground (terrain) varies in space; P against the "
+                    : "fixed-point iteration on the mean landing: the wind (3-D field), the ground (terrain) or, for a "
+                      "geographic release, the drift in degrees varies with the release point; P against the "
                       "offset shifts the last run's cloud (approximate away from the CARP)";
 }
 
