@@ -181,8 +181,10 @@ static int take_block(stream_pass *p, FILE *landings, const geo_origin *geo, con
             p->sx += xy[0];
             p->sy += xy[1];
             p->nok++;
-            if (fmax(fabs(xy[0]), fabs(xy[1])) > p->far)
-                p->far = fmax(fabs(xy[0]), fabs(xy[1])), p->far_at = base + i, p->far_xy[0] = xy[0], p->far_xy[1] = xy[1];
+            /* the farthest landing as landings.csv has it (x_m, y_m), for the overflow's message */
+            if (fmax(fabs(b->x[i]), fabs(b->y[i])) > p->far)
+                p->far = fmax(fabs(b->x[i]), fabs(b->y[i])), p->far_at = base + i, p->far_xy[0] = b->x[i],
+                p->far_xy[1] = b->y[i];
             if (p->zone_in && zone_count_point(cfg, xy[0], xy[1], p->zone_in) != 0) {
                 fprintf(stderr, "chute mc: a landing point or a zone vertex is not finite\n");
                 return -1;

@@ -53,15 +53,17 @@ rm -rf o
 # A landing at 1.7e307 m in a shard: the merge names the sample (in memory and streamed).
 run 0 "$CHUTE" mc quick.yaml --samples 10 --shard 1/2 --out sh1 --quiet
 run 0 "$CHUTE" mc quick.yaml --samples 10 --shard 2/2 --out sh2 --quiet
-# Sample 0's x, and its row's FNV-1a checksum (cli/shard.c), rewritten: 32-bit arithmetic
-# in POSIX awk (doubles: the product split so that it stays below 2^53, xor bit by bit).
+# Sample 0's x and latitude (quick.yaml's release is geographic: its statistics are of the
+# landings' latitude/longitude, value columns 18 and 19), and its row's FNV-1a checksum
+# (cli/shard.c), rewritten: 32-bit arithmetic in POSIX awk (doubles: the product split so
+# that it stays below 2^53, xor bit by bit).
 awk 'function bxor(a, b,   r, k) { r = 0; for (k = 1; k < 256; k *= 2) if ((int(a / k) % 2) != (int(b / k) % 2)) r += k; return r }
      function fnv(s,   h, i, lo) { h = 2166136261
         for (i = 1; i <= length(s); i++) { lo = h % 256; h = h - lo + bxor(lo, ord[substr(s, i, 1)])
             h = ((h % 256) * 16777216 + h * 403) % 4294967296 }
         return h }
      BEGIN { for (i = 1; i < 256; i++) ord[sprintf("%c", i)] = i }
-     $1 == "0" && $2 == "0" && !done { $3 = "0x1.8p+1020"; NF--; $0 = $0 " " sprintf("%08x", fnv($0)); done = 1 } { print }' \
+     $1 == "0" && $2 == "0" && !done { $3 = "0x1.8p+1020"; $20 = "0x1.8p+1020"; NF--; $0 = $0 " " sprintf("%08x", fnv($0)); done = 1 } { print }' \
     sh1/shard-1-of-2.samples > huge.samples || fail "awk cannot rewrite the shard"
 if grep -q "0x1.8p+1020" huge.samples; then
     for stream in "" --stream; do
