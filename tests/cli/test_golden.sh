@@ -3,7 +3,7 @@
 # `chute mc examples/quick.yaml --samples 60`, and single samples of the default case and of
 # the mean-wind example replayed with `chute sim --sample i` (which lands where row i of
 # `chute mc` does, to the bit). The lat_deg, lon_deg columns are the library's geographic track
-# (1.3): they moved from the old tool's tangent-plane conversion by at most 5e-6 m.
+# (1.3): they moved from the old tool's tangent-plane conversion by at most 5.2e-6 m.
 . "$(dirname "$0")/lib.sh"
 
 run 0 "$CHUTE" mc "$EX/quick.yaml" --samples 60 --out quick --quiet
