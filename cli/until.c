@@ -86,6 +86,7 @@ static int bind_all(mc_results *r, chute_mc *mc)
         {CHUTE_MC_STEP, r->step}, {CHUTE_MC_T_DROGUE, r->t_drogue}, {CHUTE_MC_T_DEPLOY, r->t_deploy},
         {CHUTE_MC_T_LINE_STRETCH, r->t_ls}, {CHUTE_MC_T_FULL_OPEN, r->t_full}, {CHUTE_MC_MAX_RISER_TENSION, r->riser},
         {CHUTE_MC_LAND_Z, r->land_z}, {CHUTE_MC_LAND_SLOPE, r->land_slope},
+        {CHUTE_MC_LAND_LAT, r->lat}, {CHUTE_MC_LAND_LON, r->lon},
     };
     for (size_t i = 0; i < sizeof cols / sizeof cols[0]; i++)
         if (chute_mc_bind_column(mc, cols[i].column, cols[i].buffer, r->n, 1) != CHUTE_OK) return -1;

@@ -16,6 +16,7 @@
 #include <stdlib.h>
 #include <string.h>
 #include "terrain.h"
+#include "geodesy.h"
 
 int chute_terrain_create(chute_terrain **out, char *errbuf, size_t errbuf_size)
 {
@@ -123,16 +124,16 @@ int chute_terrain_set_origin(chute_terrain *t, double lat0_deg, double lon0_deg,
     if (t->ntiles + t->nrtiles)
         return chute_i_fail(&t->err, CHUTE_E_STATE, "terrain origin: set it before the first tile (%zu added)",
                             t->ntiles + t->nrtiles);
-    /* The CLI's flat-earth frame (lib/config/geo.c), arithmetic for arithmetic. */
-    double e2 = WGS84_F * (2.0 - WGS84_F);
-    double s = sin(lat0_deg * CH_TERRAIN_DEG), w = sqrt(1.0 - e2 * s * s);
-    double n = WGS84_A / w, m = WGS84_A * (1.0 - e2) / (w * w * w);
+    /* The CLI's tangent plane (lib/config/geo.c): the library's one WGS84 arithmetic (geodesy.h). */
+    double m, n;
+    chute_i_wgs84_radii_sin(sin(lat0_deg * CH_TERRAIN_DEG), &m, &n);
     t->lat0 = lat0_deg;
     t->lon0 = lon0_deg;
     t->x0 = x0_m;
     t->y0 = y0_m;
     t->m_per_rad_n = m + height_m;
     t->m_per_rad_e = (n + height_m) * cos(lat0_deg * CH_TERRAIN_DEG);
+    t->h0 = height_m;
     t->have_origin = 1;
     return CHUTE_OK;
 }
@@ -449,6 +450,12 @@ static const tile *find_tile(const chute_terrain *t, double lat, double lon)
 int chute_i_terrain_eval(const chute_terrain *t, chute_i_error *err, double x, double y, double *z, double grad[2],
                          int *outside)
 {
+    return chute_i_terrain_eval_geo(t, err, x, y, NAN, NAN, z, grad, outside);
+}
+
+int chute_i_terrain_eval_geo(const chute_terrain *t, chute_i_error *err, double x, double y, double glat,
+                             double glon, double *z, double grad[2], int *outside)
+{
     double gx = 0.0, gy = 0.0, h = 0.0;
     if (outside) *outside = 0;
     if (!(isfinite(x) && isfinite(y)))
@@ -474,8 +481,17 @@ int chute_i_terrain_eval(const chute_terrain *t, chute_i_error *err, double x, d
         h = chute_i_terrain_bilinear(u, v, (long)t->nx, (long)t->ny, t->gz, 0, &du, &dv);
         gx = du / t->gdx, gy = dv / t->gdy;
     } else if (t->kind == KIND_HGT) {
-        double lat = t->lat0 + (y - t->y0) / t->m_per_rad_n / CH_TERRAIN_DEG;
-        double lon = t->lon0 + (x - t->x0) / t->m_per_rad_e / CH_TERRAIN_DEG;
+        int given = isfinite(glat) && isfinite(glon);
+        double lat = given ? glat : t->lat0 + (y - t->y0) / t->m_per_rad_n / CH_TERRAIN_DEG;
+        double lon = given ? glon : t->lon0 + (x - t->x0) / t->m_per_rad_e / CH_TERRAIN_DEG;
+        double rn = t->m_per_rad_n, re = t->m_per_rad_e;
+        if (given) {
+            /* the body's own latitude/longitude (its geographic track): the radii there */
+            double m, n;
+            chute_i_wgs84_radii_sin(sin(lat * CH_TERRAIN_DEG), &m, &n);
+            rn = m + t->h0;
+            re = (n + t->h0) * cos(lat * CH_TERRAIN_DEG);
+        }
         if (lon > 180.0) lon -= 360.0;
         if (lon < -180.0) lon += 360.0;
         const tile *tl = find_tile(t, lat, lon);
@@ -506,8 +522,8 @@ int chute_i_terrain_eval(const chute_terrain *t, chute_i_error *err, double x, d
         double u = (lon - tl->lon) * k, v = (tl->lat + 1.0 - lat) * k;
         h = chute_i_terrain_bilinear(u, v, tl->n, tl->n, tl->z, 1, &du, &dv);
         /* d/dx = d/dlon / (east radius), d/dy = d/dlat / (north radius); v grows southward. */
-        gx = du * k / CH_TERRAIN_DEG / t->m_per_rad_e;
-        gy = -dv * k / CH_TERRAIN_DEG / t->m_per_rad_n;
+        gx = du * k / CH_TERRAIN_DEG / re;
+        gy = -dv * k / CH_TERRAIN_DEG / rn;
     } else {
         return chute_i_fail(err, CHUTE_E_STATE, "terrain: no tiles, grid or function set");
     }

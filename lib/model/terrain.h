@@ -35,7 +35,7 @@ struct chute_terrain {
     int kind;
     int void_rule;
     int have_origin;
-    double lat0, lon0, x0, y0, m_per_rad_n, m_per_rad_e;
+    double lat0, lon0, x0, y0, m_per_rad_n, m_per_rad_e, h0; /* h0: the origin's height, for the radii at a track's latitude */
     tile *tiles;
     size_t ntiles;
     rtile *rtiles;
@@ -66,6 +66,10 @@ void chute_i_terrain_release(const chute_terrain *t);
  * the data: the status is then CHUTE_E_INVALID_ARG and *z the highest sample. */
 int chute_i_terrain_eval(const chute_terrain *t, chute_i_error *err, double x, double y, double *z, double grad[2],
                          int *outside);
+/* The same at the body's latitude/longitude glat, glon (deg; NaN: from x, y by the terrain's
+ * origin): what .hgt tiles are sampled at when the simulation has a geographic track. */
+int chute_i_terrain_eval_geo(const chute_terrain *t, chute_i_error *err, double x, double y, double glat,
+                             double glon, double *z, double grad[2], int *outside);
 double chute_i_terrain_zmax(const chute_terrain *t);
 /* Whether the simulation's last run stopped below the terrain's top outside its data (the
  * Monte Carlo sample's status off_terrain). sim_events.c. */

@@ -71,6 +71,7 @@ int chute_sim_step(chute_sim *s, double dt)
                             "(chute_sim_run_to_landing runs it)",
                             chute_model_name(s->model));
     chute_i_sim_keep_release(s);
+    chute_i_geo_begin(s);
     if (s->staged) {
         CH_TRY(chute_i_stages_check(s, HUGE_VAL));
         int rc = chute_i_stages_begin(s);
@@ -78,7 +79,10 @@ int chute_sim_step(chute_sim *s, double dt)
     }
     chute_i_sim_save(s);
     int rc = s->ops->advance(s, dt);
-    if (rc == CHUTE_OK) return CHUTE_OK;
+    if (rc == CHUTE_OK) {
+        chute_i_geo_step(s, s->y, s->t); /* the accepted step's end: the geographic track follows */
+        return CHUTE_OK;
+    }
     chute_i_sim_restore(s, 1);
     return chute_i_sim_step_failed(s, rc, dt);
 }
@@ -170,6 +174,7 @@ static int run6(chute_sim *s, double dt, double t_max)
             chute_i_sim_restore(s, 1);
             return chute_i_sim_step_failed(s, rc, dt);
         }
+        chute_i_geo_step(s, s->y, s->t);
         int rec_due = due(&rec), buf_due = due(&buf);
         CH_TRY(chute_i_sim_record(s, buf_due, rec_due));
         if (due(&prog)) CH_TRY(chute_i_sim_progress(s));
@@ -262,6 +267,7 @@ static int run(chute_sim *s, double dt, double t_max)
 {
     CH_TRY(check_run(s, dt, t_max));
     chute_i_sim_keep_release(s);
+    chute_i_geo_begin(s); /* both models: the geographic track starts at the run's state */
     return s->ops->run(s, dt, t_max);
 }
 

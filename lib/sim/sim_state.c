@@ -30,6 +30,7 @@ void chute_i_sim_state_changed(chute_sim *s)
     s->t = 0.0;
     s->advanced = 0;
     s->retries = 0;
+    s->geo.on = 0; /* the geographic track begins again from the new state */
 }
 
 void chute_i_sim_keep_release(chute_sim *s)
@@ -396,6 +397,7 @@ void chute_i_sim_save_to(chute_sim *s, chute_i_snapshot *p)
     p->zones_valid = s->zones_valid;
     p->k1_valid = s->k1_valid;
     p->centroid_valid = s->centroid_valid;
+    p->geo = s->geo;
     p->alpha_deg = s->alpha_deg;
     p->max_alpha_deg = s->max_alpha_deg;
     p->max_riser = s->max_riser;
@@ -426,6 +428,7 @@ void chute_i_sim_restore_from(chute_sim *s, const chute_i_snapshot *p, int exact
     s->zone[1] = p->zone[1];
     s->zones_valid = p->zones_valid;
     s->k1_valid = p->k1_valid;
+    s->geo = p->geo;
     if (s->staged) s->st = p->st; /* where the sequence was is part of the state */
     if (!exact) {
         /* Restart: the solver starts from the saved node with the centroid predictor, as the
