@@ -1,5 +1,5 @@
 /*
- * The local frame on WGS84 (lib/geodesy.c, chute/geodesy.h; docs/model.md "Geographic
+ * The local frame on WGS84 (lib/model/geodesy.c, lib/sim/sim_geo.c, chute/geodesy.h; docs/model.md "Geographic
  * frame"): the chord quadrature against closed forms (the meridian arc by Helmert's series,
  * a parallel, a rhumb line by the isometric latitude), the simulation's track in both models
  * against the same closed forms, flat-world results unchanged to the bit, the Monte Carlo

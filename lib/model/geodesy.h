@@ -34,4 +34,12 @@ typedef struct chute_i_geo_track {
  * when a stage comes within CH_GEO_AXIS_MIN_M of the axis.
  */
 int chute_i_geo_move(double *lat, double *lon, double h, double de, double dn);
+/* A longitude (deg) into [-180, 180]. */
+static inline double chute_i_geo_wrap180(double lon)
+{
+    if (!(fabs(lon) <= 540.0)) lon = fmod(lon, 360.0);
+    while (lon > 180.0) lon -= 360.0;
+    while (lon < -180.0) lon += 360.0;
+    return lon;
+}
 #endif

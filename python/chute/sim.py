@@ -464,20 +464,21 @@ class Sim(Handle):
         if terrain is not None:
             self._keep = self._keep + list(terrain._keep)  # a function terrain's callback
 
-    def set_geo_origin(self, latitude_deg, longitude_deg, x0_m=0.0, y0_m=0.0, height_m=0.0):
+    def set_geo_origin(self, latitude_deg: float, longitude_deg: float, x0_m: float = 0.0, y0_m: float = 0.0,
+                       height_m: float = 0.0) -> None:
         """Places the local point (x0_m, y0_m) at (latitude_deg, longitude_deg) on WGS84 (library
         1.3): the payload's latitude/longitude are then integrated along its track (local east and
         north), and Monte Carlo runs from this simulation fill land_lat_deg, land_lon_deg."""
         self._call("set_geo_origin", float(latitude_deg), float(longitude_deg), float(x0_m), float(y0_m),
                    float(height_m))
 
-    def clear_geo_origin(self):
+    def clear_geo_origin(self) -> None:
         """Removes the geographic origin (library 1.3)."""
         self._call("clear_geo_origin")
 
     @property
-    def geo_origin(self):
-        """(latitude deg, longitude deg, x0 m, y0 m, height m) of the geographic origin, or None."""
+    def geo_origin(self) -> Optional[Tuple[float, float, float, float, float]]:
+        """tuple or None: (latitude deg, longitude deg, x0 m, y0 m, height m) of the geographic origin."""
         v = [C.c_double() for _ in range(5)]
         rc = lib.chute_sim_get_geo_origin(self._h, *[C.byref(x) for x in v])
         if rc == 5:  # CHUTE_E_STATE: none is set
@@ -486,15 +487,15 @@ class Sim(Handle):
         return tuple(x.value for x in v)
 
     @property
-    def geo_position(self):
-        """(latitude, longitude) deg of the payload now, on its integrated track (library 1.3)."""
+    def geo_position(self) -> Tuple[float, float]:
+        """tuple: (latitude, longitude) deg of the payload now, on its integrated track (library 1.3)."""
         la, lo = C.c_double(), C.c_double()
         self._get("get_geo_position", C.byref(la), C.byref(lo))
         return la.value, lo.value
 
     @property
-    def landing_geo(self):
-        """(latitude, longitude) deg of the last landing on the integrated track (library 1.3)."""
+    def landing_geo(self) -> Tuple[float, float]:
+        """tuple: (latitude, longitude) deg of the last landing on the integrated track (library 1.3)."""
         la, lo = C.c_double(), C.c_double()
         self._get("get_landing_geo", C.byref(la), C.byref(lo))
         return la.value, lo.value

@@ -250,6 +250,7 @@ static const char *const shock_names[NSHOCK] = {"max_riser_tension_N", "max_g_lo
 struct points {
     size_t n, rows, cap;
     double *x, *y;
+    double *lx, *ly; /* x_m, y_m as written: the local frame (what --until evaluates) */
     /* A geographic release: the landings' lat_deg, lon_deg mapped by the release's tangent
      * plane (the statistics of a geographic run are of these; docs/cli.md "Geographic outputs"). */
     int geo;
@@ -338,16 +339,19 @@ static int read_landings(const char *path, points *pt)
             pt->cap = pt->cap ? 2 * pt->cap : 1024;
             pt->x = realloc(pt->x, pt->cap * sizeof *pt->x);
             pt->y = realloc(pt->y, pt->cap * sizeof *pt->y);
+            pt->lx = realloc(pt->lx, pt->cap * sizeof *pt->lx);
+            pt->ly = realloc(pt->ly, pt->cap * sizeof *pt->ly);
             for (int q = 0; q < NSHOCK; q++) pt->shock[q] = realloc(pt->shock[q], pt->cap * sizeof(double));
-            if (!pt->x || !pt->y || !pt->shock[0] || !pt->shock[1] || !pt->shock[2]) {
+            if (!pt->x || !pt->y || !pt->lx || !pt->ly || !pt->shock[0] || !pt->shock[1] || !pt->shock[2]) {
                 fclose(f);
                 return -1;
             }
         }
         pt->x[pt->n] = strtod(field[cx], NULL);
         pt->y[pt->n] = strtod(field[cy], NULL);
+        pt->lx[pt->n] = pt->x[pt->n], pt->ly[pt->n] = pt->y[pt->n];
         if (pt->geo && cla >= 0 && clo >= 0 && cla < nf && clo < nf) {
-            /* cli/geo.c's geo_from_latlon, arithmetic for arithmetic (the longitude difference
+            /* lib/config/geo.c's geo_from_latlon, arithmetic for arithmetic (the longitude difference
              * needs no wrap here: the test runs stay far from the antimeridian) */
             const double deg = 3.14159265358979323846 / 180.0;
             double la = strtod(field[cla], NULL), lo = strtod(field[clo], NULL);
@@ -653,13 +657,13 @@ int main(int argc, char **argv)
     target[1] = json_number(doc, "stats.target[1]", &found1);
     if (!found0 || !found1 || pt.n < 2) {
         fprintf(stderr, "summary.json: no stats.target (or fewer than 2 landings)\n");
-        free(doc), free(pt.x), free(pt.y);
+        free(doc), free(pt.x), free(pt.y), free(pt.lx), free(pt.ly);
         return 1;
     }
     chute_stats_summary s = CHUTE_STATS_SUMMARY_INIT;
     if (chute_stats_summarize(pt.n, pt.x, pt.y, target, &s) != CHUTE_OK) {
         fprintf(stderr, "chute_stats_summarize failed\n");
-        free(doc), free(pt.x), free(pt.y);
+        free(doc), free(pt.x), free(pt.y), free(pt.lx), free(pt.ly);
         return 1;
     }
     same(doc, "stats.n", (double)s.n);
@@ -675,7 +679,15 @@ int main(int argc, char **argv)
     same(doc, "stats.se_cep_mean", s.se_cep_mean);
     same(doc, "stats.cep_target", s.cep_target);
     same(doc, "stats.se_cep_target", s.se_cep_target);
-    check_until(doc, &s);
+    /* --until evaluates its criterion in the library on the landings' local frame (x_m, y_m),
+     * not on the tangent-plane statistics of a geographic run (they differ by the geodesy
+     * correction, parts in 1e6 here): recomputed from what it saw. */
+    chute_stats_summary sl = CHUTE_STATS_SUMMARY_INIT;
+    if (chute_stats_summarize(pt.n, pt.lx, pt.ly, target, &sl) != CHUTE_OK) {
+        fprintf(stderr, "chute_stats_summarize (local frame) failed\n");
+        failures++;
+    }
+    check_until(doc, &sl);
 
     /* Ellipses: whatever probabilities the summary lists, recomputed from the covariance. */
     int ne = 0;
@@ -720,6 +732,8 @@ int main(int argc, char **argv)
     free(doc);
     free(pt.x);
     free(pt.y);
+    free(pt.lx);
+    free(pt.ly);
     for (int q = 0; q < NSHOCK; q++) free(pt.shock[q]);
     return failures ? 1 : 0;
 }

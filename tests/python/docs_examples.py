@@ -31,6 +31,9 @@ def blocks(text):
 def main():
     docs, examples = sys.argv[1:3]
     shutil.copy(os.path.join(examples, "quick.yaml"), "case.yaml")
+    # the planning examples read examples/airdrop-dz.yaml, as from the source tree's top
+    os.makedirs("examples", exist_ok=True)
+    shutil.copy(os.path.join(examples, "airdrop-dz.yaml"), os.path.join("examples", "airdrop-dz.yaml"))
     text = open(docs, encoding="utf-8").read()
     for old, new in SUBSTITUTIONS.items():
         if old not in text:

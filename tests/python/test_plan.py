@@ -90,10 +90,17 @@ def test_carp_equals_chute_carp(root, tmp_path, config_lib, cli):
     s = chute.carp(run_at, aim, heading, zone=zone, threshold=cj["threshold"], half_length_m=600.0,
                    step_m=cj["step_m"])
     assert len(s.iterations) == len(cj["runs"]) == 2
-    for it, run in zip(s.iterations, cj["runs"]):
-        assert list(it["release"]) == run["release_m"]
-        assert list(it["mean"]) == run["mean_m"]
-    assert (s.carp[0], s.carp[1]) == (cj["carp"]["x_m"], cj["carp"]["y_m"])
+    # airdrop-dz's release is geographic: the tool takes each run's mean from the landings'
+    # exact latitude/longitude mapped into the release's tangent plane (docs/model.md,
+    # "Geographic frame"), Results here are the local frame; over this 200 m drift the two differ
+    # by the geodesy correction, about a millimetre, so these agree to 1 cm (not to the bit).
+    for k, (it, run) in enumerate(zip(s.iterations, cj["runs"])):
+        if k == 0:
+            assert list(it["release"]) == run["release_m"]
+        else:
+            assert np.allclose(it["release"], run["release_m"], rtol=0, atol=0.01)
+        assert np.allclose(it["mean"], run["mean_m"], rtol=0, atol=0.01)
+    assert np.allclose(s.carp, (cj["carp"]["x_m"], cj["carp"]["y_m"]), rtol=0, atol=0.01)
     assert len(rows) == len(s.p)
     for r, off, q in zip(rows, s.offsets_m, s.p):
         assert float(r["offset_m"]) == off
