@@ -200,15 +200,7 @@ int chute_stats_summarize(size_t n, const double *x, const double *y, const doub
         free(buf);
         return rc;
     }
-    s.std[0] = sqrt(s.cov[0]);
-    s.std[1] = sqrt(s.cov[2]);
-    const double rn = sqrt((double)n), rdf = sqrt(2.0 * (double)(n - 1));
-    for (int k = 0; k < 2; k++) {
-        s.se_mean[k] = s.std[k] / rn;
-        s.se_std[k] = s.std[k] / rdf;
-    }
-    s.target[0] = tx;
-    s.target[1] = ty;
+    ch_summary_spread(&s, n, tx, ty);
     rc = cep_safe(n, x, y, s.mean[0], s.mean[1], buf, &s.cep_mean, &s.se_cep_mean);
     if (rc == CHUTE_OK) rc = cep_safe(n, x, y, tx, ty, buf, &s.cep_target, &s.se_cep_target);
     free(buf);

@@ -7,6 +7,7 @@
 #define CHUTE_STATS_CORE_H
 #include <math.h>
 #include <stddef.h>
+#include "chute/stats.h"
 
 /* Two-sided 95 % normal quantile used by the CEP interval and the Wilson interval. */
 #define CH_Z95 1.959964
@@ -108,4 +109,19 @@ static inline void ch_wilson_at(double z, size_t k, size_t n, double *lo, double
     if (hi) *hi = h;
 }
 
+/* The spread of a summary from its covariance: the standard deviations and the standard
+ * errors of the mean, sd / sqrt(n), and of the sd, sd / sqrt(2 (n - 1)) (normal theory),
+ * and the target. One arithmetic for the in-memory and the streamed summaries. */
+static inline void ch_summary_spread(chute_stats_summary *s, size_t n, double tx, double ty)
+{
+    s->std[0] = sqrt(s->cov[0]);
+    s->std[1] = sqrt(s->cov[2]);
+    const double rn = sqrt((double)n), rdf = sqrt(2.0 * (double)(n - 1));
+    for (int k = 0; k < 2; k++) {
+        s->se_mean[k] = s->std[k] / rn;
+        s->se_std[k] = s->std[k] / rdf;
+    }
+    s->target[0] = tx;
+    s->target[1] = ty;
+}
 #endif

@@ -172,15 +172,7 @@ static int summarize(reader *rd, const double target[2], size_t nradii, const do
     ch_cov_end(&acc, n, s.mean, s.cov);
     for (int k = 0; k < 3; k++)
         if (!isfinite(s.cov[k]) || (k < 2 && !isfinite(s.mean[k]))) return CHUTE_E_INVALID_ARG;
-    s.std[0] = sqrt(s.cov[0]);
-    s.std[1] = sqrt(s.cov[2]);
-    const double rn = sqrt((double)n), rdf = sqrt(2.0 * (double)(n - 1));
-    for (int k = 0; k < 2; k++) {
-        s.se_mean[k] = s.std[k] / rn;
-        s.se_std[k] = s.std[k] / rdf;
-    }
-    s.target[0] = tx;
-    s.target[1] = ty;
+    ch_summary_spread(&s, n, tx, ty);
     /* Passes 3-6: the CEPs about the mean and about the target, and their standard errors. */
     size_t rank[NRANKS];
     cep_ranks(n, rank);

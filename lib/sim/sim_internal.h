@@ -52,6 +52,7 @@
 #include "model.h"
 #include "terrain.h"
 #include "geodesy.h"
+#include "vec3.h"
 
 #define CH_MAX_STATE 32
 #define CH_BODY 13
@@ -544,4 +545,33 @@ int chute_i_step_control_due(const chute_sim *s);
 /* The sub-steps a step of dt is cut into at the current load (chute_i_step_control_due):
  * *m of *h each, the last one the rest of dt (sim_dispatch.c takes them). */
 int chute_i_step_control_plan(chute_sim *s, double dt, long *m, double *h);
+/*
+ * Tangent/normal aerodynamic force (Eqs. 8-12, conventions of docs/reference-cases.md) on a
+ * body with axis e_A = -z_b: F = -C_T q S e_A - C_N q S n. Returns alpha in degrees. The
+ * force law of sim_rhs.c, shared with the analytic Jacobian (sim_jacobian.c) so the two are
+ * one arithmetic; inline, as it was in the hot path.
+ */
+static inline double chute_i_axial_normal_force(const chute_i_table *coef, size_t *hint, double ct_scale, double cn_scale, double S, double rho,
+                                                 const double *R, const double vair[3], double F[3])
+{
+    double V = v3_norm(vair);
+    v3_set(F, 0, 0, 0);
+    if (!(V > 0.0)) return 0.0;
+    double eA[3] = {-R[2], -R[5], -R[8]};
+    double va = v3_dot(vair, eA);
+    double c = va / V;
+    c = c > 1.0 ? 1.0 : (c < -1.0 ? -1.0 : c);
+    double alpha = acos(c) * (180.0 / 3.14159265358979323846);
+    double lat[3] = {vair[0] - va * eA[0], vair[1] - va * eA[1], vair[2] - va * eA[2]};
+    double ln = v3_norm(lat);
+    double qS = 0.5 * rho * V * V * S;
+    double ct, cn;
+    chute_i_table_eval_hold2_hint(coef, alpha, hint, &ct, &cn);
+    ct *= ct_scale;
+    cn *= cn_scale;
+    v3_scale(F, eA, -ct * qS);
+    if (ln > 1e-12 * V) v3_axpy(F, -cn * qS / ln, lat);
+    return alpha;
+}
+
 #endif

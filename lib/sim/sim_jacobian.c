@@ -57,29 +57,6 @@ static void rot_dq(double D[12], const double *q, const double p[3], double sigm
     }
 }
 
-/* The tangent/normal force law of sim_rhs.c (Eqs. 8-12), the same arithmetic. */
-static void aero_force(const chute_i_table *coef, size_t *hint, double ct_scale, double cn_scale, double S, double rho,
-                       const double *R, const double vair[3], double F[3])
-{
-    double V = v3_norm(vair);
-    v3_set(F, 0, 0, 0);
-    if (!(V > 0.0)) return;
-    double eA[3] = {-R[2], -R[5], -R[8]};
-    double va = v3_dot(vair, eA);
-    double c = va / V;
-    c = c > 1.0 ? 1.0 : (c < -1.0 ? -1.0 : c);
-    double alpha = acos(c) * (180.0 / 3.14159265358979323846);
-    double lat[3] = {vair[0] - va * eA[0], vair[1] - va * eA[1], vair[2] - va * eA[2]};
-    double ln = v3_norm(lat);
-    double qS = 0.5 * rho * V * V * S;
-    double ct, cn;
-    chute_i_table_eval_hold2_hint(coef, alpha, hint, &ct, &cn);
-    ct *= ct_scale;
-    cn *= cn_scale;
-    v3_scale(F, eA, -ct * qS);
-    if (ln > 1e-12 * V) v3_axpy(F, -cn * qS / ln, lat);
-}
-
 /* One body's aerodynamics as a function of (v, q): the force, and the moment of a centre of
  * pressure l_p along +z_b (l_p = 0: none). */
 typedef struct aero_body {
@@ -95,7 +72,7 @@ static void aero_eval(const aero_body *a, const double v[3], const double q[4], 
     v3_sub(va, v, a->w);
     if (a->coef) {
         size_t hint = 0;
-        aero_force(a->coef, &hint, a->ct_scale, a->cn_scale, a->S, a->rho, R, va, F);
+        (void)chute_i_axial_normal_force(a->coef, &hint, a->ct_scale, a->cn_scale, a->S, a->rho, R, va, F);
     } else {
         v3_scale(F, va, -0.5 * a->rho * a->c_d * a->S * v3_norm(va));
     }

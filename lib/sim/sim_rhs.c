@@ -50,32 +50,6 @@ void chute_i_sim_sync_zones(chute_sim *s)
     s->zones_valid = 1;
 }
 
-/*
- * Tangent/normal aerodynamic force (Eqs. 8-12, conventions of docs/reference-cases.md) on a
- * body with axis e_A = -z_b: F = -C_T q S e_A - C_N q S n. Returns alpha in degrees.
- */
-static double axial_normal_force(const chute_i_table *coef, size_t *hint, double ct_scale, double cn_scale, double S, double rho,
-                                 const double *R, const double vair[3], double F[3])
-{
-    double V = v3_norm(vair);
-    v3_set(F, 0, 0, 0);
-    if (!(V > 0.0)) return 0.0;
-    double eA[3] = {-R[2], -R[5], -R[8]};
-    double va = v3_dot(vair, eA);
-    double c = va / V;
-    c = c > 1.0 ? 1.0 : (c < -1.0 ? -1.0 : c);
-    double alpha = acos(c) * (180.0 / 3.14159265358979323846);
-    double lat[3] = {vair[0] - va * eA[0], vair[1] - va * eA[1], vair[2] - va * eA[2]};
-    double ln = v3_norm(lat);
-    double qS = 0.5 * rho * V * V * S;
-    double ct, cn;
-    chute_i_table_eval_hold2_hint(coef, alpha, hint, &ct, &cn);
-    ct *= ct_scale;
-    cn *= cn_scale;
-    v3_scale(F, eA, -ct * qS);
-    if (ln > 1e-12 * V) v3_axpy(F, -cn * qS / ln, lat);
-    return alpha;
-}
 
 /* Rotational dynamics in body axes (Eqs. 2, 6): J domega = M_b - omega x J omega. */
 static void euler(const double *J, const double *Jinv, const double *w, const double Mb[3], double dw[3])
@@ -150,7 +124,7 @@ static inline int payload_aero(chute_sim *s, const double *P, const double *Rp, 
     v3_sub(vair, P + 3, w);
     if (pl->coef.n) {
         double Fa[3];
-        axial_normal_force(&pl->coef, &s->coef_hint[0], 1.0, 1.0, pl->area, *rho, Rp, vair, Fa);
+        chute_i_axial_normal_force(&pl->coef, &s->coef_hint[0], 1.0, 1.0, pl->area, *rho, Rp, vair, Fa);
         v3_add(Fp, Fp, Fa);
     } else {
         v3_axpy(Fp, -0.5 * *rho * pl->c_d * pl->area * v3_norm(vair), vair);
@@ -310,7 +284,7 @@ static inline int rhs_open(chute_sim *s, double t, const double *y, double *dy, 
         /* While it inflates (stages), the canopy's drag area is f S0 and its enclosed air
          * f^1.5 of the full (~ D^3); fully open (always without stages) f = 1. */
         double f = ext && s->staged ? chute_i_area_fraction(s, t) : 1.0;
-        s->alpha_deg = axial_normal_force(&cp->coef, &s->coef_hint[1], cp->ct_scale, cp->cn_scale, ext ? f * cp->S0 : cp->S0, rc_, Rc,
+        s->alpha_deg = chute_i_axial_normal_force(&cp->coef, &s->coef_hint[1], cp->ct_scale, cp->cn_scale, ext ? f * cp->S0 : cp->S0, rc_, Rc,
                                           va, Fa);
         if (ext && s->step_control) s->canopy_force2 = v3_dot(Fa, Fa);
         v3_add(F, F, Fa);
