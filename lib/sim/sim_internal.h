@@ -310,6 +310,9 @@ void chute_i_sim_sync_zones(chute_sim *s);
 int chute_i_sim_ensure_k1(chute_sim *s);
 /* One RK4 step of dt (no zone splitting). */
 int chute_i_sim_rk4_step(chute_sim *s, double dt);
+/* The peaks and maxima at an accepted step's end (after an opening's located window): both
+ * 6-DOF integrators call it. */
+void chute_i_sim_sample_peaks(chute_sim *s);
 /* Advances by dt with zone splitting but without stage events (inside a trigger's search). */
 int chute_i_sim_advance_plain(chute_sim *s, double dt);
 /* Adds the likely cause to a divergence or solver message. */

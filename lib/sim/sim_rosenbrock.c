@@ -432,19 +432,6 @@ static int state_finite(const double *y, size_t n)
     return 1;
 }
 
-/* The peaks and maxima at a step's end, as the RK4 step samples them. */
-static void sample_peaks(chute_sim *s)
-{
-    if (!(s->t > s->pk.until)) return;
-    if (s->alpha_deg > s->max_alpha_deg) s->max_alpha_deg = s->alpha_deg;
-    if (s->tension[s->nlines - 1] > s->max_riser) {
-        s->max_riser = s->tension[s->nlines - 1];
-        s->max_riser_t = s->t;
-    }
-    double pv[CH_NPEAKS];
-    chute_i_sim_peak_values(s, pv);
-    chute_i_peaks_sample(&s->pk, s->t, pv);
-}
 
 /* Are the diagnostics (node, tensions) those of an evaluation at the current state? */
 static int diag_current(const chute_sim *s)
@@ -611,7 +598,7 @@ int chute_i_ros_advance(chute_sim *s, double dt)
         s->t = last ? t_end : t0 + h;
         diag_mark(s);
         s->counter[CHUTE_COUNTER_STEPS]++;
-        sample_peaks(s);
+        chute_i_sim_sample_peaks(s);
         if (zoned) {
             /* a crossing the prediction missed (by more than 1e-4 of a zone): lock again */
             int missed = 0;

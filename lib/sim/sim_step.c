@@ -59,17 +59,21 @@ int chute_i_sim_rk4_step(chute_sim *s, double dt)
     memcpy(s->k1, k1n, n * sizeof *k1n);
     s->t = t + dt;
     s->counter[CHUTE_COUNTER_STEPS]++;
-    if (s->t > s->pk.until) { /* an opening's window has its located peaks (peaks.c) */
-        if (s->alpha_deg > s->max_alpha_deg) s->max_alpha_deg = s->alpha_deg;
-        if (s->tension[s->nlines - 1] > s->max_riser) {
-            s->max_riser = s->tension[s->nlines - 1];
-            s->max_riser_t = s->t;
-        }
-        double pv[CH_NPEAKS];
-        chute_i_sim_peak_values(s, pv);
-        chute_i_peaks_sample(&s->pk, s->t, pv);
-    }
+    chute_i_sim_sample_peaks(s);
     return CHUTE_OK;
+}
+
+void chute_i_sim_sample_peaks(chute_sim *s)
+{
+    if (!(s->t > s->pk.until)) return; /* an opening's window has its located peaks (peaks.c) */
+    if (s->alpha_deg > s->max_alpha_deg) s->max_alpha_deg = s->alpha_deg;
+    if (s->tension[s->nlines - 1] > s->max_riser) {
+        s->max_riser = s->tension[s->nlines - 1];
+        s->max_riser_t = s->t;
+    }
+    double pv[CH_NPEAKS];
+    chute_i_sim_peak_values(s, pv);
+    chute_i_peaks_sample(&s->pk, s->t, pv);
 }
 
 int chute_i_sim_step_failed(chute_sim *s, int rc, double dt)
