@@ -166,4 +166,42 @@ static inline void fixture_free(fixture *f)
     chute_sim_destroy(f->sim);
     chute_wind_destroy(f->wind);
 }
+/* Reference case P (tree T1) in constant air (rho 0.9 kg/m^3, so the terminal speed is one
+ * constant) and a steady wind (east, north) m/s, model `model`, its release state moved so the
+ * payload is at z0 m (same attitude and velocities): the steady descent of the terrain and
+ * geodesy tests. */
+static inline chute_sim *chute_test_steady_case_p(int model, double z0, double wind_east, double wind_north)
+{
+    chute_atmosphere *a;
+    assert_ok(chute_atmosphere_create(&a, NULL, 0));
+    assert_ok(chute_atmosphere_set_constant(a, 0.9, 260.0, 70000.0));
+    chute_wind *w;
+    assert_ok(chute_wind_create(&w, NULL, 0));
+    assert_ok(chute_wind_set_mean_constant(w, (const double[3]){wind_east, wind_north, 0.0}));
+    chute_canopy *cp;
+    chute_payload *pl;
+    chute_network *nw;
+    assert_ok(chute_case_p_canopy_create(1, &cp, NULL, 0));
+    assert_ok(chute_case_p_payload_create(&pl, NULL, 0));
+    assert_ok(chute_case_p_network_create(&nw, NULL, 0));
+    chute_sim *s;
+    assert_ok(chute_sim_create(cp, pl, nw, a, w, &s, NULL, 0));
+    assert_ok(chute_case_p_set_initial_state(s));
+    assert_ok(chute_sim_set_model(s, model));
+    double pp[3], pc[3], vp[3], vc[3], qp[4], qc[4], wp[3], wc[3];
+    assert_ok(chute_sim_get_payload_state(s, pp, qp, vp, wp));
+    assert_ok(chute_sim_get_canopy_state(s, pc, qc, vc, wc));
+    double d = z0 - pp[2]; /* case P's state shifted up or down: same attitude and velocities */
+    pp[2] += d;
+    pc[2] += d;
+    assert_ok(chute_sim_set_payload_state(s, pp, qp, vp, wp));
+    assert_ok(chute_sim_set_canopy_state(s, pc, qc, vc, wc));
+    chute_atmosphere_destroy(a);
+    chute_wind_destroy(w);
+    chute_canopy_destroy(cp);
+    chute_payload_destroy(pl);
+    chute_network_destroy(nw);
+    return s;
+}
+
 #endif

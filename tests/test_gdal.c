@@ -19,7 +19,7 @@
 #include <ogr_srs_api.h>
 #include <chute/gdal.h>
 #include "chute/experimental.h"
-#include "test_util.h"
+#include "mc_fixture.h"
 
 #define PI 3.14159265358979323846
 #define LAT0 46.5
@@ -164,40 +164,6 @@ static void test_plane_two_files(void **state)
     chute_terrain_destroy(t);
 }
 
-/* Case P in constant air and a steady east wind, released level at z0 m. */
-static chute_sim *steady_sim(int model, double z0)
-{
-    chute_atmosphere *a;
-    assert_ok(chute_atmosphere_create(&a, NULL, 0));
-    assert_ok(chute_atmosphere_set_constant(a, 0.9, 260.0, 70000.0));
-    chute_wind *w;
-    assert_ok(chute_wind_create(&w, NULL, 0));
-    assert_ok(chute_wind_set_mean_constant(w, (const double[3]){WIND_E, 0.0, 0.0}));
-    chute_canopy *cp;
-    chute_payload *pl;
-    chute_network *nw;
-    assert_ok(chute_case_p_canopy_create(1, &cp, NULL, 0));
-    assert_ok(chute_case_p_payload_create(&pl, NULL, 0));
-    assert_ok(chute_case_p_network_create(&nw, NULL, 0));
-    chute_sim *s;
-    assert_ok(chute_sim_create(cp, pl, nw, a, w, &s, NULL, 0));
-    assert_ok(chute_case_p_set_initial_state(s));
-    assert_ok(chute_sim_set_model(s, model));
-    double d = z0 - 1000.0, pp[3], pc[3], vp[3], vc[3], qp[4], qc[4], wp[3], wc[3];
-    assert_ok(chute_sim_get_payload_state(s, pp, qp, vp, wp));
-    assert_ok(chute_sim_get_canopy_state(s, pc, qc, vc, wc));
-    pp[2] += d;
-    pc[2] += d;
-    assert_ok(chute_sim_set_payload_state(s, pp, qp, vp, wp));
-    assert_ok(chute_sim_set_canopy_state(s, pc, qc, vc, wc));
-    chute_atmosphere_destroy(a);
-    chute_wind_destroy(w);
-    chute_canopy_destroy(cp);
-    chute_payload_destroy(pl);
-    chute_network_destroy(nw);
-    return s;
-}
-
 static int plane_fn(void *user, double x, double y, double *z, double grad[2])
 {
     (void)user;
@@ -239,7 +205,7 @@ static void test_landing_across_seam(void **state)
     assert_ok(chute_terrain_set_function(ref, plane_fn, NULL));
     double xseam = x_of(0.5 * (lon_of(SEAM - 1) + lon_of(SEAM)));
     for (int model = 0; model < 2; model++) {
-        chute_sim *s = steady_sim(model ? CHUTE_MODEL_3DOF : CHUTE_MODEL_6DOF, 2500.0);
+        chute_sim *s = chute_test_steady_case_p(model ? CHUTE_MODEL_3DOF : CHUTE_MODEL_6DOF, 2500.0, WIND_E, 0.0);
         double t[2], p[2][3];
         for (int k = 0; k < 2; k++) {
             chute_sim *c;

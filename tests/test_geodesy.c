@@ -99,42 +99,6 @@ static void test_move_closed_forms(void **state)
     assert_status(chute_geo_move(89.999, 0.0, 0.0, 0.0, 1000.0, &la, &lo), CHUTE_E_INVALID_ARG);
 }
 
-/* Case P in constant air and a steady wind (east, north), model `model`, level, released
- * from z0 at rest. */
-static chute_sim *steady_sim(int model, double z0, double we, double wn)
-{
-    chute_atmosphere *a;
-    assert_ok(chute_atmosphere_create(&a, NULL, 0));
-    assert_ok(chute_atmosphere_set_constant(a, 0.9, 260.0, 70000.0));
-    chute_wind *w;
-    assert_ok(chute_wind_create(&w, NULL, 0));
-    assert_ok(chute_wind_set_mean_constant(w, (const double[3]){we, wn, 0.0}));
-    chute_canopy *cp;
-    chute_payload *pl;
-    chute_network *nw;
-    assert_ok(chute_case_p_canopy_create(1, &cp, NULL, 0));
-    assert_ok(chute_case_p_payload_create(&pl, NULL, 0));
-    assert_ok(chute_case_p_network_create(&nw, NULL, 0));
-    chute_sim *s;
-    assert_ok(chute_sim_create(cp, pl, nw, a, w, &s, NULL, 0));
-    assert_ok(chute_case_p_set_initial_state(s));
-    assert_ok(chute_sim_set_model(s, model));
-    double pp[3], pc[3], vp[3], vc[3], qp[4], qc[4], wp[3], wc[3];
-    assert_ok(chute_sim_get_payload_state(s, pp, qp, vp, wp));
-    assert_ok(chute_sim_get_canopy_state(s, pc, qc, vc, wc));
-    double d = z0 - pp[2];
-    pp[2] += d;
-    pc[2] += d;
-    assert_ok(chute_sim_set_payload_state(s, pp, qp, vp, wp));
-    assert_ok(chute_sim_set_canopy_state(s, pc, qc, vc, wc));
-    chute_atmosphere_destroy(a);
-    chute_wind_destroy(w);
-    chute_canopy_destroy(cp);
-    chute_payload_destroy(pl);
-    chute_network_destroy(nw);
-    return s;
-}
-
 static void land(chute_sim *s, double p[3])
 {
     int rc = chute_sim_run_to_landing(s, DT_TEST, 5000.0);
@@ -155,7 +119,7 @@ static void test_sim_track_closed_forms(void **state)
     (void)state;
     const int models[] = {CHUTE_MODEL_3DOF, CHUTE_MODEL_6DOF};
     for (int k = 0; k < 2; k++) {
-        chute_sim *s = k == 0 ? steady_sim(models[k], 3000.0, 30.0, 30.0) : steady_sim(models[k], 600.0, 6.0, 6.0);
+        chute_sim *s = k == 0 ? chute_test_steady_case_p(models[k], 3000.0, 30.0, 30.0) : chute_test_steady_case_p(models[k], 600.0, 6.0, 6.0);
         double p0[3], q[4], v[3], w[3];
         assert_ok(chute_sim_get_payload_state(s, p0, q, v, w));
         assert_ok(chute_sim_set_geo_origin(s, 65.0, 10.0, p0[0], p0[1], 0.0));
@@ -174,7 +138,7 @@ static void test_sim_track_closed_forms(void **state)
         chute_sim_destroy(s);
     }
     /* along the parallel */
-    chute_sim *s = steady_sim(CHUTE_MODEL_3DOF, 3000.0, 40.0, 0.0);
+    chute_sim *s = chute_test_steady_case_p(CHUTE_MODEL_3DOF, 3000.0, 40.0, 0.0);
     double p0[3], q[4], v[3], w[3];
     assert_ok(chute_sim_get_payload_state(s, p0, q, v, w));
     assert_ok(chute_sim_set_geo_origin(s, 43.5, -120.0, p0[0], p0[1], 0.0));
@@ -194,7 +158,7 @@ static void test_flat_unchanged(void **state)
 {
     (void)state;
     for (int model = CHUTE_MODEL_6DOF; model <= CHUTE_MODEL_3DOF; model++) {
-        chute_sim *a = steady_sim(model, 500.0, 12.0, -7.0), *b = steady_sim(model, 500.0, 12.0, -7.0);
+        chute_sim *a = chute_test_steady_case_p(model, 500.0, 12.0, -7.0), *b = chute_test_steady_case_p(model, 500.0, 12.0, -7.0);
         assert_ok(chute_sim_set_geo_origin(b, 52.0, 5.0, 0.0, 0.0, 25.0));
         double pa[3], pb[3], ta, tb;
         land(a, pa);
@@ -241,7 +205,7 @@ static void test_recorder_and_mc(void **state)
 {
     (void)state;
     for (int model = CHUTE_MODEL_6DOF; model <= CHUTE_MODEL_3DOF; model++) {
-        chute_sim *s = steady_sim(model, 500.0, 5.0, 20.0);
+        chute_sim *s = chute_test_steady_case_p(model, 500.0, 5.0, 20.0);
         assert_ok(chute_sim_set_geo_origin(s, -33.0, 151.0, 0.0, 0.0, 0.0));
         rec_geo r = {s, 0, 0, 0, 0, 0};
         assert_ok(chute_sim_set_recorder(s, 1.0, on_row, &r));
@@ -291,7 +255,7 @@ static void test_recorder_and_mc(void **state)
 static void test_pole(void **state)
 {
     (void)state;
-    chute_sim *s = steady_sim(CHUTE_MODEL_3DOF, 500.0, 0.0, 10.0);
+    chute_sim *s = chute_test_steady_case_p(CHUTE_MODEL_3DOF, 500.0, 0.0, 10.0);
     double b = A * (1.0 - F), lat = 90.0 - 30.0 / b / DEG; /* about 30 m from the pole */
     assert_ok(chute_sim_set_geo_origin(s, lat, 0.0, 0.0, 0.0, 0.0));
     double p[3], la, lo, t, lt;
@@ -309,7 +273,7 @@ static void test_pole(void **state)
 static void test_bad_input(void **state)
 {
     (void)state;
-    chute_sim *s = steady_sim(CHUTE_MODEL_3DOF, 500.0, 0.0, 0.0);
+    chute_sim *s = chute_test_steady_case_p(CHUTE_MODEL_3DOF, 500.0, 0.0, 0.0);
     assert_status(chute_sim_set_geo_origin(s, 90.0, 0.0, 0.0, 0.0, 0.0), CHUTE_E_INVALID_ARG);
     assert_contains(chute_sim_last_error(s), "latitude_deg = 90");
     assert_status(chute_sim_set_geo_origin(s, NAN, 0.0, 0.0, 0.0, 0.0), CHUTE_E_INVALID_ARG);

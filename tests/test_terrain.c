@@ -19,44 +19,6 @@
 #define PI 3.14159265358979323846
 #define WIND_E 5.0
 
-/* Case P in constant air (rho 0.9 kg/m^3: the terminal speed is one constant) and a steady
- * east wind, model `model`, released level at `z0` m. */
-static chute_sim *steady_sim(int model, double z0, double wind_e)
-{
-    chute_atmosphere *a;
-    assert_ok(chute_atmosphere_create(&a, NULL, 0));
-    assert_ok(chute_atmosphere_set_constant(a, 0.9, 260.0, 70000.0));
-    chute_wind *w;
-    assert_ok(chute_wind_create(&w, NULL, 0));
-    assert_ok(chute_wind_set_mean_constant(w, (const double[3]){wind_e, 0.0, 0.0}));
-    chute_canopy *cp;
-    chute_payload *pl;
-    chute_network *nw;
-    assert_ok(chute_case_p_canopy_create(1, &cp, NULL, 0));
-    assert_ok(chute_case_p_payload_create(&pl, NULL, 0));
-    assert_ok(chute_case_p_network_create(&nw, NULL, 0));
-    chute_sim *s;
-    assert_ok(chute_sim_create(cp, pl, nw, a, w, &s, NULL, 0));
-    assert_ok(chute_case_p_set_initial_state(s));
-    assert_ok(chute_sim_set_model(s, model));
-    if (z0 != 1000.0) {
-        /* case P's state shifted up: same attitude and velocities */
-        double d = z0 - 1000.0, pp[3], pc[3], vp[3], vc[3], qp[4], qc[4], wp[3], wc[3];
-        assert_ok(chute_sim_get_payload_state(s, pp, qp, vp, wp));
-        assert_ok(chute_sim_get_canopy_state(s, pc, qc, vc, wc));
-        pp[2] += d;
-        pc[2] += d;
-        assert_ok(chute_sim_set_payload_state(s, pp, qp, vp, wp));
-        assert_ok(chute_sim_set_canopy_state(s, pc, qc, vc, wc));
-    }
-    chute_atmosphere_destroy(a);
-    chute_wind_destroy(w);
-    chute_canopy_destroy(cp);
-    chute_payload_destroy(pl);
-    chute_network_destroy(nw);
-    return s;
-}
-
 static void land(chute_sim *s, double *t, double p[3], double v[3])
 {
     int rc = chute_sim_run_to_landing(s, DT_TEST, 2000.0);
@@ -105,7 +67,7 @@ static void test_plane_3dof(void **state)
 {
     (void)state;
     double tc, pc[3], vc[3], t, p[3], v[3];
-    chute_sim *s = steady_sim(CHUTE_MODEL_3DOF, 1000.0, WIND_E);
+    chute_sim *s = chute_test_steady_case_p(CHUTE_MODEL_3DOF, 1000.0, WIND_E, 0.0);
     assert_ok(chute_i_pm_set_tolerance(s, CH_PM_RTOL * 1e-6, CH_PM_ATOL * 1e-6));
     chute_sim *flat;
     assert_ok(chute_sim_clone(s, &flat, NULL, 0));
@@ -155,7 +117,7 @@ static void test_plane_3dof(void **state)
 static void test_plane_6dof(void **state)
 {
     (void)state;
-    chute_sim *s = steady_sim(CHUTE_MODEL_6DOF, 1000.0, WIND_E);
+    chute_sim *s = chute_test_steady_case_p(CHUTE_MODEL_6DOF, 1000.0, WIND_E, 0.0);
     const size_t cap = 20000, ncol = (size_t)chute_record_column_count();
     double *rows = malloc(cap * ncol * sizeof *rows);
     assert_non_null(rows);
@@ -214,7 +176,7 @@ static void test_level_terrain_is_the_ground(void **state)
 {
     (void)state;
     for (int model = 0; model < 2; model++) {
-        chute_sim *s = steady_sim(model ? CHUTE_MODEL_3DOF : CHUTE_MODEL_6DOF, 1000.0, WIND_E);
+        chute_sim *s = chute_test_steady_case_p(model ? CHUTE_MODEL_3DOF : CHUTE_MODEL_6DOF, 1000.0, WIND_E, 0.0);
         if (model) assert_ok(chute_i_pm_set_tolerance(s, CH_PM_RTOL * 1e-6, CH_PM_ATOL * 1e-6));
         assert_ok(chute_sim_set_ground_altitude(s, 120.0));
         chute_sim *c;
@@ -273,7 +235,7 @@ static void test_level_terrain_is_the_ground(void **state)
 static void test_cliff_edge(void **state)
 {
     (void)state;
-    chute_sim *s = steady_sim(CHUTE_MODEL_3DOF, 1000.0, WIND_E);
+    chute_sim *s = chute_test_steady_case_p(CHUTE_MODEL_3DOF, 1000.0, WIND_E, 0.0);
     assert_ok(chute_i_pm_set_tolerance(s, CH_PM_RTOL * 1e-6, CH_PM_ATOL * 1e-6));
     chute_sim *flat;
     assert_ok(chute_sim_clone(s, &flat, NULL, 0));
@@ -322,7 +284,7 @@ static void test_mc_columns(void **state)
 {
     (void)state;
     enum { N = 24 };
-    chute_sim *s = steady_sim(CHUTE_MODEL_3DOF, 1000.0, WIND_E);
+    chute_sim *s = chute_test_steady_case_p(CHUTE_MODEL_3DOF, 1000.0, WIND_E, 0.0);
     chute_terrain *tr = plane_grid(-50.0, 0.02, 0.1, -300.0);
     assert_ok(chute_sim_set_terrain(s, tr));
     chute_mc *mc;
@@ -492,7 +454,7 @@ static void test_tile_seam(void **state)
     assert_ok(chute_terrain_create(&ref, NULL, 0));
     assert_ok(chute_terrain_set_function(ref, merged_fn, &m));
     for (int model = 0; model < 2; model++) {
-        chute_sim *s = steady_sim(model ? CHUTE_MODEL_3DOF : CHUTE_MODEL_6DOF, 2600.0, WIND_E);
+        chute_sim *s = chute_test_steady_case_p(model ? CHUTE_MODEL_3DOF : CHUTE_MODEL_6DOF, 2600.0, WIND_E, 0.0);
         /* the 3-DOF steps depend on the terrain's slope bound (the function has none): at the
          * converged tolerances the paths agree */
         if (model) assert_ok(chute_i_pm_set_tolerance(s, CH_PM_RTOL * 1e-6, CH_PM_ATOL * 1e-6));
@@ -514,7 +476,7 @@ static void test_tile_seam(void **state)
         chute_sim_destroy(s);
     }
     /* in use: the terrain can no longer change */
-    chute_sim *s = steady_sim(CHUTE_MODEL_3DOF, 2600.0, WIND_E);
+    chute_sim *s = chute_test_steady_case_p(CHUTE_MODEL_3DOF, 2600.0, WIND_E, 0.0);
     assert_ok(chute_sim_set_terrain(s, tr));
     assert_status(chute_terrain_add_hgt(tr, p7), CHUTE_E_STATE);
     assert_contains(chute_terrain_last_error(tr), "in use");
@@ -606,7 +568,7 @@ static void test_bad_input(void **state)
     assert_status(chute_terrain_set_grid(tr, 2, 2, 0, 0, 0.0, 1, z), CHUTE_E_INVALID_ARG);
     assert_contains(chute_terrain_last_error(tr), "dx_m");
     /* an empty terrain: nothing to land on */
-    chute_sim *s = steady_sim(CHUTE_MODEL_3DOF, 1000.0, 0.0);
+    chute_sim *s = chute_test_steady_case_p(CHUTE_MODEL_3DOF, 1000.0, 0.0, 0.0);
     assert_status(chute_sim_set_terrain(s, tr), CHUTE_E_INVALID_ARG);
     z[3] = 3.0;
     assert_ok(chute_terrain_set_grid(tr, 2, 2, 0, 0, 1, 1, z));

@@ -39,4 +39,5 @@ static inline uint64_t rng_next(rng *r)
     z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
     return z ^ (z >> 31);
 }
+
 #endif
