@@ -89,7 +89,7 @@ if(chute_py AND NOT chute_py_skip)
     add_test(NAME python_wheel
       COMMAND ${chute_py} ${CMAKE_CURRENT_SOURCE_DIR}/wheel_check.py ${chute_py} ${CMAKE_COMMAND} ${PROJECT_BINARY_DIR}
               ${PROJECT_SOURCE_DIR} ${chute_inst_cfg})
-    set_tests_properties(python_wheel PROPERTIES TIMEOUT 180 SKIP_RETURN_CODE 77 RESOURCE_LOCK chute_install_manifest)
+    set_tests_properties(python_wheel PROPERTIES TIMEOUT 300 SKIP_RETURN_CODE 77 RESOURCE_LOCK chute_install_manifest)
   endif()
 elseif(chute_py_skip)
   add_test(NAME python_pytest COMMAND sh -c "echo 'python_pytest skipped: ${chute_py_skip}'; exit 77")

@@ -7,9 +7,9 @@ a fresh virtual environment): the config examples' "case.yaml" is examples/quick
 there. Every ```python block runs except the transcripts of an interactive session (blocks
 that start with ">>>", which show an error on purpose); a block that needs an optional
 module that is not installed (matplotlib, pandas, xarray), or libchute_config where the
-build has none, is skipped, saying so. The one
-change to the text: the first example's 1000 samples of a 1000 m drop (about 40 s on two
-cores) become 100, to keep the test short; the substitution must apply, so an edited
+build has none, is skipped, saying so. The
+changes to the text: the first example's 1000 samples of a 1000 m drop (about 40 s on two
+cores) become 100 and the planning example's 200 become 40, to keep the test short; the substitution must apply, so an edited
 example makes this test fail rather than run something else. Exits non-zero with the block
 and its traceback when a block fails.
 """
@@ -20,7 +20,11 @@ import shutil
 import sys
 import traceback
 
-SUBSTITUTIONS = {"mc.samples, mc.seed = 1000, 1": "mc.samples, mc.seed = 100, 1"}
+SUBSTITUTIONS = {"mc.samples, mc.seed = 1000, 1": "mc.samples, mc.seed = 100, 1",
+                 # the planning example's 6-DOF airdrop runs (a run, two convergence runs, the
+                 # CARP's runs): 200 samples each in the text, 40 here
+                 'set={"samples": 200}': 'set={"samples": 40}',
+                 'set={"samples": 200, "release.position_m"': 'set={"samples": 40, "release.position_m"'}
 OPTIONAL = {"matplotlib": "matplotlib", "to_pandas": "pandas", "to_xarray": "xarray"}
 
 
