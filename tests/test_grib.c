@@ -14,6 +14,8 @@
 #include <string.h>
 #include <unistd.h>
 #include "chute/grib.h"
+#include "chute/experimental.h"
+#include "chute/geodesy.h"
 #include "test_util.h"
 
 #define NI 3
@@ -37,6 +39,16 @@ static double value(const char *field, int i, int j, int k, double shift)
     return 288.0 - 6.5 * k - 0.25 * i + 0.5 * j + shift + (k == 1 ? hot_850 : 0.0); /* t */
 }
 
+/* The grid the writer writes (test_geo_field changes it, then puts it back) and its values. */
+typedef double (*value_fn)(const char *field, int i, int j, int k, double shift);
+typedef struct write_grid {
+    int ni, nj;
+    double lat1, lon1, dd;
+    value_fn value;
+} write_grid;
+static write_grid wg = {NI, NJ, LAT1, LON1, DD, value};
+#define WG_MAX 64
+
 /* Writes the fields (those named in `fields`) on every level into path, valid at date hhmm (0: the sample's). */
 static void write_grib_at(const char *path, const char *const *fields, int nfields, double shift, long date,
                           long hhmm)
@@ -49,23 +61,26 @@ static void write_grib_at(const char *path, const char *const *fields, int nfiel
             size_t len = strlen(fields[f]);
             assert_int_equal(codes_set_string(h, "shortName", fields[f], &len), 0);
             assert_int_equal(codes_set_long(h, "level", levels[k]), 0);
-            assert_int_equal(codes_set_long(h, "Ni", NI), 0);
-            assert_int_equal(codes_set_long(h, "Nj", NJ), 0);
-            assert_int_equal(codes_set_double(h, "latitudeOfFirstGridPointInDegrees", LAT1), 0);
-            assert_int_equal(codes_set_double(h, "latitudeOfLastGridPointInDegrees", LAT1 - (NJ - 1) * DD), 0);
-            assert_int_equal(codes_set_double(h, "longitudeOfFirstGridPointInDegrees", LON1), 0);
-            assert_int_equal(codes_set_double(h, "longitudeOfLastGridPointInDegrees", LON1 + (NI - 1) * DD), 0);
-            assert_int_equal(codes_set_double(h, "iDirectionIncrementInDegrees", DD), 0);
-            assert_int_equal(codes_set_double(h, "jDirectionIncrementInDegrees", DD), 0);
+            assert_int_equal(codes_set_long(h, "Ni", wg.ni), 0);
+            assert_int_equal(codes_set_long(h, "Nj", wg.nj), 0);
+            assert_int_equal(codes_set_double(h, "latitudeOfFirstGridPointInDegrees", wg.lat1), 0);
+            assert_int_equal(codes_set_double(h, "latitudeOfLastGridPointInDegrees", wg.lat1 - (wg.nj - 1) * wg.dd),
+                             0);
+            assert_int_equal(codes_set_double(h, "longitudeOfFirstGridPointInDegrees", wg.lon1), 0);
+            assert_int_equal(codes_set_double(h, "longitudeOfLastGridPointInDegrees", wg.lon1 + (wg.ni - 1) * wg.dd),
+                             0);
+            assert_int_equal(codes_set_double(h, "iDirectionIncrementInDegrees", wg.dd), 0);
+            assert_int_equal(codes_set_double(h, "jDirectionIncrementInDegrees", wg.dd), 0);
             assert_int_equal(codes_set_long(h, "bitsPerValue", 24), 0);
             if (date) {
                 assert_int_equal(codes_set_long(h, "dataDate", date), 0);
                 assert_int_equal(codes_set_long(h, "dataTime", hhmm), 0);
             }
-            double v[NI * NJ];
-            for (int j = 0; j < NJ; j++)
-                for (int i = 0; i < NI; i++) v[j * NI + i] = value(fields[f], i, j, k, shift);
-            assert_int_equal(codes_set_double_array(h, "values", v, NI * NJ), 0);
+            double v[WG_MAX];
+            assert_true(wg.ni * wg.nj <= WG_MAX);
+            for (int j = 0; j < wg.nj; j++)
+                for (int i = 0; i < wg.ni; i++) v[j * wg.ni + i] = wg.value(fields[f], i, j, k, shift);
+            assert_int_equal(codes_set_double_array(h, "values", v, (size_t)(wg.ni * wg.nj)), 0);
             assert_int_equal(codes_write_message(h, path, "a"), 0);
             codes_handle_delete(h);
         }
@@ -545,6 +560,200 @@ static void test_vertical_velocity(void **state)
     unlink(path);
 }
 
+/*
+ * A simulation with a geographic origin samples the 3-D field at the body's own latitude and
+ * longitude (chute_wind_set_mean_field_geo, chute_grib_field_wind_geo). A field at 65 deg
+ * whose wind grows with longitude, a drift of tens of km north-east. Every (lat, lon) the
+ * field is given must be the point reached along the evaluated points' own path: integrated
+ * here independently (our radii, dlat = dn / M, dlon = de / (N cos lat), midpoint rule in
+ * pieces of at most 20 m) along the polyline of the points in call order, from the origin.
+ * The polyline goes back and forth along each step (the stages, the canopy) where the track
+ * uses the step's chord; the two differ by the enclosed area times tan(lat) / R, well under
+ * 1 cm for steps of a few hundred metres: tolerance 1 cm. The flat conversion of x, y
+ * misses the same points by tens of metres (checked > 5 m), and the landing moves.
+ */
+#define GEO_LOG_MAX 600000
+typedef struct geo_log {
+    chute_grib_field *f;
+    size_t n, flat_calls;
+    double *lat, *lon, *x, *y;
+} geo_log;
+
+static double geo_value(const char *field, int i, int j, int k, double shift)
+{
+    (void)shift;
+    if (strcmp(field, "u") == 0) return 40.0 + 6.0 * i + 1.0 * k - 0.5 * j; /* east, m/s: grows eastward */
+    if (strcmp(field, "v") == 0) return 30.0 + 4.0 * i - 0.5 * j;           /* north */
+    if (strcmp(field, "gh") == 0) return k == 0 ? 110.0 : k == 1 ? 1460.0 : 3010.0;
+    return 270.0 - 6.5 * k; /* t */
+}
+
+static int log_flat(void *user, double x, double y, double z, double t, double w[3])
+{
+    geo_log *g = user;
+    g->flat_calls++;
+    return chute_grib_field_wind(g->f, x, y, z, t, w);
+}
+
+static int log_geo(void *user, double lat, double lon, double x, double y, double z, double t, double w[3])
+{
+    geo_log *g = user;
+    if (g->n < GEO_LOG_MAX) {
+        g->lat[g->n] = lat, g->lon[g->n] = lon, g->x[g->n] = x, g->y[g->n] = y;
+        g->n++;
+    }
+    return chute_grib_field_wind_geo(g->f, lat, lon, x, y, z, t, w);
+}
+
+static void radii(double lat, double *m, double *n)
+{
+    const double a = 6378137.0, f = 1.0 / 298.257223563, e2 = f * (2.0 - f), s = sin(lat);
+    *m = a * (1.0 - e2) / pow(1.0 - e2 * s * s, 1.5);
+    *n = a / sqrt(1.0 - e2 * s * s);
+}
+
+/* (lat, lon) radians moved by (de, dn) m along a straight segment: midpoint rule in pieces. */
+static void walk(double *lat, double *lon, double de, double dn)
+{
+    int k = (int)ceil(hypot(de, dn) / 20.0);
+    if (k < 1) k = 1;
+    for (int i = 0; i < k; i++) {
+        double m, n;
+        radii(*lat, &m, &n);
+        double lm = *lat + 0.5 * dn / k / m;
+        radii(lm, &m, &n);
+        *lat += dn / k / m;
+        *lon += de / k / (n * cos(lm));
+    }
+}
+
+static chute_sim *geo_sim(int model, chute_wind *w, double z0)
+{
+    chute_atmosphere *a;
+    assert_ok(chute_atmosphere_create(&a, NULL, 0));
+    assert_ok(chute_atmosphere_set_constant(a, 1.0, 270.0, 80000.0));
+    chute_canopy *cp;
+    chute_payload *pl;
+    chute_network *nw;
+    assert_ok(chute_case_p_canopy_create(1, &cp, NULL, 0));
+    assert_ok(chute_case_p_payload_create(&pl, NULL, 0));
+    assert_ok(chute_case_p_network_create(&nw, NULL, 0));
+    chute_sim *s;
+    assert_ok(chute_sim_create(cp, pl, nw, a, w, &s, NULL, 0));
+    assert_ok(chute_case_p_set_initial_state(s));
+    assert_ok(chute_sim_set_model(s, model));
+    double pp[3], pc[3], vp[3], vc[3], qp[4], qc[4], wp[3], wc[3];
+    assert_ok(chute_sim_get_payload_state(s, pp, qp, vp, wp));
+    assert_ok(chute_sim_get_canopy_state(s, pc, qc, vc, wc));
+    double d = z0 - pp[2];
+    pp[2] += d;
+    pc[2] += d;
+    /* moving with the air at the release, about (43, 30) m/s: no shock of a start at rest */
+    vp[0] += 43.0, vc[0] += 43.0, vp[1] += 30.0, vc[1] += 30.0;
+    assert_ok(chute_sim_set_payload_state(s, pp, qp, vp, wp));
+    assert_ok(chute_sim_set_canopy_state(s, pc, qc, vc, wc));
+    chute_atmosphere_destroy(a);
+    chute_canopy_destroy(cp);
+    chute_payload_destroy(pl);
+    chute_network_destroy(nw);
+    return s;
+}
+
+static void test_geo_field(void **state)
+{
+    (void)state;
+    char path[64];
+    temp_path(path, sizeof path, "geo");
+    const write_grid saved = wg;
+    wg.ni = 8, wg.nj = 5, wg.lat1 = 65.5, wg.lon1 = 0.0, wg.dd = 0.25, wg.value = geo_value;
+    write_grib(path, all_fields, 4, 0.0);
+    wg = saved;
+    const double lat0 = 64.9, lon0 = 0.1, deg = 3.14159265358979323846 / 180.0;
+    geo_log g = {0};
+    char err[512];
+    int rc = chute_grib_field_create(path, lat0, lon0, 0.0, 0.0, &g.f, err, sizeof err);
+    if (rc != CHUTE_OK) fail_msg("%s", err);
+    g.lat = malloc(GEO_LOG_MAX * sizeof *g.lat);
+    g.lon = malloc(GEO_LOG_MAX * sizeof *g.lon);
+    g.x = malloc(GEO_LOG_MAX * sizeof *g.x);
+    g.y = malloc(GEO_LOG_MAX * sizeof *g.y);
+    assert_true(g.lat && g.lon && g.x && g.y);
+    chute_wind *w;
+    assert_ok(chute_wind_create(&w, NULL, 0));
+    assert_status(chute_wind_set_mean_field_geo(w, log_geo), CHUTE_E_STATE); /* not a field yet */
+    assert_ok(chute_wind_set_mean_field(w, log_flat, &g));
+    chute_wind_field_geo_fn got = log_geo;
+    assert_ok(chute_wind_get_mean_field_geo(w, &got));
+    assert_null(got);
+    assert_ok(chute_wind_set_mean_field_geo(w, log_geo));
+    assert_ok(chute_wind_get_mean_field_geo(w, &got));
+    assert_true(got == log_geo);
+    const int models[2] = {CHUTE_MODEL_3DOF, CHUTE_MODEL_6DOF};
+    const double z0[2] = {8000.0, 5000.0}; /* the 6-DOF's shorter: its small steps */
+    for (int mi = 0; mi < 2; mi++) {
+        chute_sim *s = geo_sim(models[mi], w, z0[mi]);
+        /* Without an origin: the field at x, y as before, never the geographic variant. */
+        g.n = g.flat_calls = 0;
+        rc = chute_sim_run_to_landing(s, 0.01, 5000.0);
+        if (rc != CHUTE_OK) fail_msg("%s", chute_sim_last_error(s));
+        double flat_land[3], geo_land[3];
+        assert_ok(chute_sim_get_landing(s, NULL, flat_land, NULL));
+        assert_int_equal(g.n, 0);
+        assert_true(g.flat_calls > 0);
+        /* With one: the geographic variant only. */
+        s = (chute_sim_destroy(s), geo_sim(models[mi], w, z0[mi]));
+        assert_ok(chute_sim_set_geo_origin(s, lat0, lon0, 0.0, 0.0, 0.0));
+        g.n = g.flat_calls = 0;
+        rc = chute_sim_run_to_landing(s, 0.01, 5000.0);
+        if (rc != CHUTE_OK) fail_msg("%s", chute_sim_last_error(s));
+        assert_ok(chute_sim_get_landing(s, NULL, geo_land, NULL));
+        assert_int_equal(g.flat_calls, 0);
+        assert_true(g.n > 10 && g.n < GEO_LOG_MAX);
+        double la = lat0 * deg, lo = lon0 * deg, px = 0.0, py = 0.0, worst = 0.0, flat_off = 0.0;
+        double m0, n0;
+        radii(lat0 * deg, &m0, &n0);
+        for (size_t i = 0; i < g.n; i++) {
+            walk(&la, &lo, g.x[i] - px, g.y[i] - py);
+            px = g.x[i], py = g.y[i];
+            double m, n;
+            radii(la, &m, &n);
+            double e = hypot((g.lat[i] * deg - la) * m, (g.lon[i] * deg - lo) * n * cos(la));
+            if (e > worst) worst = e;
+            /* the flat conversion of the same x, y (the field's tangent plane) */
+            double fl = lat0 * deg + g.y[i] / m0, fo = lon0 * deg + g.x[i] / (n0 * cos(lat0 * deg));
+            flat_off = hypot((fl - la) * m, (fo - lo) * n * cos(la));
+        }
+        print_message("    %s: %zu field calls, worst %.3g m from the independent track; at the end the flat "
+                      "conversion is %.3g m off; landing (%.1f, %.1f) m, %.3g m from the flat sampling's\n",
+                      mi ? "6-DOF" : "3-DOF", g.n, worst, flat_off, geo_land[0], geo_land[1],
+                      hypot(geo_land[0] - flat_land[0], geo_land[1] - flat_land[1]));
+        assert_true(worst < 0.01);
+        /* The flat conversion's error at the end, to first order: its longitude is taken at
+         * cos(lat0) instead of along the track, x tan(lat0) (dlat / 2) with dlat = y / M. */
+        const double expect = geo_land[0] * tan(lat0 * deg) * 0.5 * geo_land[1] / m0;
+        assert_true(flat_off > 0.8 * expect && flat_off < 1.2 * expect && expect > 5.0);
+        /* The landing moves by about the wind's gradient (6 m/s per 0.25 deg of longitude, 5e-4
+         * /s) times the mean offset of the sampled point times the descent's time: metres. */
+        assert_true(hypot(geo_land[0] - flat_land[0], geo_land[1] - flat_land[1]) > 0.3);
+        /* The landing's latitude/longitude: the same track, to 1 cm. */
+        double llat, llon;
+        assert_ok(chute_sim_get_landing_geo(s, &llat, &llon));
+        walk(&la, &lo, geo_land[0] - px, geo_land[1] - py);
+        double m, n;
+        radii(la, &m, &n);
+        assert_true(hypot((llat * deg - la) * m, (llon * deg - lo) * n * cos(la)) < 0.01);
+        chute_sim_destroy(s);
+    }
+    /* Replacing the mean clears the variant. */
+    assert_ok(chute_wind_set_mean_field(w, log_flat, &g));
+    assert_ok(chute_wind_get_mean_field_geo(w, &got));
+    assert_null(got);
+    chute_wind_destroy(w);
+    chute_grib_field_destroy(g.f);
+    free(g.lat), free(g.lon), free(g.x), free(g.y);
+    unlink(path);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -557,6 +766,7 @@ int main(void)
         cmocka_unit_test(test_comma_locale),
         cmocka_unit_test(test_plausible),
         cmocka_unit_test(test_precheck),
+        cmocka_unit_test(test_geo_field),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

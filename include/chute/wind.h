@@ -82,6 +82,25 @@ typedef void (*chute_wind_field_reason_fn)(void *user, double x_m, double y_m, d
  * position. CHUTE_E_STATE when the mean wind is not a field; replacing the mean clears it.
  */
 CHUTE_API int chute_wind_set_mean_field_reason(chute_wind *wind, chute_wind_field_reason_fn fn);
+/**
+ * A geographic wind field (since 1.3): the same as a chute_wind_field_fn, also given the
+ * latitude and longitude (degrees, WGS84, longitude in [-180, 180]) of the evaluated point
+ * on the payload's track (chute/geodesy.h: the track's last point moved along the chord to
+ * the point), so that a field given on a latitude/longitude grid is sampled where the body
+ * is on the ellipsoid rather than at a flat conversion of x and y.
+ */
+typedef int (*chute_wind_field_geo_fn)(void *user, double lat_deg, double lon_deg, double x_m, double y_m,
+                                       double z_m, double t_s, double wind_m_s[3]);
+/**
+ * Gives the mean field a geographic variant (since 1.3; NULL: none), called with the field's
+ * user pointer instead of the field by a simulation that has a geographic origin
+ * (chute_sim_set_geo_origin) and a live track; without an origin, after the track stopped
+ * near a pole, and in chute_wind_at the field itself is called, as before. CHUTE_E_STATE
+ * when the mean wind is not a field; replacing the mean clears it.
+ */
+CHUTE_API int chute_wind_set_mean_field_geo(chute_wind *wind, chute_wind_field_geo_fn fn);
+/** The geographic variant of the mean field (NULL when none); CHUTE_E_STATE for another kind. */
+CHUTE_API int chute_wind_get_mean_field_geo(const chute_wind *wind, chute_wind_field_geo_fn *fn);
 /** Which kind of mean wind is set (chute_mean_wind_kind). */
 CHUTE_API int chute_wind_get_mean_kind(const chute_wind *wind, int *kind);
 /** Factor on the mean wind (uncertain input), finite. Default 1. */

@@ -221,7 +221,9 @@ int weather_wind(const cli_config *cfg, chute_wind *w, const chute_profile *p, v
             return -1;
         }
         if (chute_wind_set_mean_field(w, cli_grib_field_fn, grib_field) != CHUTE_OK ||
-            chute_wind_set_mean_field_reason(w, cli_grib_field_reason) != CHUTE_OK) {
+            chute_wind_set_mean_field_reason(w, cli_grib_field_reason) != CHUTE_OK ||
+            /* the release is geographic (a 3-D field needs it): sampled at the body's own lat/lon */
+            (cfg->release.has_geo && chute_wind_set_mean_field_geo(w, cli_grib_field_geo_fn) != CHUTE_OK)) {
             config_error(cfg, "profile.grib_3d", "%s", chute_wind_last_error(w));
             return -1;
         }

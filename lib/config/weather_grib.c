@@ -47,6 +47,18 @@ const chute_wind_field_fn cli_grib_field_fn = no_field;
 #endif
 
 #ifdef CHUTE_CLI_HAVE_GRIB
+const chute_wind_field_geo_fn cli_grib_field_geo_fn = chute_grib_field_wind_geo;
+#else
+static int no_field_geo(void *user, double lat, double lon, double x, double y, double z, double t, double w[3])
+{
+    (void)user, (void)lat, (void)lon, (void)x, (void)y, (void)z, (void)t;
+    w[0] = w[1] = w[2] = 0.0;
+    return 1;
+}
+const chute_wind_field_geo_fn cli_grib_field_geo_fn = no_field_geo;
+#endif
+
+#ifdef CHUTE_CLI_HAVE_GRIB
 const chute_wind_field_reason_fn cli_grib_field_reason = chute_grib_field_reason;
 #else
 static void no_reason(void *user, double x, double y, double z, double t, char *buf, size_t size)

@@ -25,6 +25,8 @@ int cli_grib_profile(chute_profile *p, const char *path, const char *next, doubl
 int cli_grib_field_create(const char *path, const char *next, double fraction, double lat_deg, double lon_deg,
                           double x0_m, double y0_m, void **field, char *err, size_t size);
 extern const chute_wind_field_fn cli_grib_field_fn;
+/* The field at the body's latitude/longitude (the release is geographic): chute_wind_set_mean_field_geo. */
+extern const chute_wind_field_geo_fn cli_grib_field_geo_fn;
 /* Why the field failed at a position (the body left the grid): chute_wind_set_mean_field_reason. */
 extern const chute_wind_field_reason_fn cli_grib_field_reason;
 void cli_grib_field_destroy(void *field);

@@ -2,8 +2,10 @@
  * A GRIB2 forecast kept as a 3-D wind field (chute/grib.h, chute_grib_field_*): the wind
  * varies with the body's position, through chute_wind_set_mean_field.
  *
- * Position to latitude/longitude: a local tangent plane at the origin (lat0, lon0), which is
- * the simulation's point (x0, y0), with the WGS84 radii of curvature there:
+ * Position to latitude/longitude: chute_grib_field_wind_geo is given them (a simulation with a
+ * geographic origin: the body's own, on its track). chute_grib_field_wind, given x and y only,
+ * uses a local tangent plane at the origin (lat0, lon0), which is the simulation's point
+ * (x0, y0), with the WGS84 radii of curvature there:
  *   lat = lat0 + (y - y0) / M,   lon = lon0 + (x - x0) / (N cos lat0)   (radians),
  *   M = a (1 - e^2) / (1 - e^2 sin^2 lat0)^(3/2),   N = a / sqrt(1 - e^2 sin^2 lat0).
  * At that point, level by level, u, v and the geometric height of the isobaric surface are
@@ -411,12 +413,9 @@ static void wind_at_time(const field_time *t, size_t cells, const size_t c[4], c
 #undef BIL
 }
 
-int chute_grib_field_wind(void *user, double x_m, double y_m, double z_m, double t_s, double wind_m_s[3])
+/* The wind at a latitude and longitude (degrees), height z_m, simulation time t_s. */
+static int wind_at_ll(const chute_grib_field *f, double lat, double lon, double z_m, double t_s, double wind_m_s[3])
 {
-    const chute_grib_field *f = user;
-    const double deg = 3.14159265358979323846 / 180.0;
-    double lat = f->lat0 + (y_m - f->y0) / f->m_per_rad_north / deg;
-    double lon = f->lon0 + (x_m - f->x0) / f->m_per_rad_east / deg;
     long i0, i1, j0, j1;
     double fx, fy;
     /* Outside the grid: the wind is unknown there, and the simulation stops (CHUTE_E_CALLBACK). */
@@ -446,6 +445,24 @@ int chute_grib_field_wind(void *user, double x_m, double y_m, double z_m, double
     wind_m_s[1] = a[1];
     wind_m_s[2] = 0.0;
     return 0;
+}
+
+int chute_grib_field_wind(void *user, double x_m, double y_m, double z_m, double t_s, double wind_m_s[3])
+{
+    const chute_grib_field *f = user;
+    const double deg = 3.14159265358979323846 / 180.0;
+    double lat = f->lat0 + (y_m - f->y0) / f->m_per_rad_north / deg;
+    double lon = f->lon0 + (x_m - f->x0) / f->m_per_rad_east / deg;
+    return wind_at_ll(f, lat, lon, z_m, t_s, wind_m_s);
+}
+
+int chute_grib_field_wind_geo(void *user, double lat_deg, double lon_deg, double x_m, double y_m, double z_m,
+                              double t_s, double wind_m_s[3])
+{
+    (void)x_m, (void)y_m;
+    const chute_grib_field *f = user;
+    if (!isfinite(lat_deg) || !isfinite(lon_deg)) return 1;
+    return wind_at_ll(f, lat_deg, lon_deg, z_m, t_s, wind_m_s);
 }
 
 /* The latitudes and longitudes the grid spans, as the file's scan order gives them. */

@@ -54,6 +54,7 @@ struct chute_wind {
     chute_wind_field_fn field;    /* CHUTE_MEAN_WIND_FIELD */
     void *field_user;
     chute_wind_field_reason_fn field_reason; /* says why the field failed (NULL: nothing to say) */
+    chute_wind_field_geo_fn field_geo; /* the field at a latitude/longitude (NULL: none) */
     double mean_scale;
     int gust_mode;
     double psi, d_l, z_top, z_bottom, azimuth_deg;
@@ -107,6 +108,15 @@ void chute_i_wind_zone_bounds(const struct chute_wind *w, size_t zone, double *b
 int chute_i_wind_eval_zone(const struct chute_wind *w, const double pos[3], double t, size_t zone, double out[3]);
 /* Wind at pos and t (mean x scale + gust of the zone of pos[2]), no validation (hot path). */
 int chute_i_wind_eval(const struct chute_wind *w, const double pos[3], double t, double out[3]);
+/*
+ * The same two with the latitude/longitude of pos (ll: degrees; NULL or NaN: none): the mean
+ * field's geographic variant is called when there is one and ll is given, else as above.
+ * zone: the locked gust zone, or (size_t)-1 for the zone of pos's altitude.
+ */
+int chute_i_wind_eval_ll(const struct chute_wind *w, const double pos[3], double t, size_t zone, const double *ll,
+                         double out[3]);
+/* Whether the mean wind is a field with a geographic variant. */
+int chute_i_wind_has_geo(const struct chute_wind *w);
 /* ": <why the mean field failed at pos>" from its reason function, or "" (none, or not a field). */
 void chute_i_wind_failure_reason(const struct chute_wind *w, const double pos[3], double t, char *buf, size_t size);
 /* perturb.c: turns and stretches the mean (east, north) by the direction offset and speed factor. */

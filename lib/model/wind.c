@@ -101,6 +101,7 @@ int chute_wind_set_mean_constant(chute_wind *w, const double v[3])
     w->field = NULL;
     w->field_user = NULL;
     w->field_reason = NULL;
+    w->field_geo = NULL;
     w->mean_mode = CHUTE_MEAN_WIND_CONSTANT;
     return CHUTE_OK;
 }
@@ -130,6 +131,7 @@ int chute_wind_set_mean_table(chute_wind *w, size_t n, const double *z, const do
     w->field = NULL;
     w->field_user = NULL;
     w->field_reason = NULL;
+    w->field_geo = NULL;
     w->mean_mode = CHUTE_MEAN_WIND_TABLE;
     return CHUTE_OK;
 }
@@ -151,6 +153,7 @@ int chute_wind_set_mean_field(chute_wind *w, chute_wind_field_fn fn, void *user)
     w->field = fn;
     w->field_user = user;
     w->field_reason = NULL; /* a reason belongs to its field */
+    w->field_geo = NULL;
     w->mean_mode = CHUTE_MEAN_WIND_FIELD;
     return CHUTE_OK;
 }
@@ -163,6 +166,29 @@ int chute_wind_set_mean_field_reason(chute_wind *w, chute_wind_field_reason_fn f
                                                     "(chute_wind_set_mean_field first)");
     w->field_reason = fn;
     return CHUTE_OK;
+}
+
+int chute_wind_set_mean_field_geo(chute_wind *w, chute_wind_field_geo_fn fn)
+{
+    WIND_CHECK(w);
+    if (w->mean_mode != CHUTE_MEAN_WIND_FIELD)
+        return chute_i_fail(&w->err, CHUTE_E_STATE, "wind mean field geo: the mean wind is not a field "
+                                                    "(chute_wind_set_mean_field first)");
+    w->field_geo = fn;
+    return CHUTE_OK;
+}
+
+int chute_wind_get_mean_field_geo(const chute_wind *w, chute_wind_field_geo_fn *fn)
+{
+    if (!w) return CHUTE_E_INVALID_ARG;
+    if (w->mean_mode != CHUTE_MEAN_WIND_FIELD) return CHUTE_E_STATE;
+    if (fn) *fn = w->field_geo;
+    return CHUTE_OK;
+}
+
+int chute_i_wind_has_geo(const chute_wind *w)
+{
+    return w && w->mean_mode == CHUTE_MEAN_WIND_FIELD && w->field_geo;
 }
 
 void chute_i_wind_failure_reason(const chute_wind *w, const double pos[3], double t, char *buf, size_t size)
@@ -370,7 +396,7 @@ void chute_i_wind_zone_bounds(const chute_wind *w, size_t j, double *below, doub
  * Mean wind x scale at pos and t. A user field that fails, or returns a non-finite wind, is
  * CHUTE_E_CALLBACK: a silent NaN would only show up as a diverged simulation much later.
  */
-static int mean_at(const chute_wind *w, const double pos[3], double t, double out[3])
+static int mean_at(const chute_wind *w, const double pos[3], double t, const double *ll, double out[3])
 {
     if (w->mean_mode == CHUTE_MEAN_WIND_TABLE) {
         double z = pos[2];
@@ -378,8 +404,10 @@ static int mean_at(const chute_wind *w, const double pos[3], double t, double ou
         out[1] = chute_i_table_eval_hold(&w->mean_table, 1, z);
         out[2] = chute_i_table_eval_hold(&w->mean_table, 2, z);
     } else if (w->mean_mode == CHUTE_MEAN_WIND_FIELD) {
-        if (w->field(w->field_user, pos[0], pos[1], pos[2], t, out) != 0 || !isfinite(out[0]) || !isfinite(out[1]) ||
-            !isfinite(out[2])) {
+        int frc = ll && w->field_geo && isfinite(ll[0]) && isfinite(ll[1])
+                      ? w->field_geo(w->field_user, ll[0], ll[1], pos[0], pos[1], pos[2], t, out)
+                      : w->field(w->field_user, pos[0], pos[1], pos[2], t, out);
+        if (frc != 0 || !isfinite(out[0]) || !isfinite(out[1]) || !isfinite(out[2])) {
             v3_set(out, 0, 0, 0);
             return CHUTE_E_CALLBACK;
         }
@@ -396,7 +424,7 @@ static int mean_at(const chute_wind *w, const double pos[3], double t, double ou
 
 int chute_i_wind_eval_zone(const chute_wind *w, const double pos[3], double t, size_t zone, double out[3])
 {
-    int rc = mean_at(w, pos, t, out);
+    int rc = mean_at(w, pos, t, NULL, out);
     if (chute_i_wind_has_zones(w)) {
         out[0] += w->zones[2 * zone];
         out[1] += w->zones[2 * zone + 1];
@@ -406,9 +434,21 @@ int chute_i_wind_eval_zone(const chute_wind *w, const double pos[3], double t, s
 
 int chute_i_wind_eval(const chute_wind *w, const double pos[3], double t, double out[3])
 {
-    int rc = mean_at(w, pos, t, out);
+    int rc = mean_at(w, pos, t, NULL, out);
     if (chute_i_wind_has_zones(w)) {
         size_t j = chute_i_wind_zone_of(w, pos[2]);
+        out[0] += w->zones[2 * j];
+        out[1] += w->zones[2 * j + 1];
+    }
+    return rc;
+}
+
+int chute_i_wind_eval_ll(const chute_wind *w, const double pos[3], double t, size_t zone, const double *ll,
+                         double out[3])
+{
+    int rc = mean_at(w, pos, t, ll, out);
+    if (chute_i_wind_has_zones(w)) {
+        size_t j = zone == (size_t)-1 ? chute_i_wind_zone_of(w, pos[2]) : zone;
         out[0] += w->zones[2 * j];
         out[1] += w->zones[2 * j + 1];
     }

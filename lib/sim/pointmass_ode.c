@@ -50,7 +50,7 @@ int chute_i_pm_wind(pm *p, int b, const double pos[3], double t, double w[3])
         v3_copy(w, p->wz[b]);
         return CHUTE_OK;
     }
-    int rc = p->zoned ? chute_i_wind_eval_zone(wd, pos, t, p->zone[b], w) : chute_i_wind_eval(wd, pos, t, w);
+    int rc = chute_i_sim_wind_eval(p->s, wd, pos, t, p->zoned ? p->zone[b] : (size_t)-1, w);
     if (rc != CHUTE_OK) {
         char why[256];
         chute_i_wind_failure_reason(wd, pos, t, why, sizeof why);

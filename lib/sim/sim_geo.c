@@ -164,3 +164,26 @@ void chute_i_geo_landed(chute_sim *s)
     s->land_lat = s->geo.lat;
     s->land_lon = s->geo.lon;
 }
+
+int chute_i_sim_wind_eval(const chute_sim *s, const chute_wind *w, const double pos[3], double t, size_t zone,
+                          double out[3])
+{
+    double ll[2];
+    const double *at = NULL;
+    if (s->geo_set && s->geo.on != 2 && chute_i_wind_has_geo(w)) {
+        if (s->geo.on == 1) {
+            chute_i_geo_at(s, pos[0], pos[1], &ll[0], &ll[1]);
+        } else {
+            /* Before the track begins (a state just set): where it will begin, from the origin. */
+            double la = s->geo_lat0 * CH_GEO_DEG, lo = s->geo_lon0 * CH_GEO_DEG;
+            ll[0] = ll[1] = NAN;
+            if (chute_i_geo_move(&la, &lo, s->geo_h, pos[0] - s->geo_x0, pos[1] - s->geo_y0) == 0) {
+                ll[0] = la / CH_GEO_DEG;
+                ll[1] = chute_i_geo_wrap180(lo / CH_GEO_DEG);
+            }
+        }
+        /* A point the chord cannot reach (within 1 m of the axis): the field at x, y. */
+        if (isfinite(ll[0]) && isfinite(ll[1])) at = ll;
+    }
+    return chute_i_wind_eval_ll(w, pos, t, zone, at, out);
+}

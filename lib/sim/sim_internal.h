@@ -506,6 +506,11 @@ void chute_i_geo_landed(chute_sim *s);
 /* Latitude/longitude (deg) of the local point (x, y) on the current track: its last point
  * moved along the chord to (x, y). NaN, NaN without a track. */
 void chute_i_geo_at(const chute_sim *s, double x, double y, double *lat_deg, double *lon_deg);
+/* The wind on a body at pos: the mean field's geographic variant at pos's latitude/longitude
+ * on the track when the simulation has an origin and the wind has one, else the field at x,
+ * y (chute_i_wind_eval_ll; zone (size_t)-1: the zone of pos's altitude). */
+int chute_i_sim_wind_eval(const chute_sim *s, const chute_wind *w, const double pos[3], double t, size_t zone,
+                          double out[3]);
 
 /* pointmass.c: chute_sim_run_to_landing of the 3-DOF model (the checks of the run done). */
 int chute_i_pm_run(chute_sim *s, double dt, double t_max);

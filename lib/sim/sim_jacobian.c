@@ -348,8 +348,8 @@ int chute_i_sim_jacobian(chute_sim *s, double t, double *J)
         if (chute_i_atmosphere_density_exact(s->atm, C[2], &rc) != CHUTE_OK) rc = s->rho_payload;
         v3_copy(wc, s->wind_payload);
         if (s->wind) {
-            int rcw = s->split_zones && s->zones_valid ? chute_i_wind_eval_zone(s->wind, C, t, s->zone[1], wc)
-                                                      : chute_i_wind_eval(s->wind, C, t, wc);
+            int rcw = chute_i_sim_wind_eval(s, s->wind, C, t,
+                                            s->split_zones && s->zones_valid ? s->zone[1] : (size_t)-1, wc);
             if (rcw != CHUTE_OK) v3_copy(wc, s->wind_payload);
         }
         double fr = s->staged ? chute_i_area_fraction(s, t) : 1.0;

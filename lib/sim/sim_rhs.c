@@ -30,8 +30,8 @@ static int wind_at(chute_sim *s, int b, const double pos[3], double t, double w[
         v3_set(w, 0, 0, 0);
         return CHUTE_OK;
     }
-    int rc = s->split_zones && s->zones_valid ? chute_i_wind_eval_zone(s->wind, pos, t, s->zone[b], w)
-                                              : chute_i_wind_eval(s->wind, pos, t, w);
+    int rc = chute_i_sim_wind_eval(s, s->wind, pos, t, s->split_zones && s->zones_valid ? s->zone[b] : (size_t)-1,
+                                   w);
     if (rc != CHUTE_OK) {
         char why[256];
         chute_i_wind_failure_reason(s->wind, pos, t, why, sizeof why);

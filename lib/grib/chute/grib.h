@@ -79,6 +79,13 @@ CHUTE_API int chute_grib_valid_time(const char *path, double *valid_s, char *err
 /** A chute_wind_field_fn: user is the chute_grib_field. */
 CHUTE_API int chute_grib_field_wind(void *user, double x_m, double y_m, double z_m, double t_s, double wind_m_s[3]);
 /**
+ * A chute_wind_field_geo_fn (since libchute_grib 1.3) for chute_wind_set_mean_field_geo: the
+ * same field sampled at the given latitude and longitude (x_m, y_m unused), so that a
+ * simulation with a geographic origin reads the forecast where the body is on the ellipsoid.
+ */
+CHUTE_API int chute_grib_field_wind_geo(void *user, double lat_deg, double lon_deg, double x_m, double y_m,
+                                        double z_m, double t_s, double wind_m_s[3]);
+/**
  * A chute_wind_field_reason_fn for chute_wind_set_mean_field_reason (since libchute_grib 1.1):
  * where the position is (latitude, longitude) and the latitudes and longitudes the grid
  * covers, when it lies outside the grid ("the body left the GRIB2 grid of f.grib2 at ...").
