@@ -9,6 +9,8 @@
 #define _POSIX_C_SOURCE 200809L
 #define CHUTE_EXPERIMENTAL
 #include <math.h>
+#include <pthread.h>
+#include <stdatomic.h>
 #include <stddef.h>
 #include <stdlib.h>
 #include <string.h>
@@ -356,6 +358,96 @@ static void test_until_settings(void **state)
     chute_until_destroy(u);
 }
 
+/* A second caller of the same handle while chute_mc_run_until runs: from its progress
+ * callback (the calling thread, inside a block), and from a thread that tries to start a
+ * one-sample run as fast as it can from the first progress report to one in a later block,
+ * so across the gaps between blocks (where only the whole call's flag keeps it out). */
+typedef struct intruder {
+    chute_mc *mc;
+    atomic_int stop;
+    atomic_long tries, admitted;
+    int callback_rc, callback_range_rc, started, joined, reports;
+    int busy_message;
+    pthread_t tid;
+} intruder;
+
+static void *intrude(void *arg)
+{
+    intruder *in = arg;
+    while (!atomic_load(&in->stop)) {
+        if (chute_mc_run_range(in->mc, 0, 1) != CHUTE_E_STATE) atomic_fetch_add(&in->admitted, 1);
+        atomic_fetch_add(&in->tries, 1);
+    }
+    return NULL;
+}
+
+static int intrude_progress(void *user, size_t done, size_t total)
+{
+    (void)total;
+    intruder *in = user;
+    in->reports++;
+    if (!in->started) {
+        in->callback_rc = chute_mc_run(in->mc);
+        in->callback_range_rc = chute_mc_run_range(in->mc, 0, 1);
+        in->busy_message = strstr(chute_mc_last_error(in->mc), "in progress") != NULL;
+        in->started = pthread_create(&in->tid, NULL, intrude, in) == 0;
+    } else if (!in->joined && done >= 120) {
+        /* block 7 or later (blocks of 20 up to 200): several gaps behind the intruder */
+        atomic_store(&in->stop, 1);
+        pthread_join(in->tid, NULL);
+        in->joined = 1;
+    }
+    return 0;
+}
+
+static void test_until_one_run_at_a_time(void **state)
+{
+    (void)state;
+    enum { CAP = 400 };
+    fixture f;
+    fixture_make_short(&f, 2.0, CAP);
+    static double x[CAP], y[CAP];
+    static int32_t st[CAP];
+    assert_ok(chute_mc_bind_column(f.mc, CHUTE_MC_LAND_X, x, CAP, 1));
+    assert_ok(chute_mc_bind_column(f.mc, CHUTE_MC_LAND_Y, y, CAP, 1));
+    assert_ok(chute_mc_bind_status(f.mc, st, CAP, 1));
+    intruder in = {.mc = f.mc};
+    atomic_init(&in.stop, 0);
+    atomic_init(&in.tries, 0);
+    atomic_init(&in.admitted, 0);
+    assert_ok(chute_mc_set_progress(f.mc, intrude_progress, &in, 0.0));
+    chute_until *u = NULL;
+    assert_ok(chute_until_create(&u, NULL, 0));
+    /* never met (the se of a 15 m scatter is far above 1 mm at 400 samples): every block runs */
+    assert_ok(chute_mc_set_input(f.mc, CHUTE_INPUT_RELEASE_X, CHUTE_DIST_NORMAL, 0.0, 15.0));
+    assert_ok(chute_until_parse(u, "se(mean_x) < 0.001 m"));
+    assert_ok(chute_until_set_first_block(u, 20));
+    assert_ok(chute_mc_run_until(f.mc, u));
+    if (in.started && !in.joined) {
+        /* no report in a late block (a very slow machine): stop it, its tries say nothing */
+        atomic_store(&in.stop, 1);
+        pthread_join(in.tid, NULL);
+        atomic_store(&in.admitted, 0);
+    }
+    assert_true(in.started);
+    assert_int_equal(in.callback_rc, CHUTE_E_STATE);
+    assert_int_equal(in.callback_range_rc, CHUTE_E_STATE);
+    assert_true(in.busy_message);
+    assert_true(atomic_load(&in.tries) > 0);
+    assert_int_equal(atomic_load(&in.admitted), 0);
+    size_t blocks = 0, n = 0;
+    int met = 1;
+    assert_ok(chute_until_get_previous(u, NULL, NULL, &blocks));
+    assert_ok(chute_until_get_outcome(u, &met, &n, NULL, NULL));
+    assert_false(met);
+    assert_int_equal(n, CAP);
+    assert_true(blocks > 7);
+    /* the handle is free again once the call returned */
+    assert_ok(chute_mc_run_range(f.mc, 0, 1));
+    chute_until_destroy(u);
+    fixture_free(&f);
+}
+
 typedef struct points {
     const double *x, *y;
     int fail_at; /* a pass number to fail in (-1 never) */
@@ -430,6 +522,7 @@ int main(void)
         cmocka_unit_test(test_carp_steady_wind),
         cmocka_unit_test(test_until_stops_where_criterion_says),
         cmocka_unit_test(test_until_settings),
+        cmocka_unit_test(test_until_one_run_at_a_time),
         cmocka_unit_test(test_stream_equals_memory),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);

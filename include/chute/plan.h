@@ -184,7 +184,9 @@ CHUTE_API int chute_until_get_first_block(const chute_until *u, size_t *samples)
  * columns are filled too. Sample i depends only on (seed, i), so the run is the fixed run
  * of its final N to the bit: at the end mc's samples are N and its counts those of the N.
  * The progress callback sees the whole cap. Returns the run's status (CHUTE_E_CANCELLED:
- * stopped by chute_mc_cancel, the samples run so far kept).
+ * stopped by chute_mc_cancel, the samples run so far kept). One run at a time per handle,
+ * for the whole call (between blocks too): a chute_mc_run, _run_range or _run_until of mc
+ * while it lasts returns CHUTE_E_STATE, as does this call while another run of mc lasts.
  */
 CHUTE_API int chute_mc_run_until(chute_mc *mc, chute_until *u);
 /**

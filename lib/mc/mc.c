@@ -635,18 +635,32 @@ static int run_range(chute_mc *mc, size_t first, size_t count)
 
 /* One run at a time per handle: the flag is taken before anything of the handle is touched
  * (the message included), so a refused call changes nothing the run in progress uses. */
-static int run_exclusive(chute_mc *mc, int whole, size_t first, size_t count)
+int chute_i_mc_claim(chute_mc *mc)
 {
-    if (!mc) return CHUTE_E_INVALID_ARG;
     int idle = 0;
     if (!atomic_compare_exchange_strong_explicit(&mc->running, &idle, 1, memory_order_acquire,
                                                  memory_order_relaxed))
         return CHUTE_E_STATE;
+    return CHUTE_OK;
+}
+
+void chute_i_mc_release(chute_mc *mc) { atomic_store_explicit(&mc->running, 0, memory_order_release); }
+
+int chute_i_mc_run_range_held(chute_mc *mc, size_t first, size_t count)
+{
     chute_i_clear(&mc->err);
-    int rc = run_range(mc, whole ? 0 : first, whole ? mc->samples : count);
+    int rc = run_range(mc, first, count);
     /* Not sticky: a request made before or during this run ends with it, whatever the outcome. */
     atomic_store(&mc->cancel, 0);
-    atomic_store_explicit(&mc->running, 0, memory_order_release);
+    return rc;
+}
+
+static int run_exclusive(chute_mc *mc, int whole, size_t first, size_t count)
+{
+    if (!mc) return CHUTE_E_INVALID_ARG;
+    if (chute_i_mc_claim(mc) != CHUTE_OK) return CHUTE_E_STATE;
+    int rc = chute_i_mc_run_range_held(mc, whole ? 0 : first, whole ? mc->samples : count);
+    chute_i_mc_release(mc);
     return rc;
 }
 

@@ -119,6 +119,15 @@ int chute_i_mc_run_one(const chute_mc *mc, size_t i, chute_sim *sim, mc_scratch 
 int chute_i_mc_prepare(const chute_mc *mc, size_t i, chute_sim *sim, mc_scratch *scratch, int32_t *sample_status,
                        chute_i_error *why);
 void chute_i_mc_scratch_free(mc_scratch *scratch);
+/*
+ * The one-run-at-a-time flag of chute_mc_run, for a caller that runs several ranges as one
+ * run (chute_mc_run_until): claim it first (CHUTE_E_STATE, nothing touched, when a run is in
+ * progress), run each range by chute_i_mc_run_range_held (chute_mc_run_range without the
+ * flag: clears the message, runs, ends a cancel request), release it last.
+ */
+int chute_i_mc_claim(chute_mc *mc);
+void chute_i_mc_release(chute_mc *mc);
+int chute_i_mc_run_range_held(chute_mc *mc, size_t first, size_t count);
 /* mc_ensemble.c: the member of sample i (nmembers > 0), and the handle's ensemble freed. */
 size_t chute_i_mc_member(const chute_mc *mc, size_t i);
 void chute_i_mc_ensemble_free(chute_mc *mc);

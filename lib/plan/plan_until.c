@@ -357,9 +357,8 @@ static int block_update(void *user, size_t done, size_t total)
     return b->fn(b->user, b->offset + done, b->cap);
 }
 
-int chute_mc_run_until(chute_mc *mc, chute_until *u)
+static int run_until_held(chute_mc *mc, chute_until *u)
 {
-    if (!mc) return CHUTE_E_INVALID_ARG;
     if (!u) return chute_i_fail(&mc->err, CHUTE_E_INVALID_ARG, "chute_mc_run_until: until is NULL");
     clear_outcome(u);
     const size_t cap = mc->samples;
@@ -391,7 +390,7 @@ int chute_mc_run_until(chute_mc *mc, chute_until *u)
         for (int c = 0; c < MC_NCOLUMNS; c++)
             if (saved[c].buf) mc->col[c].buf = saved[c].buf + n * saved[c].stride, mc->col[c].cap = saved[c].cap - n;
         mc->status_buf = status0 + n * mc->status_stride, mc->status_cap = status_cap0 - n;
-        rc = chute_mc_run_range(mc, n, next - n);
+        rc = chute_i_mc_run_range_held(mc, n, next - n);
         for (int s = 0; s < MC_NSTATUS; s++) counts[s] += mc->last_count[s];
         n = next;
         u->blocks++;
@@ -423,5 +422,17 @@ int chute_mc_run_until(chute_mc *mc, chute_until *u)
     mc->last_count[CHUTE_SAMPLE_NOT_RUN] = 0;
     for (size_t i = 0; i < n; i++)
         if (status0[i * mc->status_stride] == CHUTE_SAMPLE_NOT_RUN) mc->last_count[CHUTE_SAMPLE_NOT_RUN]++;
+    return rc;
+}
+
+/* The handle's run flag is held for the whole call, not only inside each block: a run of
+ * the same handle started between two blocks would see the blocks' bindings and sample count
+ * half changed. A call while another run is in progress touches nothing (as chute_mc_run). */
+int chute_mc_run_until(chute_mc *mc, chute_until *u)
+{
+    if (!mc) return CHUTE_E_INVALID_ARG;
+    if (chute_i_mc_claim(mc) != CHUTE_OK) return CHUTE_E_STATE;
+    int rc = run_until_held(mc, u);
+    chute_i_mc_release(mc);
     return rc;
 }
