@@ -29,7 +29,7 @@ VPP = C.POINTER(vp)
 CP = C.c_char_p
 I32P = C.POINTER(C.c_int32)
 
-# Callback types of the C API (sim.h, wind.h, mc.h).
+# Callback types of the C API (sim_run.h, wind.h, mc.h).
 RECORD_FN = C.CFUNCTYPE(C.c_int, vp, DP, size_t)
 SIM_PROGRESS_FN = C.CFUNCTYPE(C.c_int, vp, dbl, dbl)
 WIND_FIELD_FN = C.CFUNCTYPE(C.c_int, vp, dbl, dbl, dbl, dbl, DP)
@@ -196,7 +196,7 @@ _decl(i32, "chute_wind_set_turbulence_factor", vp, dbl)
 _decl(i32, "chute_wind_get_turbulence_factor", vp, DP)
 _decl(i32, "chute_wind_turbulence_intensity", vp, dbl, DP, DP)
 _decl(dbl, "chute_random_uniform", u64, u64, u64)
-# sim.h
+# sim.h and the headers it includes: sim_state.h, sim_run.h, sim_stages.h, sim_peaks.h
 _decl(i32, "chute_sim_create", vp, vp, vp, vp, vp, VPP, CP, size_t)
 _decl(i32, "chute_sim_get_canopy chute_sim_get_payload chute_sim_get_network chute_sim_get_atmosphere "
       "chute_sim_get_wind", vp, VPP)
@@ -321,7 +321,7 @@ _decl(i32, "chute_sensitivity_src", size_t, size_t, DP, size_t, DP, DP, DP)
 _decl(i32, "chute_stats_proportion_interval", size_t, size_t, dbl, DP, DP)
 _decl(i32, "chute_stats_count_in_polygon", size_t, DP, DP, size_t, DP, DP, dbl, dbl, ZP)
 _decl(i32, "chute_stats_polygon_area", size_t, DP, DP, DP, DP)
-# 1.3: the opening shock (sim.h: chute_peak); a 1.2 library fails at the first use
+# 1.3: the opening shock (sim_peaks.h: chute_peak); a 1.2 library fails at the first use
 _decl(i32, "chute_peak_count")
 _decl(CP, "chute_peak_name", i32)
 _decl(i32, "chute_sim_get_peak", vp, i32, DP, DP, DP)
