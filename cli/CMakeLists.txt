@@ -6,14 +6,14 @@
 # the schema, the config reader and the drift estimate directly. By role, each folder with
 # its own include path, as lib/'s components (tests/test_layering.sh checks it):
 #   out/  the outputs (results and their statistics, JSON, SVG plots and figures, report.html
-#         and its assets, geographic files, the summaries): sees only itself, the planning
-#         headers at the top (zones, CARP, --until: they belong to the library's planning),
-#         the config component and the public API. What it needs of the commands (a signal's
-#         stop, the stability check, the --set options) it is handed as parameters.
+#         and its assets, geographic files, the summaries, P(in zone) per zone, the CARP
+#         window curve, the --until entry and line): sees only itself, the config component
+#         and the public API. What it needs of the commands (a signal's stop, the stability
+#         check, the --set options) it is handed as parameters.
 #   cmd/  the commands (arguments, the run_* of each command, execution, progress, shards,
-#         checkpoints, MPI): sees everything.
-# The planning sources at the top (zones, CARP, --until, the streaming runs) are compiled
-# with cmd/.
+#         checkpoints, MPI, the --until run, the streaming runs): sees everything.
+# The planning itself (zones, CARP, --until, streaming statistics) is the library's, lib/plan;
+# the top of cli/ holds only this file and completion/ (tests/test_layering.sh checks it).
 add_library(chute_cli_out OBJECT
   out/opening.c
   out/configjson.c
@@ -34,9 +34,12 @@ add_library(chute_cli_out OBJECT
   out/html_page.c
   out/html_report.c
   out/terrain_stats.c
+  out/zone.c
+  out/carp.c
+  out/until_out.c
   ${CMAKE_CURRENT_BINARY_DIR}/html_assets.c)
 target_compile_definitions(chute_cli_out PRIVATE _POSIX_C_SOURCE=200809L CHUTE_EXPERIMENTAL)
-target_include_directories(chute_cli_out PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/out ${CMAKE_CURRENT_SOURCE_DIR}
+target_include_directories(chute_cli_out PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/out
   ${PROJECT_SOURCE_DIR}/lib/shared)
 target_link_libraries(chute_cli_out PRIVATE chute_config_core chute)
 add_library(chute_cli_core STATIC
@@ -46,7 +49,7 @@ add_library(chute_cli_core STATIC
   cmd/run_sim.c
   cmd/run_study.c
   cmd/run_sensitivity.c
-  until.c
+  cmd/until.c
   cmd/run_sweep.c
   cmd/run_profile.c
   cmd/run_keys.c
@@ -55,16 +58,14 @@ add_library(chute_cli_core STATIC
   cmd/interrupt.c
   cmd/limits.c
   cmd/progress.c
-  zone.c
-  carp.c
   cmd/run_carp.c
   cmd/fingerprint.c
   cmd/shard.c
   cmd/checkpoint.c
   cmd/run_scale.c
   cmd/run_merge.c
-  stream.c
-  stream_stats.c
+  cmd/stream.c
+  cmd/stream_stats.c
   cmd/mpi_env.c
   cmd/nominal.c
   cmd/run_report.c
@@ -89,7 +90,7 @@ endif()
 # fixtures (the defaults and `chute study` are reference case P).
 target_compile_definitions(chute_cli_core PUBLIC _POSIX_C_SOURCE=200809L CHUTE_EXPERIMENTAL)
 # lib/shared: now_s (now.h), the one clock of the tool and of the Monte Carlo driver.
-target_include_directories(chute_cli_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/cmd
+target_include_directories(chute_cli_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/cmd
   ${CMAKE_CURRENT_SOURCE_DIR}/out ${PROJECT_SOURCE_DIR}/lib/shared)
 target_link_libraries(chute_cli_core PUBLIC chute_config_core chute m)
 

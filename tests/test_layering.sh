@@ -7,7 +7,9 @@
 # The tool has the same rule inside it (cli/CMakeLists.txt): cli/out, the outputs, is
 # compiled with an include path without cli/cmd, the commands; this test also refuses an
 # output file that names a command header (by name or as "cmd/..."), an include path of
-# chute_cli_out that names cli/cmd, and a source of another folder in chute_cli_out.
+# chute_cli_out that names cli/cmd, and a source of another folder in chute_cli_out; and
+# cli/'s top level holds only its CMakeLists.txt and completion/ (every source has a role
+# folder: a file at the top would be seen by neither or compiled outside the rule).
 # Usage: test_layering.sh SOURCE_DIR
 src=${1:?usage: test_layering.sh SOURCE_DIR}
 cd "$src" || exit 1
@@ -24,7 +26,15 @@ if [ -n "$bad" ]; then
     echo "$bad"
     status=1
 fi
-# cli/out sees itself, the planning headers at cli/'s top, the library; never cli/cmd.
+if [ -d cli ]; then
+    bad=$(ls -A cli | grep -v '^CMakeLists\.txt$' | grep -v '^completion$' | grep -v '^cmd$' | grep -v '^out$')
+    if [ -n "$bad" ]; then
+        echo "cli/ holds more than CMakeLists.txt, completion/, cmd/ and out/ (put each file in its role folder):"
+        echo "$bad"
+        status=1
+    fi
+fi
+# cli/out sees itself and the library (the config component, the public API); never cli/cmd.
 if [ -d cli/out ] && [ -d cli/cmd ]; then
     cmd_headers=$(cd cli/cmd && ls -- *.h 2>/dev/null)
     bad=""
@@ -61,5 +71,5 @@ if [ -d cli/out ] && [ -d cli/cmd ]; then
         status=1
     fi
 fi
-[ $status -eq 0 ] && echo "layering: no include or source crosses a component folder; cli/out does not see cli/cmd"
+[ $status -eq 0 ] && echo "layering: no include or source crosses a component folder; cli/out does not see cli/cmd; cli/ holds only its role folders"
 exit $status

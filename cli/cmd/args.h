@@ -28,7 +28,7 @@ enum {
     OPT_SWEEP = 1 << 13,   /* --sweep key=v1,v2,... (chute study), up to ARGS_MAX_SWEEPS */
     OPT_SHARD = 1 << 14,   /* --shard K/N */
     OPT_CHECKPOINT = 1 << 15, /* --checkpoint FILE, --resume */
-    OPT_STREAM = 1 << 16,  /* --stream, --stream-block B, --subsample K (cli/stream.h) */
+    OPT_STREAM = 1 << 16,  /* --stream, --stream-block B, --subsample K (cli/cmd/stream.h) */
     OPT_CONFIG_FILE = 1 << 17, /* --config FILE (chute merge: the config named by an option) */
     OPT_FILES = 1 << 18    /* any number of positional files (args_parse_files) */
 };

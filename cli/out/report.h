@@ -10,7 +10,7 @@
 #include "outfile.h"
 #include "json.h"
 #include "results.h"
-#include "until.h"
+#include "until_out.h"
 
 typedef struct run_info {
     const char *command;    /* "mc" */

@@ -1,4 +1,4 @@
-# `chute mc --stream` (issue 14, big N in bounded memory; cli/stream.h): a run in blocks
+# `chute mc --stream` (issue 14, big N in bounded memory; cli/cmd/stream.h): a run in blocks
 # whose files equal the in-memory run's (landings.csv byte for byte, every statistic of
 # summary.json to the bit: the CEPs by exact radix selection against the library's sort), and
 # whose peak memory does not grow with N.
