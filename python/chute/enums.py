@@ -156,7 +156,7 @@ class MeanWindKind(_Fixed):
 
 
 class FillKind(_Fixed):
-    """chute_fill_kind (sim.h)."""
+    """chute_fill_kind (sim_stages.h)."""
     INSTANT = 0
     TIME = 1
     DISTANCE = 2
