@@ -1,6 +1,8 @@
 /*
  * libchute - the simulation: canopy + payload + bridle-riser network + atmosphere + wind,
- * integrated by a fixed-step classical RK4 over the whole state.
+ * integrated over the whole state: the 6-DOF model by classical RK4 at a fixed step (the
+ * default and the reference) or by the Rosenbrock-W method ROS34PW2 with error control, the
+ * 3-DOF point mass by Dormand-Prince with error control.
  *
  * This header declares the handle, its parts, its settings, the model and the 6-DOF
  * integrator (the geographic origin is in geodesy.h); it includes the rest of the
