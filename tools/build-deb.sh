@@ -1,14 +1,17 @@
 #!/usr/bin/env bash
 # Builds the Debian packages of debian/ (libchute1, libchute-config1, libchute-grib1,
-# libchute-dev, chute, python3-chute) with dpkg-buildpackage -us -uc -b from a clean copy of
+# libchute-gdal1, libchute-dev, chute, python3-chute) with dpkg-buildpackage -us -uc -b from a clean copy of
 # the tree (the build writes beside the source, so never in the tree itself), checks them with
-# lintian (errors fail), and tries them unpacked into a temporary root: the program, its man
-# pages and completion, a C consumer through pkg-config and CMake, the Python module.
+# lintian (errors fail), and tries them unpacked into a temporary root: what each package
+# holds (the headers in -dev, each soname in its own package, man pages and completion in
+# chute), the program, a C consumer of every header through pkg-config and CMake, the Python
+# module over the unpacked libraries.
 #   bash tools/build-deb.sh [--install] [--no-build] [OUTDIR]
 # OUTDIR (default build-deb/) receives the .deb files and the lintian report. --install then
 # installs them on this system with apt-get (as root), tries the installed tool, man page,
 # completion, pkg-config and Python module, and leaves them installed (remove them with
-# apt-get purge libchute1 libchute-config1 libchute-grib1 libchute-dev chute python3-chute).
+# apt-get purge libchute1 libchute-config1 libchute-grib1 libchute-gdal1 libchute-dev chute
+# python3-chute)..
 # --no-build checks (and installs) the packages already in OUTDIR instead of building them.
 # Needs: dpkg-dev, debhelper, dh-python, lintian, help2man and the build dependencies of
 # debian/control (CHUTE_DEPS_DEB=1 bash tools/deps.sh installs them). About 3 minutes on 2 cores.
@@ -64,31 +67,71 @@ for d in "$out"/*.deb; do dpkg-deb -x "$d" "$root"; done
 ma=$(dpkg-architecture -qDEB_HOST_MULTIARCH)
 lib=$root/usr/lib/$ma
 fail() { say "FAIL: $*"; exit 1; }
+# Each file in the package that must hold it (a file in the wrong package would still be in
+# the merged root above).
+holds() { # PACKAGE FILE...
+    local deb list f
+    deb=$(ls "$out/$1"_*.deb 2>/dev/null | head -n 1)
+    [ -n "$deb" ] || fail "no package $1 in $out"
+    list=$(dpkg-deb -c "$deb" | awk '{ print $6 }' | sed 's|^\./|/|')
+    shift
+    for f in "$@"; do grep -qx "$f" <<<"$list" || fail "$(basename "$deb") does not hold $f"; done
+}
+inc=/usr/include
+headers=$(cd "$src" && { ls include/chute/*.h | sed 's|^include/||'; echo chute/version.h; } | sort -u)
+# shellcheck disable=SC2046
+holds libchute-dev $(for h in $headers chute/config.h chute/grib.h chute/gdal.h chute_config.h chute_grib.h; do echo $inc/$h; done) \
+    /usr/lib/$ma/libchute.so /usr/lib/$ma/libchute.a /usr/lib/$ma/libchute_config.so /usr/lib/$ma/libchute_grib.so \
+    /usr/lib/$ma/libchute_gdal.so /usr/lib/$ma/pkgconfig/chute.pc /usr/lib/$ma/pkgconfig/chute-config.pc \
+    /usr/lib/$ma/pkgconfig/chute-grib.pc /usr/lib/$ma/pkgconfig/chute-gdal.pc /usr/lib/$ma/cmake/chute/chuteConfig.cmake
+holds libchute1 /usr/lib/$ma/libchute.so.1
+holds libchute-config1 /usr/lib/$ma/libchute_config.so.1
+holds libchute-grib1 /usr/lib/$ma/libchute_grib.so.1
+holds libchute-gdal1 /usr/lib/$ma/libchute_gdal.so.1
+# shellcheck disable=SC2046
+holds chute /usr/bin/chute /usr/share/bash-completion/completions/chute \
+    $(for c in "" mc sim carp study sensitivity atmosphere wind config-keys merge report; do echo /usr/share/man/man1/chute${c:+-$c}.1.gz; done)
+holds python3-chute /usr/lib/python3/dist-packages/chute/__init__.py /usr/lib/python3/dist-packages/chute/plan.py
 LD_LIBRARY_PATH=$lib "$root/usr/bin/chute" --version | grep -q "^chute $version " || fail "chute --version"
 LD_LIBRARY_PATH=$lib "$root/usr/bin/chute" mc --version >/dev/null || fail "chute mc --version"
-for c in "" mc sim carp study sensitivity atmosphere wind config-keys merge; do
+for c in "" mc sim carp study sensitivity atmosphere wind config-keys merge report; do
     [ -s "$root/usr/share/man/man1/chute${c:+-$c}.1.gz" ] || fail "no man page chute${c:+-$c}(1)"
 done
 [ -s "$root/usr/share/bash-completion/completions/chute" ] || fail "no bash completion"
 { [ -s "$root/usr/share/doc/chute/cli.md" ] || [ -s "$root/usr/share/doc/chute/cli.md.gz" ]; } &&
     [ -d "$root/usr/share/doc/chute/examples" ] || fail "no manual or examples"
-cat >"$work/consumer.c" <<'C'
-#include <stdio.h>
-#include <chute/chute.h>
-int main(void) { printf("libchute %s\n", chute_version()); return 0; }
-C
-flags=$(PKG_CONFIG_PATH=$lib/pkgconfig pkg-config --cflags --libs chute) || fail "pkg-config chute in the unpacked root"
+# Every installed header compiles in a consumer (the component headers and their deprecated
+# spellings included), and the consumer links against all four libraries.
+{
+    echo '#include <stdio.h>'
+    for h in $headers chute/config.h chute/grib.h chute/gdal.h chute_config.h chute_grib.h; do echo "#include <$h>"; done
+    echo 'int main(void) { printf("libchute %s\n", chute_version()); return 0; }'
+} >"$work/consumer.c"
+flags=$(PKG_CONFIG_PATH=$lib/pkgconfig pkg-config --cflags --libs chute chute-config chute-grib chute-gdal) ||
+    fail "pkg-config chute chute-config chute-grib chute-gdal in the unpacked root"
 # shellcheck disable=SC2086
 cc "$work/consumer.c" -o "$work/consumer" $flags && LD_LIBRARY_PATH=$lib "$work/consumer" | grep -q "libchute $version" ||
     fail "a pkg-config consumer of the unpacked libchute-dev"
-mkdir -p "$work/cm" && printf 'cmake_minimum_required(VERSION 3.16)\nproject(c LANGUAGES C)\nfind_package(chute %s CONFIG REQUIRED COMPONENTS config grib)\nadd_executable(consumer ../consumer.c)\ntarget_link_libraries(consumer PRIVATE chute::chute)\n' \
+mkdir -p "$work/cm" && printf 'cmake_minimum_required(VERSION 3.16)\nproject(c LANGUAGES C)\nfind_package(chute %s CONFIG REQUIRED COMPONENTS config grib gdal)\nadd_executable(consumer ../consumer.c)\ntarget_link_libraries(consumer PRIVATE chute::chute chute::chute_config chute::chute_grib chute::chute_gdal)\n' \
     "$version" >"$work/cm/CMakeLists.txt"
 cmake -S "$work/cm" -B "$work/cm/b" -DCMAKE_PREFIX_PATH="$root/usr" >"$work/cm.log" 2>&1 && cmake --build "$work/cm/b" >>"$work/cm.log" 2>&1 ||
-    { cat "$work/cm.log" >&2; fail "find_package(chute COMPONENTS config grib) from the unpacked libchute-dev"; }
+    { cat "$work/cm.log" >&2; fail "find_package(chute COMPONENTS config grib gdal) from the unpacked libchute-dev"; }
 # Debian's python3 (the one python3-chute is for), not another on PATH.
 py=/usr/bin/python3
-PYTHONPATH=$root/usr/lib/python3/dist-packages CHUTE_LIBRARY=$lib/libchute.so.1 $py -c \
-    "import chute; print('python3-chute: import chute from', chute.__file__)" >&2 || fail "import chute"
+# The module over the unpacked libraries, found as an installed one finds them (the loader's
+# search, no CHUTE_LIBRARY): load a packaged example, and the plan module is there; the
+# libraries mapped into the process must be the unpacked ones.
+(cd "$work" && PYTHONPATH=$root/usr/lib/python3/dist-packages LD_LIBRARY_PATH=$lib CHUTE_LIBRARY= CHUTE_CONFIG_LIBRARY= $py -c "
+import chute
+assert chute.__file__.startswith('$root/'), chute.__file__
+cfg = chute.load_config('$root/usr/share/doc/chute/examples/quick.yaml')
+assert callable(chute.carp) and hasattr(chute.plan, 'fraction_in_zone')
+maps = {l.split()[-1] for l in open('/proc/self/maps') if 'libchute' in l}
+for so in ('libchute.so.1', 'libchute_config.so.1'):
+    got = [m for m in maps if m.rsplit('/', 1)[-1].startswith(so)]
+    assert got and all(m.startswith('$root/') for m in got), (so, sorted(maps))
+print('python3-chute: import chute from', chute.__file__, 'over', sorted(maps))
+") >&2 || fail "import chute over the unpacked libraries"
 say "unpacked packages: program, man pages, completion, docs, pkg-config and CMake consumers, Python module: ok"
 
 if [ $install = 1 ]; then
