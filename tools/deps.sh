@@ -79,13 +79,18 @@ if [ "${CHUTE_DEPS_BROWSER:-0}" = 1 ]; then
     command -v chromium >/dev/null 2>&1 || need+=(chromium)
     [ -x /usr/bin/python3 ] || need+=(python3)
 fi
-# CHUTE_DEPS_DEB=1 (tools/build-deb.sh): the Debian packaging tools; help2man (the man pages,
-# which any build makes when it is there) comes with them.
+# CHUTE_DEPS_DEB=1 (tools/build-deb.sh): the Debian packaging tools and the Build-Depends
+# of debian/control; help2man (the man pages, which any build makes when it is there) comes
+# with them.
 if [ "${CHUTE_DEPS_DEB:-0}" = 1 ]; then
     command -v dpkg-buildpackage >/dev/null 2>&1 || need+=(dpkg-dev)
     command -v dh >/dev/null 2>&1 || need+=(debhelper)
     [ -e /usr/share/perl5/Debian/Debhelper/Sequence/python3.pm ] || need+=(dh-python)
     command -v lintian >/dev/null 2>&1 || need+=(lintian)
+    # Build-Depends of debian/control that the default set leaves out: the packages are
+    # built with every component (GDAL) and the report's Leaflet.
+    [ -f /usr/include/gdal/gdal.h ] || [ -f /usr/include/gdal.h ] || need+=(libgdal-dev)
+    [ -f /usr/share/javascript/leaflet/leaflet.css ] || need+=(libjs-leaflet)
 fi
 if [ "${CHUTE_DEPS_MAN:-1}" = 1 ] || [ "${CHUTE_DEPS_DEB:-0}" = 1 ]; then
     command -v help2man >/dev/null 2>&1 || need+=(help2man)
