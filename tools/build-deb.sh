@@ -98,6 +98,15 @@ for c in "" mc sim carp study sensitivity atmosphere wind config-keys merge repo
     [ -s "$root/usr/share/man/man1/chute${c:+-$c}.1.gz" ] || fail "no man page chute${c:+-$c}(1)"
 done
 [ -s "$root/usr/share/bash-completion/completions/chute" ] || fail "no bash completion"
+# terrain.geotiff: the unpacked chute loads the unpacked libchute_gdal.so.1 (at run time,
+# by its soname) and lands on a GeoTIFF plane made by tools/make_geotiff.py.
+mkdir -p "$work/geo"
+/usr/bin/python3 "$src/tools/make_geotiff.py" --centre 46.5 7.5 --base 1500 --slope-east 0.05 --out "$work/geo/t.tif" \
+    --half-size 40 40 >/dev/null || fail "tools/make_geotiff.py"
+printf 'wind:\n  mean: [5, 0, 0]\n  gust: {mode: 3d, psi_m_s: 4, zone_thickness_m: 100, z_top_m: 2600}\nrelease:\n  altitude_m: 2000\n  ground_altitude_m: 1500\n  latitude_deg: 46.5\n  longitude_deg: 7.5\nmodel: 3dof\nterrain:\n  geotiff: t.tif\n' >"$work/geo/dz.yaml"
+(cd "$work/geo" && LD_DEBUG=files LD_LIBRARY_PATH=$lib "$root/usr/bin/chute" sim dz.yaml --out probe --quiet >/dev/null 2>ld.txt) ||
+    { grep -v '^ *[0-9]*:' "$work/geo/ld.txt" >&2; fail "chute sim with terrain.geotiff"; }
+grep -q "file=$lib/libchute_gdal.so.1 .*dynamically loaded" "$work/geo/ld.txt" || fail "chute did not load the unpacked libchute_gdal.so.1"
 { [ -s "$root/usr/share/doc/chute/cli.md" ] || [ -s "$root/usr/share/doc/chute/cli.md.gz" ]; } &&
     [ -d "$root/usr/share/doc/chute/examples" ] || fail "no manual or examples"
 # Every installed header compiles in a consumer (the component headers and their deprecated
@@ -132,7 +141,7 @@ for so in ('libchute.so.1', 'libchute_config.so.1'):
     assert got and all(m.startswith('$root/') for m in got), (so, sorted(maps))
 print('python3-chute: import chute from', chute.__file__, 'over', sorted(maps))
 ") >&2 || fail "import chute over the unpacked libraries"
-say "unpacked packages: program, man pages, completion, docs, pkg-config and CMake consumers, Python module: ok"
+say "unpacked packages: what each holds, program, man pages, completion, docs, GeoTIFF terrain, pkg-config and CMake consumers, Python module: ok"
 
 if [ $install = 1 ]; then
     [ "$(id -u)" = 0 ] || fail "--install needs root"
