@@ -130,7 +130,7 @@ py=/usr/bin/python3
 # The module over the unpacked libraries, found as an installed one finds them (the loader's
 # search, no CHUTE_LIBRARY): load a packaged example, and the plan module is there; the
 # libraries mapped into the process must be the unpacked ones.
-(cd "$work" && PYTHONPATH=$root/usr/lib/python3/dist-packages LD_LIBRARY_PATH=$lib CHUTE_LIBRARY= CHUTE_CONFIG_LIBRARY= $py -c "
+(cd "$work" && PYTHONPATH=$root/usr/lib/python3/dist-packages LD_LIBRARY_PATH=$lib CHUTE_LIBRARY='' CHUTE_CONFIG_LIBRARY='' $py -c "
 import chute
 assert chute.__file__.startswith('$root/'), chute.__file__
 cfg = chute.load_config('$root/usr/share/doc/chute/examples/quick.yaml')
