@@ -66,7 +66,7 @@ if(CHUTE_WITH_CONFIG OR CHUTE_BUILD_CLI)
     terrain_gdal.c
     # Numbers in the C locale whatever the embedding application's (its own copy: libchute's
     # internal symbols are not exported).
-    ../shared/numlocale.c)
+    ${PROJECT_SOURCE_DIR}/lib/shared/numlocale.c)
   set_target_properties(chute_config_core PROPERTIES POSITION_INDEPENDENT_CODE ON)
   # POSIX for open/fstat/read. CHUTE_EXPERIMENTAL: the case-P fixtures (the defaults are case P).
   target_compile_definitions(chute_config_core PUBLIC _POSIX_C_SOURCE=200809L CHUTE_EXPERIMENTAL)

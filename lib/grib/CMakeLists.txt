@@ -20,7 +20,7 @@ if(NOT CHUTE_WITH_GRIB)
 endif()
 
 # numlocale.c: its own copy of the C-locale number formatting (libchute's is not exported).
-add_library(chute_grib SHARED grib.c grib_field.c grib_check.c ../shared/numlocale.c)
+add_library(chute_grib SHARED grib.c grib_field.c grib_check.c ${PROJECT_SOURCE_DIR}/lib/shared/numlocale.c)
 target_include_directories(chute_grib PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_include_directories(chute_grib PRIVATE ${ECCODES_INCLUDE_DIR} ${PROJECT_SOURCE_DIR}/lib/shared)
